@@ -1,0 +1,89 @@
+//! `rill`: run scenes headless, write time series, benchmark.
+
+mod bench;
+mod run;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "rill",
+    version,
+    about = "rill: real-time 2D SPH liquid simulation, headless"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scene and write a CSV time series (one row per frame).
+    Run(run::RunArgs),
+    /// Check a scene file and print what it would simulate.
+    Check {
+        /// Scene file (JSON).
+        scene: std::path::PathBuf,
+    },
+    /// Benchmark the dam-break scene at several resolutions, solvers and
+    /// thread counts; print a table and write CSV.
+    Bench(bench::BenchArgs),
+}
+
+/// Exit code for a refused scene or option value.
+pub const EXIT_BAD_INPUT: u8 = 2;
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let r = match cli.command {
+        Command::Run(a) => run::run(a),
+        Command::Check { scene } => run::check(&scene),
+        Command::Bench(a) => bench::bench(a),
+    };
+    match r {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {}", e.message);
+            ExitCode::from(e.code)
+        }
+    }
+}
+
+/// An error for the user, with its exit code.
+pub struct CliError {
+    pub code: u8,
+    pub message: String,
+}
+
+impl CliError {
+    pub fn bad_input(message: impl Into<String>) -> Self {
+        CliError {
+            code: EXIT_BAD_INPUT,
+            message: message.into(),
+        }
+    }
+    pub fn io(message: impl Into<String>) -> Self {
+        CliError {
+            code: 1,
+            message: message.into(),
+        }
+    }
+}
+
+/// Reads and validates a scene file.
+pub fn load_scene(path: &std::path::Path) -> Result<rill::SceneDef, CliError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::io(format!("cannot read {}: {e}", path.display())))?;
+    rill_scene::from_json(&text)
+        .map_err(|e| CliError::bad_input(format!("{}: {}: {}", path.display(), e.field, e.message)))
+}
+
+/// Runs `f` on a pool of `threads` threads (0 = all cores).
+pub fn with_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> Result<T, CliError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| CliError::io(format!("cannot start {threads} threads: {e}")))?;
+    Ok(pool.install(f))
+}

@@ -1,0 +1,156 @@
+//! `rill run` and `rill check`.
+
+use crate::{load_scene, with_threads, CliError};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use rill::measure;
+use rill::{SolverMethod, World};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[derive(Args)]
+pub struct RunArgs {
+    /// Scene file (JSON), e.g. scenes/dam-break.json.
+    pub scene: PathBuf,
+    /// Where to write the CSV time series (one row per frame).
+    #[arg(long, short, default_value = "results.csv")]
+    pub out: PathBuf,
+    /// Simulated seconds to run [default: the scene's `duration`].
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Override the scene's pressure solver: dfsph or wcsph.
+    #[arg(long)]
+    pub solver: Option<String>,
+    /// Worker threads; 0 means one per core.
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// No progress bar.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// The CSV header: one column per measured quantity, with units.
+pub const CSV_HEADER: &str =
+    "time_s,substeps,density_iterations,divergence_iterations,kinetic_energy_j_per_m,\
+mean_density_error,max_density_error,surge_front_m,column_height_m,particles,guard_corrections";
+
+pub fn parse_solver(s: &str) -> Result<SolverMethod, CliError> {
+    match s {
+        "dfsph" => Ok(SolverMethod::Dfsph),
+        "wcsph" => Ok(SolverMethod::Wcsph),
+        _ => Err(CliError::bad_input(format!(
+            "--solver: unknown method `{s}`, expected `dfsph` or `wcsph`"
+        ))),
+    }
+}
+
+/// Reference geometry of the dam-break measurements: the first container's
+/// left wall and floor.
+pub fn wall_and_floor(def: &rill::SceneDef) -> (f32, f32) {
+    let c = &def.containers[0].outline;
+    let x = c.iter().map(|p| p[0]).fold(f32::MAX, f32::min);
+    let y = c.iter().map(|p| p[1]).fold(f32::MAX, f32::min);
+    (x, y)
+}
+
+pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
+    let (wall, floor) = wall_and_floor(w.def());
+    let body = measure::main_body(w, 2.0 * w.params().spacing);
+    let (mean_err, max_err) = measure::density_error(w);
+    format!(
+        "{:.6},{},{},{},{:.6e},{:.6e},{:.6e},{:.6},{:.6},{},{}",
+        w.time(),
+        stats.substeps,
+        stats.density_iterations,
+        stats.divergence_iterations,
+        measure::kinetic_energy(w),
+        mean_err,
+        max_err,
+        measure::surge_front(w, &body) - wall,
+        measure::column_height(w, &body, wall, floor),
+        w.particle_count(),
+        stats.guard_corrections
+    )
+}
+
+pub fn run(a: RunArgs) -> Result<(), CliError> {
+    let mut def = load_scene(&a.scene)?;
+    if let Some(s) = &a.solver {
+        def.solver.method = parse_solver(s)?;
+    }
+    let duration = a.duration.unwrap_or(def.duration as f64);
+    if !duration.is_finite() || duration <= 0.0 || duration > 3600.0 {
+        return Err(CliError::bad_input(format!(
+            "--duration: {duration} s is not in (0, 3600] s"
+        )));
+    }
+    let mut world =
+        World::new(&def).map_err(|e| CliError::bad_input(format!("{}: {e}", a.scene.display())))?;
+    let frames = (duration / def.frame_dt as f64).round().max(1.0) as u64;
+    let file = std::fs::File::create(&a.out)
+        .map_err(|e| CliError::io(format!("cannot write {}: {e}", a.out.display())))?;
+    let mut out = std::io::BufWriter::new(file);
+    let io_err = |e: std::io::Error| CliError::io(format!("writing {}: {e}", a.out.display()));
+    writeln!(out, "{CSV_HEADER}").map_err(io_err)?;
+    let bar = if a.quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(frames)
+    };
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} frames, {msg} [{elapsed} / ~{duration}]",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    eprintln!(
+        "{}: {} particles, {}, dx = {} m, {} frames of {:.4} s",
+        a.scene.display(),
+        world.particle_count(),
+        world.solver_name(),
+        def.fluid.spacing,
+        frames,
+        def.frame_dt
+    );
+    let total_guard = with_threads(a.threads, || -> Result<u64, CliError> {
+        let mut guard = 0u64;
+        for _ in 0..frames {
+            let stats = world.step_frame();
+            guard += stats.guard_corrections as u64;
+            writeln!(out, "{}", csv_row(&world, &stats)).map_err(io_err)?;
+            bar.set_message(format!(
+                "t = {:.3} s, {} substeps",
+                world.time(),
+                stats.substeps
+            ));
+            bar.inc(1);
+        }
+        Ok(guard)
+    })??;
+    bar.finish_and_clear();
+    out.flush().map_err(io_err)?;
+    let outside = measure::particles_outside(&world);
+    eprintln!(
+        "done: t = {:.3} s, {} particles ({} outside containers), {} wall-guard corrections; wrote {}",
+        world.time(),
+        world.particle_count(),
+        outside,
+        total_guard,
+        a.out.display()
+    );
+    Ok(())
+}
+
+pub fn check(path: &Path) -> Result<(), CliError> {
+    let def = load_scene(path)?;
+    println!(
+        "{}: ok: {} particles, spacing {} m, solver {}, {} container(s), {} s",
+        path.display(),
+        def.initial_particles(),
+        def.fluid.spacing,
+        def.solver.method.name(),
+        def.containers.len(),
+        def.duration
+    );
+    Ok(())
+}

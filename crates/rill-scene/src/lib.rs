@@ -1,0 +1,100 @@
+//! Scene files: JSON text → [`rill::SceneDef`], checked.
+//!
+//! Every error names the field (`fluid.spacing`, `containers[0].outline`)
+//! and what is wrong with it: a wrong type, an unknown field or method name,
+//! a value out of range, impossible geometry.
+
+use rill::{DefError, SceneDef};
+
+/// Parses and validates a scene. The error's `field` is the JSON path.
+pub fn from_json(text: &str) -> Result<SceneDef, DefError> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    let def: SceneDef = serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        // serde_json reports positions; keep them, they help in long files.
+        DefError {
+            field: if path == "." {
+                "(scene)".to_string()
+            } else {
+                path
+            },
+            message: inner.to_string(),
+        }
+    })?;
+    def.validate()?;
+    Ok(def)
+}
+
+/// Serialises a scene to pretty JSON (for `rill` tools that write scenes).
+pub fn to_json(def: &SceneDef) -> String {
+    serde_json::to_string_pretty(def).unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const OK: &str = r#"{
+        "fluid": {"spacing": 0.05},
+        "containers": [{"outline": [[0,0],[1,0],[1,1],[0,1]]}],
+        "blocks": [{"min": [0,0], "max": [0.5,0.5]}]
+    }"#;
+
+    fn field_of(text: &str) -> String {
+        from_json(text).unwrap_err().field
+    }
+
+    #[test]
+    fn accepts_a_good_scene() {
+        let d = from_json(OK).unwrap();
+        assert_eq!(d.initial_particles(), 100);
+    }
+
+    #[test]
+    fn wrong_type_names_the_field() {
+        let e = from_json(&OK.replace(r#""spacing": 0.05"#, r#""spacing": "small""#)).unwrap_err();
+        assert_eq!(e.field, "fluid.spacing");
+        assert!(e.message.contains("invalid type"), "{e}");
+    }
+
+    #[test]
+    fn nan_and_negative_spacing_are_refused() {
+        // JSON has no NaN literal: the parser refuses it at the field.
+        assert_eq!(field_of(&OK.replace("0.05", "NaN")), "fluid.spacing");
+        let e = from_json(&OK.replace("0.05", "-0.05")).unwrap_err();
+        assert_eq!(e.field, "fluid.spacing");
+        assert!(e.message.contains("out of range"), "{e}");
+    }
+
+    #[test]
+    fn unknown_method_and_field_are_refused() {
+        let e = from_json(&OK.replace(r#""fluid""#, r#""solver": {"method": "sph9000"}, "fluid""#))
+            .unwrap_err();
+        assert_eq!(e.field, "solver.method");
+        assert!(e.message.contains("unknown variant"), "{e}");
+        let e = from_json(&OK.replace(r#""spacing""#, r#""spacnig""#)).unwrap_err();
+        assert!(e.message.contains("unknown field"), "{e}");
+    }
+
+    #[test]
+    fn self_intersecting_container_is_refused() {
+        let e = from_json(&OK.replace("[[0,0],[1,0],[1,1],[0,1]]", "[[0,0],[1,1],[1,0],[0,1]]"))
+            .unwrap_err();
+        assert_eq!(e.field, "containers[0].outline");
+        assert!(e.message.contains("self-intersects"), "{e}");
+    }
+
+    #[test]
+    fn block_outside_container_is_refused() {
+        let e = from_json(&OK.replace(r#""max": [0.5,0.5]"#, r#""max": [1.5,0.5]"#)).unwrap_err();
+        assert_eq!(e.field, "blocks[0]");
+    }
+
+    #[test]
+    fn out_of_range_gravity_is_refused() {
+        let e =
+            from_json(&OK.replace(r#""fluid""#, r#""gravity": [0, -1000], "fluid""#)).unwrap_err();
+        assert_eq!(e.field, "gravity[1]");
+    }
+}

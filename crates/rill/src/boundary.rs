@@ -1,0 +1,357 @@
+//! Solid walls: boundary particles (Akinci et al. 2012) and the wall guard.
+//!
+//! Each wall outline is sampled as a band of lattice points (spacing dx)
+//! one kernel support thick on its solid side, so a fluid particle touching
+//! the wall has a complete kernel support and reads ρ₀ there. (A single
+//! layer of Akinci particles on the wall line gives a fluid particle at the
+//! line ρ₀ from the wall alone, where the missing half-space is worth ρ₀/2:
+//! it overestimates density at walls by up to 70 % in corners and pushes
+//! the liquid off them.) Each boundary particle b carries Akinci's volume
+//! V_b = 1 / Σ_k W_bk (Akinci et al. 2012, eq. 4), the sum running over the
+//! sampled lattice continued across the wall line: m/ρ₀ on a flat wall, and
+//! corrected where the band is irregular (corners, slanted and curved
+//! walls). Its mass is Ψ_b = ρ₀·V_b. The fluid feels walls through density
+//! (ρᵢ += Σ_b Ψ_b W_ib) and the pressure forces.
+//!
+//! The pressure response keeps particles out in practice, but nothing in SPH
+//! guarantees it. The [`WallGuard`] is the last resort: every substep it
+//! checks each particle's path against the wall segments near it and puts a
+//! particle that crossed one back on the fluid side, counting it.
+
+use crate::geometry::{path_hits_segment, point_in_polygon, Segment};
+use crate::grid::{permute, Grid};
+use crate::kernel::{KernelKind, SmoothingKernel};
+use crate::math::{Real, Vec2};
+use std::collections::BTreeMap;
+
+/// Boundary particles of all walls, sorted in grid-cell order.
+#[derive(Clone, Debug)]
+pub struct Boundary {
+    /// Positions in m.
+    pub x: Vec<Vec2>,
+    /// Velocities in m/s (zero for static walls).
+    pub v: Vec<Vec2>,
+    /// Ψ_b = ρ₀ V_b in kg/m (mass per unit depth in 2D).
+    pub psi: Vec<Real>,
+    /// Pressure extrapolated from the fluid (Adami et al. 2012), Pa; see
+    /// [`Boundary::extrapolate_pressure`].
+    pub p: Vec<Real>,
+    pub grid: Grid,
+}
+
+/// One wall outline, already checked, with its edges fluid-on-the-left.
+#[derive(Clone, Debug)]
+pub struct Outline {
+    pub vertices: Vec<Vec2>,
+    pub closed: bool,
+    pub segments: Vec<Segment>,
+}
+
+impl Outline {
+    /// Signed distance to the outline, positive on the fluid side.
+    fn signed_distance(&self, p: Vec2) -> Real {
+        let mut best = (Real::INFINITY, 0.0 as Real);
+        for s in &self.segments {
+            let d = (p - s.closest_point(p)).length();
+            // Equal distances happen at shared vertices: the edge that sees
+            // the point more squarely decides the side.
+            let side = s.side(p);
+            if d < best.0 - 1e-7 || ((d - best.0).abs() <= 1e-7 && side.abs() > best.1.abs()) {
+                best = (d, side);
+            }
+        }
+        let fluid_side = if self.closed {
+            point_in_polygon(p, &self.vertices)
+        } else {
+            best.1 >= 0.0
+        };
+        if fluid_side {
+            best.0
+        } else {
+            -best.0
+        }
+    }
+}
+
+impl Boundary {
+    /// Samples the walls of `outlines` on the lattice `origin + (i+½, j+½)·dx`
+    /// and computes Akinci volumes.
+    pub fn sample(
+        outlines: &[Outline],
+        origin: Vec2,
+        dx: Real,
+        rest_density: Real,
+        kernel: KernelKind,
+        support: Real,
+        mut grid: Grid,
+    ) -> Boundary {
+        // Boundary particles: solid-side lattice points within one support
+        // of the wall. Volume sums also count lattice points one further
+        // support out, on both sides, as if the lattice continued, so the
+        // wall particles' volumes are not inflated by the band's own edges.
+        let thickness = support;
+        let reach = 2.0 * support;
+        let mut points: BTreeMap<(i64, i64), bool> = BTreeMap::new();
+        let to_lattice = |p: Vec2| ((p.x - origin.x) / dx - 0.5, (p.y - origin.y) / dx - 0.5);
+        for o in outlines {
+            for s in &o.segments {
+                let lo = s.a.min(s.b) - Vec2::new(reach, reach);
+                let hi = s.a.max(s.b) + Vec2::new(reach, reach);
+                let (i0, j0) = to_lattice(lo);
+                let (i1, j1) = to_lattice(hi);
+                for j in (j0.floor() as i64)..=(j1.ceil() as i64) {
+                    for i in (i0.floor() as i64)..=(i1.ceil() as i64) {
+                        let p = origin + Vec2::new((i as Real + 0.5) * dx, (j as Real + 0.5) * dx);
+                        if (p - s.closest_point(p)).length() > reach {
+                            continue;
+                        }
+                        let d = o.signed_distance(p);
+                        let solid = d < 0.0 && -d <= thickness;
+                        let e = points.entry((i, j)).or_insert(false);
+                        *e |= solid;
+                    }
+                }
+            }
+        }
+        let all: Vec<(Vec2, bool)> = points
+            .iter()
+            .map(|(&(i, j), &solid)| {
+                (
+                    origin + Vec2::new((i as Real + 0.5) * dx, (j as Real + 0.5) * dx),
+                    solid,
+                )
+            })
+            .collect();
+        let mut x: Vec<Vec2> = all.iter().filter(|(_, s)| *s).map(|(p, _)| *p).collect();
+        grid.sort(&x);
+        let mut scratch = Vec::new();
+        let order = grid.order.clone();
+        permute(&mut x, &mut scratch, &order);
+        // Volumes: sum over every band point (solid or virtual) near b.
+        let mut vgrid = grid.clone();
+        let band: Vec<Vec2> = all.iter().map(|(p, _)| *p).collect();
+        vgrid.sort(&band);
+        let band_sorted: Vec<Vec2> = vgrid.order.iter().map(|&o| band[o as usize]).collect();
+        let r2max = support * support;
+        let psi = crate::with_kernel!(kernel, support, |k| {
+            x.iter()
+                .map(|&xb| {
+                    let mut sum = 0.0;
+                    vgrid.for_each_neighbour_range(xb, |r| {
+                        for xk in &band_sorted[r] {
+                            let r2 = (xb - *xk).length_squared();
+                            if r2 < r2max {
+                                sum += k.w(r2.sqrt());
+                            }
+                        }
+                    });
+                    rest_density / sum
+                })
+                .collect::<Vec<Real>>()
+        });
+        let v = vec![Vec2::ZERO; x.len()];
+        let p = vec![0.0; x.len()];
+        Boundary { x, v, psi, p, grid }
+    }
+
+    /// Wall pressure by the generalised wall condition of Adami, Hu & Adams
+    /// (2012), "A generalized wall boundary condition for smoothed particle
+    /// hydrodynamics", J. Comput. Phys. 231, eq. (27), for walls at rest:
+    ///
+    ///   p_b = Σ_f [p_f + ρ_f (g − a_b)·(x_b − x_f)] W_bf / Σ_f W_bf
+    ///
+    /// The hydrostatic term is what lets a wall carry the weight of the
+    /// liquid beside it: with p_b = pᵢ (plain mirroring) the particles along
+    /// a vertical wall feel only half the vertical pressure gradient and
+    /// slide down it in a standing convection cell.
+    #[allow(clippy::too_many_arguments)]
+    pub fn extrapolate_pressure(
+        &mut self,
+        kernel: KernelKind,
+        support: Real,
+        fluid_grid: &Grid,
+        xf: &[Vec2],
+        pf: &[Real],
+        rhof: &[Real],
+        gravity: Vec2,
+    ) {
+        let mut p = core::mem::take(&mut self.p);
+        self.extrapolate(
+            kernel, support, fluid_grid, xf, pf, rhof, gravity, true, &mut p,
+        );
+        self.p = p;
+    }
+
+    /// `out[b]` = Σ_f [p_f + ρ_f g·(x_b − x_f)] W_bf / Σ_f W_bf (a Shepard
+    /// average of the fluid's values plus the hydrostatic term), clamped at 0
+    /// if `clamp` (pressures; not for pressure increments).
+    #[allow(clippy::too_many_arguments)]
+    pub fn extrapolate(
+        &self,
+        kernel: KernelKind,
+        support: Real,
+        fluid_grid: &Grid,
+        xf: &[Vec2],
+        pf: &[Real],
+        rhof: &[Real],
+        gravity: Vec2,
+        clamp: bool,
+        out: &mut Vec<Real>,
+    ) {
+        out.resize(self.x.len(), 0.0);
+        let r2max = support * support;
+        let x = &self.x;
+        crate::with_kernel!(kernel, support, |k| {
+            crate::par::map(out, |b| {
+                let xb = x[b];
+                let (mut num, mut den) = (0.0, 0.0);
+                fluid_grid.for_each_neighbour_range(xb, |r| {
+                    let s = r.start;
+                    for (o, xj) in xf[r].iter().enumerate() {
+                        let d = xb - *xj;
+                        let r2 = d.length_squared();
+                        if r2 < r2max {
+                            let w = k.w(r2.sqrt());
+                            let j = s + o;
+                            num += (pf[j] + rhof[j] * gravity.dot(d)) * w;
+                            den += w;
+                        }
+                    }
+                });
+                if den > 0.0 {
+                    let v = num / den;
+                    if clamp {
+                        v.max(0.0)
+                    } else {
+                        v
+                    }
+                } else {
+                    0.0
+                }
+            })
+        });
+    }
+
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+    pub fn bytes(&self) -> usize {
+        self.x.capacity() * 8 + self.v.capacity() * 8 + self.psi.capacity() * 4
+    }
+}
+
+/// Finds particles whose path crossed a wall and puts them back.
+#[derive(Clone, Debug)]
+pub struct WallGuard {
+    segments: Vec<Segment>,
+    /// Segment indices per grid cell (CSR); a segment is listed in every cell
+    /// its bounding box, grown by one cell, touches.
+    cell_start: Vec<u32>,
+    cell_segments: Vec<u32>,
+    grid: Grid,
+    /// Where a put-back particle is placed: this far inside the wall line, m.
+    offset: Real,
+}
+
+impl WallGuard {
+    pub fn new(segments: Vec<Segment>, grid: Grid, spacing: Real) -> Self {
+        let (nx, ny) = grid.dims();
+        let mut lists: Vec<Vec<u32>> = vec![Vec::new(); nx * ny];
+        for (si, s) in segments.iter().enumerate() {
+            let lo = s.a.min(s.b);
+            let hi = s.a.max(s.b);
+            let (x0, y0) = grid.coords(lo);
+            let (x1, y1) = grid.coords(hi);
+            for cy in y0.saturating_sub(1)..=(y1 + 1).min(ny - 1) {
+                for cx in x0.saturating_sub(1)..=(x1 + 1).min(nx - 1) {
+                    lists[cy * nx + cx].push(si as u32);
+                }
+            }
+        }
+        let mut cell_start = Vec::with_capacity(nx * ny + 1);
+        let mut cell_segments = Vec::new();
+        cell_start.push(0);
+        for l in &lists {
+            cell_segments.extend_from_slice(l);
+            cell_start.push(cell_segments.len() as u32);
+        }
+        WallGuard {
+            segments,
+            cell_start,
+            cell_segments,
+            grid,
+            offset: 0.25 * spacing,
+        }
+    }
+
+    pub fn segments(&self) -> &[Segment] {
+        &self.segments
+    }
+
+    /// First wall crossed on the way `p0 → p1`, as (segment, path parameter).
+    fn first_hit(&self, p0: Vec2, p1: Vec2) -> Option<(usize, Real)> {
+        let c = self.grid.cell_index(p1);
+        let near =
+            &self.cell_segments[self.cell_start[c] as usize..self.cell_start[c + 1] as usize];
+        // The cell lists are complete for moves shorter than one cell; a
+        // longer move (never under the CFL limit) checks every segment.
+        let long = (p1 - p0).length_squared() >= self.grid.cell_size() * self.grid.cell_size();
+        let all = 0..self.segments.len() as u32;
+        let candidates: &mut dyn Iterator<Item = u32> = if long {
+            &mut all.into_iter()
+        } else {
+            &mut near.iter().copied()
+        };
+        let mut best: Option<(usize, Real)> = None;
+        for si in candidates {
+            let s = &self.segments[si as usize];
+            // Only crossings from the fluid side count; a particle already on
+            // a wall's back side (e.g. outside an open outline) may move freely.
+            if s.side(p0) < 0.0 || s.side(p1) >= 0.0 {
+                continue;
+            }
+            if let Some(t) = path_hits_segment(p0, p1, s) {
+                if best.is_none_or(|(_, bt)| t < bt) {
+                    best = Some((si as usize, t));
+                }
+            }
+        }
+        best
+    }
+
+    /// Checks the move `p0 → *p1`; if it crossed a wall, moves the particle
+    /// back to the fluid side, removes its velocity into the wall and
+    /// returns true. Movement per substep is below one cell (CFL), which is
+    /// what makes the one-cell lookup complete.
+    #[inline]
+    pub fn correct(&self, p0: Vec2, p1: &mut Vec2, v: &mut Vec2) -> bool {
+        if self.segments.is_empty() {
+            return false;
+        }
+        let mut corrected = false;
+        for _ in 0..4 {
+            let Some((si, _)) = self.first_hit(p0, *p1) else {
+                return corrected;
+            };
+            let s = &self.segments[si];
+            let n = s.normal();
+            let depth = -s.side(*p1);
+            *p1 += n * (depth + self.offset);
+            let vn = v.dot(n);
+            if vn < 0.0 {
+                *v -= n * vn;
+            }
+            corrected = true;
+        }
+        // Still crossing after four corrections (a sharp corner): return to
+        // the start of the substep, which was on the fluid side.
+        if self.first_hit(p0, *p1).is_some() {
+            *p1 = p0;
+            *v = Vec2::ZERO;
+        }
+        true
+    }
+}

@@ -1,0 +1,425 @@
+//! Scene definitions: plain data with documented units, defaults and ranges.
+//!
+//! These structs are what scene files describe (the `rill-scene` crate reads
+//! JSON into them); the engine checks them with [`SceneDef::validate`] before
+//! building a world, so bad input is refused with the field's path and the
+//! reason, never clamped.
+
+use crate::geometry::outline_segments;
+use crate::kernel::KernelKind;
+use crate::math::{Real, Vec2};
+
+#[cfg(feature = "serde")]
+use serde::{Deserialize, Serialize};
+
+/// A refused definition: which field, and what is wrong with it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DefError {
+    /// Path of the field, e.g. `fluid.spacing` or `containers[0].outline`.
+    pub field: String,
+    pub message: String,
+}
+
+impl core::fmt::Display for DefError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "{}: {}", self.field, self.message)
+    }
+}
+
+impl std::error::Error for DefError {}
+
+fn err(field: impl Into<String>, message: impl Into<String>) -> DefError {
+    DefError {
+        field: field.into(),
+        message: message.into(),
+    }
+}
+
+/// Checks `lo ≤ v ≤ hi` and finiteness.
+fn check_range(field: &str, v: Real, lo: Real, hi: Real, unit: &str) -> Result<(), DefError> {
+    if !v.is_finite() {
+        return Err(err(field, format!("must be a finite number, got {v}")));
+    }
+    if v < lo || v > hi {
+        return Err(err(
+            field,
+            format!("{v} {unit} is out of range [{lo}, {hi}] {unit}"),
+        ));
+    }
+    Ok(())
+}
+
+/// Pressure solver, selected by name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum SolverMethod {
+    /// Divergence-free SPH (Bender & Koschier 2015, 2017). Experimental:
+    /// refused by [`SceneDef::validate`] until it passes the validation
+    /// suite (it blows up in the dam break after the wave hits the far wall).
+    Dfsph,
+    /// Weakly compressible SPH with an equation of state (Monaghan 1994).
+    #[default]
+    Wcsph,
+}
+
+impl SolverMethod {
+    pub fn name(self) -> &'static str {
+        match self {
+            SolverMethod::Dfsph => "dfsph",
+            SolverMethod::Wcsph => "wcsph",
+        }
+    }
+}
+
+/// Equation of state of the weakly compressible solver, selected by name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum EquationOfState {
+    /// P = k (ρ − ρ₀) with k = c₀² (the seed guide's form).
+    #[default]
+    Linear,
+    /// Tait: P = (ρ₀ c₀²/7) ((ρ/ρ₀)⁷ − 1) (Monaghan 1994; Becker & Teschner 2007).
+    Tait,
+}
+
+/// The liquid and its discretisation.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct FluidDef {
+    /// Particle spacing dx, m. Default 0.02; range [1e-4, 1].
+    pub spacing: Real,
+    /// Rest density ρ₀, kg/m³. Default 1000 (water); range [1, 20000].
+    pub rest_density: Real,
+    /// Dynamic viscosity μ, Pa·s. Default 0.001 (water at 20 °C); range [0, 100].
+    pub viscosity: Real,
+    /// Smoothing kernel. Default `cubic_spline`.
+    pub kernel: KernelKind,
+    /// Kernel support radius in particle spacings. Default 2.4 (about 20
+    /// neighbours); range [1.8, 4].
+    pub support_ratio: Real,
+    /// Monaghan (1992) artificial viscosity α, dimensionless, for stability
+    /// of the pressure waves. Default 0.02; range [0, 1].
+    pub artificial_viscosity: Real,
+}
+
+impl Default for FluidDef {
+    fn default() -> Self {
+        FluidDef {
+            spacing: 0.02,
+            rest_density: 1000.0,
+            viscosity: 0.001,
+            kernel: KernelKind::CubicSpline,
+            support_ratio: 2.4,
+            artificial_viscosity: 0.02,
+        }
+    }
+}
+
+/// Pressure solver and time stepping.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct SolverDef {
+    /// `wcsph` (default); `dfsph` is not yet accepted (experimental).
+    pub method: SolverMethod,
+    /// WCSPH equation of state: `linear` (default) or `tait`.
+    pub eos: EquationOfState,
+    /// WCSPH numerical sound speed c₀, m/s. Default: 10·√(2 g H) for the
+    /// tallest fluid block H (≤ 0.5 % compression); range [0.1, 2000].
+    pub sound_speed: Option<Real>,
+    /// CFL number. Default 0.25 for WCSPH (dt ≤ 0.25 h/(c₀+v)), 0.4 for DFSPH
+    /// (dt ≤ 0.4 dx/v); range [0.01, 1].
+    pub cfl: Option<Real>,
+    /// Longest substep, s. Default 1/120; range [1e-6, 0.1].
+    pub max_dt: Real,
+    /// DFSPH: tolerated average compression of the constant-density solve,
+    /// fraction. Default 0.001 (0.1 %); range [1e-6, 0.1].
+    pub density_tolerance: Real,
+    /// DFSPH: tolerated average compression rate of the divergence solve,
+    /// as a fraction per substep. Default 0.001; range [1e-6, 0.1].
+    pub divergence_tolerance: Real,
+    /// DFSPH: iteration cap of each solve. Default 100; range [1, 10000].
+    pub max_iterations: u32,
+}
+
+impl Default for SolverDef {
+    fn default() -> Self {
+        SolverDef {
+            method: SolverMethod::Wcsph,
+            eos: EquationOfState::Linear,
+            sound_speed: None,
+            cfl: None,
+            max_dt: 1.0 / 120.0,
+            density_tolerance: 0.001,
+            divergence_tolerance: 0.001,
+            max_iterations: 100,
+        }
+    }
+}
+
+/// A wall outline. Closed outlines are containers (fluid inside); open ones
+/// keep the fluid on the left of travel from first to last vertex.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct ContainerDef {
+    /// Vertices, m.
+    pub outline: Vec<[Real; 2]>,
+    /// Default true.
+    #[cfg_attr(feature = "serde", serde(default = "default_true"))]
+    pub closed: bool,
+}
+
+#[cfg(feature = "serde")]
+fn default_true() -> bool {
+    true
+}
+
+impl ContainerDef {
+    /// Axis-aligned closed box.
+    pub fn rect(min: [Real; 2], max: [Real; 2]) -> Self {
+        ContainerDef {
+            outline: vec![min, [max[0], min[1]], max, [min[0], max[1]]],
+            closed: true,
+        }
+    }
+    pub fn vertices(&self) -> Vec<Vec2> {
+        self.outline.iter().map(|p| Vec2::new(p[0], p[1])).collect()
+    }
+}
+
+/// A rectangle of fluid at rest, filled on a square lattice of `spacing`
+/// with the first particle half a spacing in from `min`.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct BlockDef {
+    /// Lower-left corner, m.
+    pub min: [Real; 2],
+    /// Upper-right corner, m.
+    pub max: [Real; 2],
+}
+
+/// A whole scene.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
+pub struct SceneDef {
+    /// Free text.
+    pub name: String,
+    pub fluid: FluidDef,
+    pub solver: SolverDef,
+    /// Gravity, m/s². Default [0, −9.81]; each component in [−100, 100].
+    pub gravity: [Real; 2],
+    /// Frame length, s: the unit of `World::step`. Default 1/60; range [1e-4, 0.1].
+    pub frame_dt: Real,
+    /// How long the runner simulates, s. Default 2; range (0, 3600].
+    pub duration: Real,
+    pub containers: Vec<ContainerDef>,
+    pub blocks: Vec<BlockDef>,
+    /// Particle capacity. Default: the particles of the blocks; range [1, 4,000,000].
+    pub max_particles: Option<u32>,
+}
+
+impl Default for SceneDef {
+    fn default() -> Self {
+        SceneDef {
+            name: String::new(),
+            fluid: FluidDef::default(),
+            solver: SolverDef::default(),
+            gravity: [0.0, -9.81],
+            frame_dt: 1.0 / 60.0,
+            duration: 2.0,
+            containers: Vec::new(),
+            blocks: Vec::new(),
+            max_particles: None,
+        }
+    }
+}
+
+/// Hard cap on particles: the largest world rill will allocate.
+pub const MAX_PARTICLES: u32 = 4_000_000;
+
+impl BlockDef {
+    /// Lattice points of the block at spacing `dx`.
+    pub fn lattice(&self, dx: Real) -> impl Iterator<Item = Vec2> + '_ {
+        let nx = ((self.max[0] - self.min[0]) / dx + 1e-3).floor().max(0.0) as usize;
+        let ny = ((self.max[1] - self.min[1]) / dx + 1e-3).floor().max(0.0) as usize;
+        (0..ny).flat_map(move |j| {
+            (0..nx).map(move |i| {
+                Vec2::new(
+                    self.min[0] + (i as Real + 0.5) * dx,
+                    self.min[1] + (j as Real + 0.5) * dx,
+                )
+            })
+        })
+    }
+    pub fn count(&self, dx: Real) -> u64 {
+        let nx = ((self.max[0] - self.min[0]) / dx + 1e-3).floor().max(0.0) as u64;
+        let ny = ((self.max[1] - self.min[1]) / dx + 1e-3).floor().max(0.0) as u64;
+        nx * ny
+    }
+}
+
+impl SceneDef {
+    /// Particles the blocks create.
+    pub fn initial_particles(&self) -> u64 {
+        self.blocks
+            .iter()
+            .map(|b| b.count(self.fluid.spacing))
+            .sum()
+    }
+
+    /// Gravity magnitude, m/s².
+    pub fn gravity_magnitude(&self) -> Real {
+        Vec2::new(self.gravity[0], self.gravity[1]).length()
+    }
+
+    /// Checks every field; the first problem found is returned.
+    pub fn validate(&self) -> Result<(), DefError> {
+        let f = &self.fluid;
+        check_range("fluid.spacing", f.spacing, 1e-4, 1.0, "m")?;
+        check_range("fluid.rest_density", f.rest_density, 1.0, 20_000.0, "kg/m³")?;
+        check_range("fluid.viscosity", f.viscosity, 0.0, 100.0, "Pa·s")?;
+        check_range("fluid.support_ratio", f.support_ratio, 1.8, 4.0, "spacings")?;
+        check_range(
+            "fluid.artificial_viscosity",
+            f.artificial_viscosity,
+            0.0,
+            1.0,
+            "",
+        )?;
+        let s = &self.solver;
+        if s.method == SolverMethod::Dfsph {
+            return Err(err(
+                "solver.method",
+                "`dfsph` is experimental and not yet stable in this build (it diverges after splashes); use `wcsph`",
+            ));
+        }
+        if let Some(c) = s.sound_speed {
+            check_range("solver.sound_speed", c, 0.1, 2000.0, "m/s")?;
+        }
+        if let Some(c) = s.cfl {
+            check_range("solver.cfl", c, 0.01, 1.0, "")?;
+        }
+        check_range("solver.max_dt", s.max_dt, 1e-6, 0.1, "s")?;
+        check_range(
+            "solver.density_tolerance",
+            s.density_tolerance,
+            1e-6,
+            0.1,
+            "",
+        )?;
+        check_range(
+            "solver.divergence_tolerance",
+            s.divergence_tolerance,
+            1e-6,
+            0.1,
+            "",
+        )?;
+        if !(1..=10_000).contains(&s.max_iterations) {
+            return Err(err(
+                "solver.max_iterations",
+                format!("{} is out of range [1, 10000]", s.max_iterations),
+            ));
+        }
+        check_range("gravity[0]", self.gravity[0], -100.0, 100.0, "m/s²")?;
+        check_range("gravity[1]", self.gravity[1], -100.0, 100.0, "m/s²")?;
+        check_range("frame_dt", self.frame_dt, 1e-4, 0.1, "s")?;
+        check_range("duration", self.duration, 1e-6, 3600.0, "s")?;
+        if self.duration <= 0.0 {
+            return Err(err("duration", "must be positive"));
+        }
+        if self.containers.is_empty() {
+            return Err(err("containers", "at least one container is needed"));
+        }
+        for (i, c) in self.containers.iter().enumerate() {
+            for (k, p) in c.outline.iter().enumerate() {
+                for (a, &v) in p.iter().enumerate() {
+                    check_range(
+                        &format!("containers[{i}].outline[{k}][{a}]"),
+                        v,
+                        -1e4,
+                        1e4,
+                        "m",
+                    )?;
+                }
+            }
+            outline_segments(&c.vertices(), c.closed)
+                .map_err(|e| err(format!("containers[{i}].outline"), e.to_string()))?;
+            if c.closed {
+                let area = crate::geometry::signed_area(&c.vertices()).abs();
+                if area < 4.0 * f.spacing * f.spacing {
+                    return Err(err(
+                        format!("containers[{i}].outline"),
+                        "is smaller than a few particles",
+                    ));
+                }
+            }
+        }
+        for (i, b) in self.blocks.iter().enumerate() {
+            for a in 0..2 {
+                check_range(&format!("blocks[{i}].min[{a}]"), b.min[a], -1e4, 1e4, "m")?;
+                check_range(&format!("blocks[{i}].max[{a}]"), b.max[a], -1e4, 1e4, "m")?;
+                if b.max[a] <= b.min[a] {
+                    return Err(err(
+                        format!("blocks[{i}]"),
+                        "max must be greater than min on both axes",
+                    ));
+                }
+            }
+            if b.count(f.spacing) == 0 {
+                return Err(err(
+                    format!("blocks[{i}]"),
+                    "is thinner than one particle spacing",
+                ));
+            }
+            // Every particle must start inside a closed container and on the
+            // fluid side of every wall segment near it.
+            if let Some(p) = b
+                .lattice(f.spacing)
+                .find(|&p| !self.inside_some_container(p))
+            {
+                return Err(err(
+                    format!("blocks[{i}]"),
+                    format!(
+                        "particle at ({:.4}, {:.4}) m is outside every closed container",
+                        p.x, p.y
+                    ),
+                ));
+            }
+        }
+        let n = self.initial_particles();
+        if n > MAX_PARTICLES as u64 {
+            return Err(err(
+                "blocks",
+                format!("would create {n} particles, more than {MAX_PARTICLES}"),
+            ));
+        }
+        if let Some(m) = self.max_particles {
+            if !(1..=MAX_PARTICLES).contains(&m) {
+                return Err(err(
+                    "max_particles",
+                    format!("{m} is out of range [1, {MAX_PARTICLES}]"),
+                ));
+            }
+            if (m as u64) < n {
+                return Err(err(
+                    "max_particles",
+                    format!("{m} is less than the {n} particles of the blocks"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn inside_some_container(&self, p: Vec2) -> bool {
+        self.containers
+            .iter()
+            .filter(|c| c.closed)
+            .any(|c| crate::geometry::point_in_polygon(p, &c.vertices()))
+    }
+}

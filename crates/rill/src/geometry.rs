@@ -1,0 +1,257 @@
+//! Wall outlines: polylines with the fluid on their left.
+
+use crate::math::{Real, Vec2};
+
+/// A wall segment from `a` to `b`; the fluid side is on its left
+/// (counter-clockwise normal `(b - a).perp()`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    pub a: Vec2,
+    pub b: Vec2,
+}
+
+impl Segment {
+    /// Unit normal pointing into the fluid.
+    pub fn normal(&self) -> Vec2 {
+        (self.b - self.a).perp().normalized_or_zero()
+    }
+    /// Signed distance of `p` from the segment's line, positive on the fluid side.
+    #[inline]
+    pub fn side(&self, p: Vec2) -> Real {
+        let d = self.b - self.a;
+        d.cross(p - self.a) / d.length()
+    }
+    /// Closest point on the segment to `p`.
+    pub fn closest_point(&self, p: Vec2) -> Vec2 {
+        let d = self.b - self.a;
+        let t = ((p - self.a).dot(d) / d.length_squared()).clamp(0.0, 1.0);
+        self.a + d * t
+    }
+    pub fn length(&self) -> Real {
+        (self.b - self.a).length()
+    }
+}
+
+/// Parameter `t ∈ [0, 1]` along `p0 → p1` where it meets segment `s`, if it does.
+pub fn path_hits_segment(p0: Vec2, p1: Vec2, s: &Segment) -> Option<Real> {
+    let r = p1 - p0;
+    let q = s.b - s.a;
+    let denom = r.cross(q);
+    if denom == 0.0 {
+        return None; // parallel: a path along the wall does not cross it
+    }
+    let w = s.a - p0;
+    let t = w.cross(q) / denom;
+    let u = w.cross(r) / denom;
+    if (0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u) {
+        Some(t)
+    } else {
+        None
+    }
+}
+
+/// Do two segments cross (properly or touching), ignoring shared endpoints
+/// of adjacent edges (handled by the caller)?
+fn segments_intersect(a: &Segment, b: &Segment) -> bool {
+    fn orient(p: Vec2, q: Vec2, r: Vec2) -> f64 {
+        let (px, py, qx, qy, rx, ry) = (
+            p.x as f64, p.y as f64, q.x as f64, q.y as f64, r.x as f64, r.y as f64,
+        );
+        (qx - px) * (ry - py) - (qy - py) * (rx - px)
+    }
+    fn on_seg(p: Vec2, q: Vec2, r: Vec2) -> bool {
+        q.x <= p.x.max(r.x) && q.x >= p.x.min(r.x) && q.y <= p.y.max(r.y) && q.y >= p.y.min(r.y)
+    }
+    let (o1, o2) = (orient(a.a, a.b, b.a), orient(a.a, a.b, b.b));
+    let (o3, o4) = (orient(b.a, b.b, a.a), orient(b.a, b.b, a.b));
+    if o1 * o2 < 0.0 && o3 * o4 < 0.0 {
+        return true;
+    }
+    (o1 == 0.0 && on_seg(a.a, b.a, a.b))
+        || (o2 == 0.0 && on_seg(a.a, b.b, a.b))
+        || (o3 == 0.0 && on_seg(b.a, a.a, b.b))
+        || (o4 == 0.0 && on_seg(b.a, a.b, b.b))
+}
+
+/// Why an outline was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum OutlineError {
+    TooFewVertices { needed: usize, got: usize },
+    NonFinite { vertex: usize },
+    ZeroLengthEdge { edge: usize },
+    SelfIntersection { edge_a: usize, edge_b: usize },
+    ZeroArea,
+}
+
+impl core::fmt::Display for OutlineError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            OutlineError::TooFewVertices { needed, got } => {
+                write!(f, "needs at least {needed} vertices, got {got}")
+            }
+            OutlineError::NonFinite { vertex } => {
+                write!(f, "vertex {vertex} is not a finite number")
+            }
+            OutlineError::ZeroLengthEdge { edge } => {
+                write!(f, "edge {edge} has zero length (repeated vertex)")
+            }
+            OutlineError::SelfIntersection { edge_a, edge_b } => {
+                write!(f, "self-intersects: edge {edge_a} crosses edge {edge_b}")
+            }
+            OutlineError::ZeroArea => write!(f, "encloses no area"),
+        }
+    }
+}
+
+/// Signed area (positive for counter-clockwise).
+pub fn signed_area(v: &[Vec2]) -> Real {
+    let mut a = 0.0f64;
+    for i in 0..v.len() {
+        let (p, q) = (v[i], v[(i + 1) % v.len()]);
+        a += (p.x as f64) * (q.y as f64) - (q.x as f64) * (p.y as f64);
+    }
+    (0.5 * a) as Real
+}
+
+/// Checks an outline and returns its edges with the fluid on their left.
+///
+/// A closed outline is a container: the fluid is inside, whatever the
+/// winding. An open outline keeps its direction: the fluid is on the left of
+/// travel from the first vertex to the last.
+pub fn outline_segments(vertices: &[Vec2], closed: bool) -> Result<Vec<Segment>, OutlineError> {
+    let needed = if closed { 3 } else { 2 };
+    if vertices.len() < needed {
+        return Err(OutlineError::TooFewVertices {
+            needed,
+            got: vertices.len(),
+        });
+    }
+    if let Some(i) = vertices.iter().position(|v| !v.is_finite()) {
+        return Err(OutlineError::NonFinite { vertex: i });
+    }
+    let v = vertices;
+    let n_edges = if closed { v.len() } else { v.len() - 1 };
+    let mut segs: Vec<Segment> = (0..n_edges)
+        .map(|i| Segment {
+            a: v[i],
+            b: v[(i + 1) % v.len()],
+        })
+        .collect();
+    for (i, s) in segs.iter().enumerate() {
+        if s.length() == 0.0 {
+            return Err(OutlineError::ZeroLengthEdge { edge: i });
+        }
+    }
+    for i in 0..n_edges {
+        for j in (i + 1)..n_edges {
+            let adjacent = j == i + 1 || (closed && i == 0 && j == n_edges - 1);
+            if adjacent {
+                // Adjacent edges share a vertex; they only intersect badly if
+                // they fold back onto each other (collinear overlap).
+                let (da, db) = (segs[i].b - segs[i].a, segs[j].b - segs[j].a);
+                if da.cross(db) == 0.0 && da.dot(db) < 0.0 {
+                    return Err(OutlineError::SelfIntersection {
+                        edge_a: i,
+                        edge_b: j,
+                    });
+                }
+                continue;
+            }
+            if segments_intersect(&segs[i], &segs[j]) {
+                return Err(OutlineError::SelfIntersection {
+                    edge_a: i,
+                    edge_b: j,
+                });
+            }
+        }
+    }
+    if closed {
+        let area = signed_area(v);
+        if area.abs() <= Real::EPSILON * 1e3 {
+            return Err(OutlineError::ZeroArea);
+        }
+        if area < 0.0 {
+            // Clockwise: reverse every edge so the inside is on the left.
+            segs.reverse();
+            for s in &mut segs {
+                core::mem::swap(&mut s.a, &mut s.b);
+            }
+        }
+    }
+    Ok(segs)
+}
+
+/// Is `p` inside the closed polygon `v` (even-odd rule)?
+pub fn point_in_polygon(p: Vec2, v: &[Vec2]) -> bool {
+    let mut inside = false;
+    let n = v.len();
+    let mut j = n - 1;
+    for i in 0..n {
+        let (a, b) = (v[i], v[j]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x {
+            inside = !inside;
+        }
+        j = i;
+    }
+    inside
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    fn v(x: Real, y: Real) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    #[test]
+    fn box_is_accepted_and_oriented_ccw() {
+        let cw = [v(0., 0.), v(0., 1.), v(1., 1.), v(1., 0.)];
+        let segs = outline_segments(&cw, true).unwrap();
+        // The interior point must be on the fluid side of every edge.
+        for s in &segs {
+            assert!(s.side(v(0.5, 0.5)) > 0.0);
+        }
+    }
+
+    #[test]
+    fn bow_tie_is_refused() {
+        let bow = [v(0., 0.), v(1., 1.), v(1., 0.), v(0., 1.)];
+        assert!(matches!(
+            outline_segments(&bow, true),
+            Err(OutlineError::SelfIntersection { .. })
+        ));
+    }
+
+    #[test]
+    fn degenerate_outlines_are_refused() {
+        assert!(matches!(
+            outline_segments(&[v(0., 0.), v(1., 0.)], true),
+            Err(OutlineError::TooFewVertices { .. })
+        ));
+        // A flat "triangle" folds back onto itself.
+        assert!(matches!(
+            outline_segments(&[v(0., 0.), v(1., 0.), v(2., 0.)], true),
+            Err(OutlineError::SelfIntersection { .. } | OutlineError::ZeroArea)
+        ));
+        assert!(matches!(
+            outline_segments(&[v(0., 0.), v(1., 0.), v(1., 0.), v(0., 1.)], true),
+            Err(OutlineError::ZeroLengthEdge { .. })
+        ));
+        assert!(matches!(
+            outline_segments(&[v(0., 0.), v(Real::NAN, 0.)], false),
+            Err(OutlineError::NonFinite { vertex: 1 })
+        ));
+    }
+
+    #[test]
+    fn path_crossing() {
+        let s = Segment {
+            a: v(0., 0.),
+            b: v(1., 0.),
+        };
+        assert!(path_hits_segment(v(0.5, 0.1), v(0.5, -0.1), &s).is_some());
+        assert!(path_hits_segment(v(0.5, 0.1), v(0.5, 0.05), &s).is_none());
+        assert!(path_hits_segment(v(1.5, 0.1), v(1.5, -0.1), &s).is_none());
+        assert!(s.side(v(0.5, 0.1)) > 0.0);
+    }
+}

@@ -1,0 +1,193 @@
+//! Uniform grid with cell size = kernel support, built by counting sort.
+//!
+//! Particles outside the grid's box are clamped into its border cells. The
+//! clamp is monotone and never moves two points further apart in cell units,
+//! so a neighbour within one support radius is still within one cell.
+
+use crate::math::{Real, Vec2};
+
+#[derive(Clone, Debug)]
+pub struct Grid {
+    origin: Vec2,
+    inv_cell: Real,
+    cell: Real,
+    nx: usize,
+    ny: usize,
+    /// `cell_start[c]..cell_start[c+1]` are the sorted slots of cell c.
+    pub cell_start: Vec<u32>,
+    /// After [`Grid::sort`], sorted slot k holds old index `order[k]`.
+    pub order: Vec<u32>,
+    cell_of: Vec<u32>,
+}
+
+impl Grid {
+    /// A grid covering `[min, max]` with square cells of side `cell`.
+    pub fn new(min: Vec2, max: Vec2, cell: Real) -> Self {
+        let nx = (((max.x - min.x) / cell).ceil() as usize).max(1) + 1;
+        let ny = (((max.y - min.y) / cell).ceil() as usize).max(1) + 1;
+        Grid {
+            origin: min,
+            inv_cell: 1.0 / cell,
+            cell,
+            nx,
+            ny,
+            cell_start: vec![0; nx * ny + 1],
+            order: Vec::new(),
+            cell_of: Vec::new(),
+        }
+    }
+
+    pub fn cell_size(&self) -> Real {
+        self.cell
+    }
+    pub fn dims(&self) -> (usize, usize) {
+        (self.nx, self.ny)
+    }
+
+    /// Cell coordinates of `p`, clamped to the grid.
+    #[inline(always)]
+    pub fn coords(&self, p: Vec2) -> (usize, usize) {
+        let fx = ((p.x - self.origin.x) * self.inv_cell).floor();
+        let fy = ((p.y - self.origin.y) * self.inv_cell).floor();
+        // `as usize` saturates negatives (and NaN) to 0.
+        let cx = (fx.max(0.0) as usize).min(self.nx - 1);
+        let cy = (fy.max(0.0) as usize).min(self.ny - 1);
+        (cx, cy)
+    }
+
+    #[inline(always)]
+    pub fn cell_index(&self, p: Vec2) -> usize {
+        let (cx, cy) = self.coords(p);
+        cy * self.nx + cx
+    }
+
+    /// Counting sort of `positions` by cell (stable, so deterministic).
+    /// Fills `order` and `cell_start`; the caller permutes its arrays.
+    pub fn sort(&mut self, positions: &[Vec2]) {
+        let n = positions.len();
+        self.cell_of.resize(n, 0);
+        self.order.resize(n, 0);
+        self.cell_start.iter_mut().for_each(|c| *c = 0);
+        for (i, p) in positions.iter().enumerate() {
+            let c = self.cell_index(*p);
+            self.cell_of[i] = c as u32;
+            self.cell_start[c + 1] += 1;
+        }
+        for c in 0..self.nx * self.ny {
+            self.cell_start[c + 1] += self.cell_start[c];
+        }
+        // Scatter with a running cursor per cell; the cursor array is
+        // `cell_start` shifted, restored afterwards.
+        for i in 0..n {
+            let c = self.cell_of[i] as usize;
+            let slot = self.cell_start[c];
+            self.order[slot as usize] = i as u32;
+            self.cell_start[c] += 1;
+        }
+        for c in (1..=self.nx * self.ny).rev() {
+            self.cell_start[c] = self.cell_start[c - 1];
+        }
+        self.cell_start[0] = 0;
+    }
+
+    /// Calls `f(range)` for the three contiguous slot ranges (one per row)
+    /// that cover the 3×3 cells around `p`.
+    #[inline(always)]
+    pub fn for_each_neighbour_range(&self, p: Vec2, mut f: impl FnMut(core::ops::Range<usize>)) {
+        let (cx, cy) = self.coords(p);
+        let x0 = cx.saturating_sub(1);
+        let x1 = (cx + 1).min(self.nx - 1);
+        let y0 = cy.saturating_sub(1);
+        let y1 = (cy + 1).min(self.ny - 1);
+        for y in y0..=y1 {
+            let row = y * self.nx;
+            let s = self.cell_start[row + x0] as usize;
+            let e = self.cell_start[row + x1 + 1] as usize;
+            if s < e {
+                f(s..e);
+            }
+        }
+    }
+}
+
+/// Gathers `v` into the order of `order` using `scratch`, without allocating
+/// once both have reached capacity.
+pub fn permute<T: Copy>(v: &mut Vec<T>, scratch: &mut Vec<T>, order: &[u32]) {
+    debug_assert_eq!(v.len(), order.len());
+    scratch.clear();
+    scratch.extend(order.iter().map(|&o| v[o as usize]));
+    core::mem::swap(v, scratch);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Tiny deterministic generator for test data (xorshift).
+    fn rng(seed: &mut u64) -> Real {
+        *seed ^= *seed << 13;
+        *seed ^= *seed >> 7;
+        *seed ^= *seed << 17;
+        (*seed >> 40) as Real / (1u64 << 24) as Real
+    }
+
+    fn check_against_brute_force(points: &[Vec2], grid_min: Vec2, grid_max: Vec2, radius: Real) {
+        let mut g = Grid::new(grid_min, grid_max, radius);
+        g.sort(points);
+        let sorted: Vec<Vec2> = g.order.iter().map(|&o| points[o as usize]).collect();
+        for (k, &p) in sorted.iter().enumerate() {
+            let mut found = Vec::new();
+            g.for_each_neighbour_range(p, |r| {
+                for j in r {
+                    if (sorted[j] - p).length_squared() < radius * radius {
+                        found.push(g.order[j]);
+                    }
+                }
+            });
+            found.sort();
+            let mut brute: Vec<u32> = (0..points.len() as u32)
+                .filter(|&j| (points[j as usize] - p).length_squared() < radius * radius)
+                .collect();
+            brute.sort();
+            assert_eq!(found, brute, "particle {} at {p:?}", g.order[k]);
+        }
+    }
+
+    #[test]
+    fn matches_brute_force_on_random_points() {
+        let mut s = 0x9E3779B97F4A7C15u64;
+        let pts: Vec<Vec2> = (0..2000)
+            .map(|_| Vec2::new(rng(&mut s) * 3.0 - 1.0, rng(&mut s) * 2.0))
+            .collect();
+        check_against_brute_force(&pts, Vec2::new(-1.0, 0.0), Vec2::new(2.0, 2.0), 0.1);
+        // A grid smaller than the cloud: outside points are clamped to the border.
+        check_against_brute_force(&pts, Vec2::new(-0.5, 0.5), Vec2::new(1.0, 1.5), 0.1);
+    }
+
+    #[test]
+    fn matches_brute_force_on_cell_edges() {
+        // Points exactly on cell boundaries and corners, spaced by fractions
+        // of the cell so that distances equal to the radius occur.
+        let h = 0.25;
+        let mut pts = Vec::new();
+        for i in 0..=16 {
+            for j in 0..=16 {
+                pts.push(Vec2::new(i as Real * h * 0.5, j as Real * h * 0.5));
+            }
+        }
+        check_against_brute_force(&pts, Vec2::new(0.0, 0.0), Vec2::new(2.0, 2.0), h);
+    }
+
+    #[test]
+    fn sort_is_a_stable_permutation() {
+        let pts = vec![
+            Vec2::new(0.9, 0.9),
+            Vec2::new(0.1, 0.1),
+            Vec2::new(0.15, 0.12),
+            Vec2::new(0.9, 0.1),
+        ];
+        let mut g = Grid::new(Vec2::ZERO, Vec2::new(1.0, 1.0), 0.5);
+        g.sort(&pts);
+        assert_eq!(g.order, vec![1, 2, 3, 0]);
+    }
+}

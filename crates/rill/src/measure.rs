@@ -1,0 +1,182 @@
+//! Measurements of a world's state, for the runner, benchmarks and tests.
+//! None of these change the simulation.
+
+use crate::grid::Grid;
+use crate::kernel::SmoothingKernel;
+use crate::math::{Real, Vec2};
+use crate::world::World;
+
+/// Total kinetic energy Σ ½ m v², J per metre of depth.
+pub fn kinetic_energy(w: &World) -> f64 {
+    let f = w.fluid();
+    0.5 * f.mass as f64 * f.v.iter().map(|v| v.length_squared() as f64).sum::<f64>()
+}
+
+/// Largest speed, m/s.
+pub fn max_speed(w: &World) -> Real {
+    w.fluid()
+        .v
+        .iter()
+        .fold(0.0, |m: Real, v| m.max(v.length()))
+        .max(0.0)
+}
+
+/// Density error as compression, max(ρᵢ − ρ₀, 0)/ρ₀: (mean, max) over all
+/// particles. Expansion is not counted: particles at a free surface have a
+/// deficient kernel sum and read low without being stretched.
+pub fn density_error(w: &World) -> (Real, Real) {
+    let f = w.fluid();
+    let rho0 = w.params().rest_density;
+    if f.is_empty() {
+        return (0.0, 0.0);
+    }
+    let mut sum = 0.0f64;
+    let mut max: Real = 0.0;
+    for &r in &f.rho {
+        let e = ((r - rho0) / rho0).max(0.0);
+        sum += e as f64;
+        max = max.max(e);
+    }
+    ((sum / f.len() as f64) as Real, max)
+}
+
+/// Labels of the largest connected body of liquid: particles linked when
+/// closer than `link` metres. Returns a mask over particle slots.
+pub fn main_body(w: &World, link: Real) -> Vec<bool> {
+    let f = w.fluid();
+    let n = f.len();
+    let mut parent: Vec<u32> = (0..n as u32).collect();
+    fn find(p: &mut [u32], mut i: u32) -> u32 {
+        while p[i as usize] != i {
+            p[i as usize] = p[p[i as usize] as usize];
+            i = p[i as usize];
+        }
+        i
+    }
+    let nb = &w.neighbourhood().fluid;
+    let l2 = link * link;
+    for i in 0..n {
+        for (j, _) in nb.of(i) {
+            if j > i && (f.x[i] - f.x[j]).length_squared() < l2 {
+                let (a, b) = (find(&mut parent, i as u32), find(&mut parent, j as u32));
+                if a != b {
+                    parent[a.max(b) as usize] = a.min(b);
+                }
+            }
+        }
+    }
+    let mut size = vec![0u32; n];
+    for i in 0..n {
+        let r = find(&mut parent, i as u32);
+        size[r as usize] += 1;
+    }
+    let Some(biggest) = (0..n).max_by_key(|&i| (size[i], core::cmp::Reverse(i))) else {
+        return Vec::new();
+    };
+    (0..n)
+        .map(|i| find(&mut parent, i as u32) == biggest as u32)
+        .collect()
+}
+
+/// Dam-break front: the largest x of the main body, m.
+pub fn surge_front(w: &World, body: &[bool]) -> Real {
+    let f = w.fluid();
+    (0..f.len())
+        .filter(|&i| body[i])
+        .map(|i| f.x[i].x)
+        .fold(Real::MIN, Real::max)
+}
+
+/// Residual column height at a wall at `wall_x`: the highest particle of
+/// the main body within two spacings of the wall, m above `floor_y`.
+pub fn column_height(w: &World, body: &[bool], wall_x: Real, floor_y: Real) -> Real {
+    let f = w.fluid();
+    let band = 2.0 * w.params().spacing;
+    (0..f.len())
+        .filter(|&i| body[i] && (f.x[i].x - wall_x).abs() < band)
+        .map(|i| f.x[i].y - floor_y)
+        .fold(0.0, Real::max)
+}
+
+/// SPH (Shepard-normalised) estimate of the fluid pressure at `x`, Pa:
+/// Σⱼ Vⱼ pⱼ Wⱼ / Σⱼ Vⱼ Wⱼ with Vⱼ = m/ρⱼ; `None` where no particle is near.
+pub fn pressure_at(w: &World, x: Vec2) -> Option<Real> {
+    let f = w.fluid();
+    let p = w.params();
+    let grid = &w.neighbourhood().grid;
+    crate::with_kernel!(p.kernel, p.support, |k| {
+        let (mut num, mut den) = (0.0f64, 0.0f64);
+        grid.for_each_neighbour_range(x, |r| {
+            for j in r {
+                let wj = k.w((x - f.x[j]).length());
+                if wj > 0.0 {
+                    let vj = (f.mass / f.rho[j]) as f64;
+                    num += vj * (f.p[j] * wj) as f64;
+                    den += vj * wj as f64;
+                }
+            }
+        });
+        (den > 0.0).then(|| (num / den) as Real)
+    })
+}
+
+/// Median, over particles, of the number of other particles within
+/// `radius` m: the compression figure of the benchmarks compares it at the
+/// start and end of a run.
+pub fn median_neighbour_count(w: &World, radius: Real) -> f64 {
+    let x = &w.fluid().x;
+    if x.is_empty() {
+        return 0.0;
+    }
+    let (lo, hi) = x
+        .iter()
+        .fold((x[0], x[0]), |(a, b), p| (a.min(*p), b.max(*p)));
+    let mut g = Grid::new(lo, hi, radius);
+    g.sort(x);
+    let sorted: Vec<Vec2> = g.order.iter().map(|&o| x[o as usize]).collect();
+    let mut counts: Vec<u32> = sorted
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| {
+            let mut c = 0;
+            g.for_each_neighbour_range(p, |r| {
+                for j in r {
+                    if j != i && (sorted[j] - p).length_squared() < radius * radius {
+                        c += 1;
+                    }
+                }
+            });
+            c
+        })
+        .collect();
+    counts.sort_unstable();
+    let n = counts.len();
+    if n % 2 == 1 {
+        counts[n / 2] as f64
+    } else {
+        0.5 * (counts[n / 2 - 1] + counts[n / 2]) as f64
+    }
+}
+
+/// Particles outside every closed container (should always be zero).
+pub fn particles_outside(w: &World) -> usize {
+    let closed: Vec<Vec<Vec2>> = w
+        .def()
+        .containers
+        .iter()
+        .filter(|c| c.closed)
+        .map(|c| c.vertices())
+        .collect();
+    if closed.is_empty() {
+        return 0;
+    }
+    w.fluid()
+        .x
+        .iter()
+        .filter(|&&p| {
+            !closed
+                .iter()
+                .any(|c| crate::geometry::point_in_polygon(p, c))
+        })
+        .count()
+}

@@ -1,0 +1,126 @@
+//! The engine's only parallelism: data-parallel loops over particles.
+//!
+//! Every loop writes each particle's result from a fixed, sequential sum
+//! over its own neighbour list, so results are bit-identical for any number
+//! of threads. Reductions across particles are done serially by the caller
+//! (see [`sum_f64`]) for the same reason. With the `parallel` feature off
+//! (WebAssembly) the same loops run on one thread.
+
+#[cfg(feature = "parallel")]
+use rayon::prelude::*;
+
+/// Particles per rayon task: large enough to amortise scheduling.
+#[cfg(feature = "parallel")]
+const MIN_LEN: usize = 512;
+
+/// `out[i] = f(i)` for every i.
+#[inline]
+pub fn map<T: Send, F: Fn(usize) -> T + Sync + Send>(out: &mut [T], f: F) {
+    #[cfg(feature = "parallel")]
+    out.par_iter_mut()
+        .with_min_len(MIN_LEN)
+        .enumerate()
+        .for_each(|(i, o)| *o = f(i));
+    #[cfg(not(feature = "parallel"))]
+    out.iter_mut().enumerate().for_each(|(i, o)| *o = f(i));
+}
+
+/// `(a[i], b[i]) = f(i)` for every i.
+#[inline]
+pub fn map2<A: Send, B: Send, F: Fn(usize) -> (A, B) + Sync + Send>(
+    a: &mut [A],
+    b: &mut [B],
+    f: F,
+) {
+    debug_assert_eq!(a.len(), b.len());
+    #[cfg(feature = "parallel")]
+    a.par_iter_mut()
+        .zip(b.par_iter_mut())
+        .with_min_len(MIN_LEN)
+        .enumerate()
+        .for_each(|(i, (x, y))| (*x, *y) = f(i));
+    #[cfg(not(feature = "parallel"))]
+    a.iter_mut()
+        .zip(b.iter_mut())
+        .enumerate()
+        .for_each(|(i, (x, y))| (*x, *y) = f(i));
+}
+
+/// `f(i, &mut a[i])` for every i (update in place).
+#[inline]
+pub fn update<A: Send, F: Fn(usize, &mut A) + Sync + Send>(a: &mut [A], f: F) {
+    #[cfg(feature = "parallel")]
+    a.par_iter_mut()
+        .with_min_len(MIN_LEN)
+        .enumerate()
+        .for_each(|(i, x)| f(i, x));
+    #[cfg(not(feature = "parallel"))]
+    a.iter_mut().enumerate().for_each(|(i, x)| f(i, x));
+}
+
+/// `f(i, &mut a[i], &mut b[i])` for every i.
+#[inline]
+pub fn update2<A: Send, B: Send, F: Fn(usize, &mut A, &mut B) + Sync + Send>(
+    a: &mut [A],
+    b: &mut [B],
+    f: F,
+) {
+    debug_assert_eq!(a.len(), b.len());
+    #[cfg(feature = "parallel")]
+    a.par_iter_mut()
+        .zip(b.par_iter_mut())
+        .with_min_len(MIN_LEN)
+        .enumerate()
+        .for_each(|(i, (x, y))| f(i, x, y));
+    #[cfg(not(feature = "parallel"))]
+    a.iter_mut()
+        .zip(b.iter_mut())
+        .enumerate()
+        .for_each(|(i, (x, y))| f(i, x, y));
+}
+
+/// `f(i)` for every i in 0..n, for loops that write through [`Scatter`].
+#[inline]
+pub fn for_each<F: Fn(usize) + Sync + Send>(n: usize, f: F) {
+    #[cfg(feature = "parallel")]
+    (0..n).into_par_iter().with_min_len(MIN_LEN).for_each(f);
+    #[cfg(not(feature = "parallel"))]
+    (0..n).for_each(f);
+}
+
+/// Deterministic sum in f64, in index order, whatever the thread count.
+#[inline]
+pub fn sum_f64(values: impl Iterator<Item = f64>) -> f64 {
+    values.fold(0.0, |a, b| a + b)
+}
+
+/// A slice that parallel loops write into at disjoint indices (the CSR
+/// neighbour lists, where particle i owns `start[i]..start[i+1]`).
+pub struct Scatter<'a, T> {
+    ptr: *mut T,
+    len: usize,
+    _marker: core::marker::PhantomData<&'a mut [T]>,
+}
+
+// SAFETY: `Scatter` only hands out writes; callers guarantee disjoint indices.
+unsafe impl<T: Send> Sync for Scatter<'_, T> {}
+unsafe impl<T: Send> Send for Scatter<'_, T> {}
+
+impl<'a, T> Scatter<'a, T> {
+    pub fn new(s: &'a mut [T]) -> Self {
+        Scatter {
+            ptr: s.as_mut_ptr(),
+            len: s.len(),
+            _marker: core::marker::PhantomData,
+        }
+    }
+    /// Write `v` at `i`.
+    ///
+    /// # Safety
+    /// No two concurrent calls may use the same `i`.
+    #[inline(always)]
+    pub unsafe fn write(&self, i: usize, v: T) {
+        assert!(i < self.len);
+        unsafe { self.ptr.add(i).write(v) }
+    }
+}

@@ -1,0 +1,242 @@
+//! Divergence-free SPH: Bender & Koschier (2015), "Divergence-free smoothed
+//! particle hydrodynamics", SCA; and (2017) IEEE TVCG 23(3), with Akinci et
+//! al. (2012) boundaries.
+//!
+//! Per substep (Bender & Koschier 2017, Algorithm 1):
+//! 1. non-pressure accelerations,
+//! 2. time step from the CFL condition dt ≤ λ·dx/v_max,
+//! 3. predict velocities v* = v + dt a,
+//! 4. constant-density solve: correct v* until the predicted density error
+//!    averages below the tolerance,
+//! 5. x += dt v*, with the wall guard,
+//! 6. neighbours, densities and DFSPH factors αᵢ at the new positions,
+//! 7. divergence solve: correct v until the density rate averages below
+//!    the tolerance.
+//!
+//! Both solves apply, per iteration, the stiffness κᵢ of each particle as
+//! vᵢ −= dt [Σⱼ mⱼ (κᵢ/ρᵢ + κⱼ/ρⱼ) ∇Wᵢⱼ + Σ_b Ψ_b (κᵢ/ρᵢ) ∇W_ib],
+//! a symmetric pressure force with pᵢ = κᵢ ρᵢ. Both are warm-started with
+//! half the previous substep's summed κ (see `Dfsph::solve`).
+
+use super::{density_rate, PressureSolver, SubstepStats};
+use crate::math::{Real, Vec2};
+use crate::par;
+use crate::sim::Sim;
+
+#[derive(Default)]
+pub struct Dfsph {
+    /// αᵢ = ρᵢ / (|Σⱼ mⱼ∇Wᵢⱼ + Σ_b Ψ_b∇W_ib|² + Σⱼ |mⱼ∇Wᵢⱼ|²) (2017, eq. 11).
+    alpha: Vec<Real>,
+    /// Summed stiffness of the density solve, m²/s² (pressure = κ ρ).
+    kappa: Vec<Real>,
+    /// Summed stiffness of the divergence solve.
+    kappa_v: Vec<Real>,
+    /// Per-iteration κᵢ/ρᵢ.
+    stiffness: Vec<Real>,
+    /// Per-iteration residual: predicted density or density rate.
+    residual: Vec<Real>,
+}
+
+/// Fewest iterations of each solve (Bender & Koschier 2017: two for the
+/// density solve, one for the divergence solve).
+const MIN_DENSITY_ITERATIONS: u32 = 2;
+const MIN_DIVERGENCE_ITERATIONS: u32 = 1;
+
+impl Dfsph {
+    fn resize(&mut self, n: usize) {
+        for a in [
+            &mut self.alpha,
+            &mut self.kappa,
+            &mut self.kappa_v,
+            &mut self.stiffness,
+            &mut self.residual,
+        ] {
+            a.resize(n, 0.0);
+        }
+    }
+
+    /// Stage 6: neighbours, densities, factors.
+    fn find_neighbours_and_factors(&mut self, sim: &mut Sim) {
+        self.resize(sim.len());
+        sim.find_neighbours(&mut [&mut self.kappa, &mut self.kappa_v]);
+        let m = sim.fluid.mass;
+        let psi = &sim.boundary.psi;
+        let (fl, bl, rho) = (&sim.nb.fluid, &sim.nb.boundary, &sim.fluid.rho);
+        par::map(&mut self.alpha, |i| {
+            let mut sum = Vec2::ZERO;
+            let mut sum_sq = 0.0;
+            for (_, g) in fl.of(i) {
+                let mg = g * m;
+                sum += mg;
+                sum_sq += mg.length_squared();
+            }
+            let mut bsum = Vec2::ZERO;
+            for (b, g) in bl.of(i) {
+                bsum += g * psi[b];
+            }
+            let denom = (sum + bsum).length_squared() + sum_sq;
+            // An isolated particle has no neighbours to push against.
+            if denom > 1e-9 * rho[i] {
+                rho[i] / denom
+            } else {
+                0.0
+            }
+        });
+    }
+
+    /// vᵢ −= dt [Σⱼ mⱼ (sᵢ + sⱼ) ∇Wᵢⱼ + Σ_b Ψ_b sᵢ ∇W_ib] with s = κ/ρ
+    /// (Akinci et al. 2012 boundary term).
+    fn apply_stiffness(sim: &mut Sim, s: &[Real], dt: Real) {
+        let m = sim.fluid.mass;
+        let psi = &sim.boundary.psi;
+        let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
+        par::update(&mut sim.fluid.v, |i, v| {
+            let si = s[i];
+            let mut f = Vec2::ZERO;
+            for (j, g) in fl.of(i) {
+                f += g * (si + s[j]);
+            }
+            let mut b = Vec2::ZERO;
+            for (k, g) in bl.of(i) {
+                b += g * psi[k];
+            }
+            *v -= (f * m + b * si) * dt;
+        });
+    }
+
+    /// Residual rᵢ of the solve: predicted density error ρᵢ + dt·Dρᵢ/Dt − ρ₀
+    /// (density solve) or the density rate Dρᵢ/Dt (divergence solve), kg/m²
+    /// (per s), counting compression only: a free surface may expand.
+    fn residuals(&mut self, sim: &Sim, dt: Real, which: Solve) {
+        let rho = &sim.fluid.rho;
+        let rho0 = sim.params.rest_density;
+        match which {
+            Solve::Density => par::map(&mut self.residual, |i| {
+                (rho[i] + dt * density_rate(sim, i) - rho0).max(0.0)
+            }),
+            Solve::Divergence => par::map(&mut self.residual, |i| density_rate(sim, i).max(0.0)),
+        }
+    }
+
+    /// One of the two solves (Bender & Koschier 2017, Algorithms 2 and 3),
+    /// a Jacobi iteration on the stiffness κ: each iteration sets
+    /// Δκᵢ = rᵢ αᵢ/dt² (density) or rᵢ αᵢ/dt (divergence), applies it, and
+    /// adds it to the summed κ, until the mean residual is below tolerance.
+    ///
+    /// Warm start (2017, sec. 4.3) as in the authors' SPlisHSPlasH: half the
+    /// last substep's κ, only for particles predicted to compress. Halving
+    /// keeps the sum bounded, since iterations only ever add to it.
+    fn solve(&mut self, sim: &mut Sim, dt: Real, which: Solve) -> u32 {
+        let p = &sim.params;
+        let rho0 = p.rest_density;
+        let max_iterations = p.max_iterations;
+        let (min_iterations, tolerance, scale) = match which {
+            Solve::Density => (
+                MIN_DENSITY_ITERATIONS,
+                p.density_tolerance * rho0,
+                1.0 / (dt * dt),
+            ),
+            Solve::Divergence => (
+                MIN_DIVERGENCE_ITERATIONS,
+                p.divergence_tolerance * rho0 / dt,
+                1.0 / dt,
+            ),
+        };
+        let mut kappa = core::mem::take(match which {
+            Solve::Density => &mut self.kappa,
+            Solve::Divergence => &mut self.kappa_v,
+        });
+        self.residuals(sim, dt, which);
+        {
+            let (rho, res) = (&sim.fluid.rho, &self.residual);
+            par::update2(&mut self.stiffness, &mut kappa, |i, s, k| {
+                *k = if res[i] > 0.0 { 0.5 * *k } else { 0.0 };
+                *s = *k / rho[i];
+            });
+        }
+        Self::apply_stiffness(sim, &self.stiffness, dt);
+        let mut iterations = 0;
+        loop {
+            self.residuals(sim, dt, which);
+            let err = par::sum_f64(self.residual.iter().map(|&r| r as f64))
+                / self.residual.len().max(1) as f64;
+            if (iterations >= min_iterations && err <= tolerance as f64)
+                || iterations >= max_iterations
+            {
+                break;
+            }
+            {
+                let (rho, alpha, res) = (&sim.fluid.rho, &self.alpha, &self.residual);
+                par::update2(&mut self.stiffness, &mut kappa, |i, s, k| {
+                    let dk = res[i] * alpha[i] * scale;
+                    *s = dk / rho[i];
+                    *k += dk;
+                });
+            }
+            Self::apply_stiffness(sim, &self.stiffness, dt);
+            iterations += 1;
+        }
+        *match which {
+            Solve::Density => &mut self.kappa,
+            Solve::Divergence => &mut self.kappa_v,
+        } = kappa;
+        iterations
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Solve {
+    Density,
+    Divergence,
+}
+
+impl PressureSolver for Dfsph {
+    fn name(&self) -> &'static str {
+        "dfsph"
+    }
+
+    fn substep(&mut self, sim: &mut Sim, remaining: Real) -> SubstepStats {
+        if !sim.neighbours_valid || self.alpha.len() != sim.len() {
+            self.find_neighbours_and_factors(sim);
+        }
+        // 1. non-pressure accelerations
+        sim.non_pressure_accelerations();
+        // 2. time step
+        let (dx, cfl) = (sim.params.spacing, sim.params.cfl);
+        let v_max = sim.max_speed();
+        let a_max = Sim::max_magnitude(&sim.acc);
+        let cfl_dt = if v_max > 0.0 {
+            cfl * dx / v_max
+        } else {
+            Real::INFINITY
+        };
+        let dt = sim.substep_length(cfl_dt, a_max, remaining);
+        // 3. predict velocities
+        let acc = &sim.acc;
+        par::update(&mut sim.fluid.v, |i, v| *v += acc[i] * dt);
+        // 4. constant-density solve
+        let density_iterations = self.solve(sim, dt, Solve::Density);
+        // 5. advect
+        sim.advect(dt);
+        // 6. neighbours, densities, factors
+        self.find_neighbours_and_factors(sim);
+        // 7. divergence solve
+        let divergence_iterations = self.solve(sim, dt, Solve::Divergence);
+        // Pressure for readouts and probes: p = κ ρ.
+        let (kappa, rho) = (&self.kappa, &sim.fluid.rho);
+        par::map(&mut sim.fluid.p, |i| kappa[i] * rho[i]);
+        SubstepStats {
+            dt,
+            density_iterations,
+            divergence_iterations,
+        }
+    }
+
+    fn bytes(&self) -> usize {
+        4 * (self.alpha.capacity()
+            + self.kappa.capacity()
+            + self.kappa_v.capacity()
+            + self.stiffness.capacity()
+            + self.residual.capacity())
+    }
+}
