@@ -252,7 +252,7 @@ pub struct WallGuard {
     cell_start: Vec<u32>,
     cell_segments: Vec<u32>,
     grid: Grid,
-    /// Where a put-back particle is placed: this far inside the wall line, m.
+    /// Extra distance a put-back particle is moved past its mirror image, m.
     offset: Real,
 }
 
@@ -283,7 +283,7 @@ impl WallGuard {
             cell_start,
             cell_segments,
             grid,
-            offset: 0.25 * spacing,
+            offset: 0.05 * spacing,
         }
     }
 
@@ -338,8 +338,12 @@ impl WallGuard {
             };
             let s = &self.segments[si];
             let n = s.normal();
+            // Mirror the overshoot back into the fluid (plus a small offset),
+            // rather than projecting onto the wall: two particles that cross
+            // at different depths stay apart instead of landing on the same
+            // point, where the kernel gradient vanishes and they would stick.
             let depth = -s.side(*p1);
-            *p1 += n * (depth + self.offset);
+            *p1 += n * (2.0 * depth + self.offset);
             let vn = v.dot(n);
             if vn < 0.0 {
                 *v -= n * vn;

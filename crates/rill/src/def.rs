@@ -203,6 +203,63 @@ pub struct BlockDef {
     pub max: [Real; 2],
 }
 
+/// A nozzle that pours a coherent stream: rows of particles across its
+/// width, one row each time the previous one has moved a spacing away.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct EmitterDef {
+    /// Centre of the nozzle exit, m. Must be inside a closed container.
+    pub position: [Real; 2],
+    /// Direction of the jet (any length > 0). Default straight down.
+    #[cfg_attr(feature = "serde", serde(default = "default_down"))]
+    pub direction: [Real; 2],
+    /// Nozzle width, m; range [spacing, 10].
+    pub width: Real,
+    /// Exit speed, m/s; range [0.01, 50].
+    pub speed: Real,
+    /// Particles per second; range [0, 100000]. Must fit through the nozzle:
+    /// rate ≤ (width/dx)·(speed/dx).
+    pub rate: Real,
+}
+
+#[cfg(feature = "serde")]
+fn default_down() -> [Real; 2] {
+    [0.0, -1.0]
+}
+
+impl EmitterDef {
+    /// The most particles per second this nozzle can emit without placing
+    /// particles closer than a spacing: full rows at speed/dx rows per second.
+    pub fn max_rate(&self, dx: Real) -> Real {
+        (self.width / dx).floor().max(1.0) * self.speed / dx
+    }
+
+    pub fn validate(&self, field: &str, dx: Real) -> Result<(), DefError> {
+        for a in 0..2 {
+            check_range(&format!("{field}.position[{a}]"), self.position[a], -1e4, 1e4, "m")?;
+            check_range(&format!("{field}.direction[{a}]"), self.direction[a], -1e4, 1e4, "")?;
+        }
+        if Vec2::new(self.direction[0], self.direction[1]).length() == 0.0 {
+            return Err(err(format!("{field}.direction"), "must not be zero"));
+        }
+        check_range(&format!("{field}.width"), self.width, dx, 10.0, "m")?;
+        check_range(&format!("{field}.speed"), self.speed, 0.01, 50.0, "m/s")?;
+        check_range(&format!("{field}.rate"), self.rate, 0.0, 100_000.0, "particles/s")?;
+        let max = self.max_rate(dx);
+        if self.rate > max {
+            return Err(err(
+                format!("{field}.rate"),
+                format!(
+                    "{} particles/s do not fit through a {} m nozzle at {} m/s with spacing {} m (at most {:.1}/s): widen it or pour faster",
+                    self.rate, self.width, self.speed, dx, max
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// A whole scene.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
@@ -214,13 +271,21 @@ pub struct SceneDef {
     pub solver: SolverDef,
     /// Gravity, m/s². Default [0, −9.81]; each component in [−100, 100].
     pub gravity: [Real; 2],
+    /// Gravity is ramped up from zero over this time, s, as
+    /// g(t) = g·½(1 + sin(π(t/T − ½))) (Adami et al. 2012, sec. 4.1): a
+    /// liquid that starts at rest without its hydrostatic pressure then
+    /// rings far less. Default 0 (full gravity from the start); range [0, 60].
+    pub gravity_ramp: Real,
     /// Frame length, s: the unit of `World::step`. Default 1/60; range [1e-4, 0.1].
     pub frame_dt: Real,
     /// How long the runner simulates, s. Default 2; range (0, 3600].
     pub duration: Real,
     pub containers: Vec<ContainerDef>,
     pub blocks: Vec<BlockDef>,
-    /// Particle capacity. Default: the particles of the blocks; range [1, 4,000,000].
+    /// Pouring nozzles.
+    pub emitters: Vec<EmitterDef>,
+    /// Particle capacity. Default: the particles of the blocks (emitters and
+    /// bursts then add nothing); range [1, 4,000,000].
     pub max_particles: Option<u32>,
 }
 
@@ -231,10 +296,12 @@ impl Default for SceneDef {
             fluid: FluidDef::default(),
             solver: SolverDef::default(),
             gravity: [0.0, -9.81],
+            gravity_ramp: 0.0,
             frame_dt: 1.0 / 60.0,
             duration: 2.0,
             containers: Vec::new(),
             blocks: Vec::new(),
+            emitters: Vec::new(),
             max_particles: None,
         }
     }
@@ -293,7 +360,7 @@ impl SceneDef {
             "",
         )?;
         let s = &self.solver;
-        if s.method == SolverMethod::Dfsph {
+        if s.method == SolverMethod::Dfsph && std::env::var_os("RILL_EXPERIMENTAL_DFSPH").is_none() {
             return Err(err(
                 "solver.method",
                 "`dfsph` is experimental and not yet stable in this build (it diverges after splashes); use `wcsph`",
@@ -328,6 +395,7 @@ impl SceneDef {
         }
         check_range("gravity[0]", self.gravity[0], -100.0, 100.0, "m/s²")?;
         check_range("gravity[1]", self.gravity[1], -100.0, 100.0, "m/s²")?;
+        check_range("gravity_ramp", self.gravity_ramp, 0.0, 60.0, "s")?;
         check_range("frame_dt", self.frame_dt, 1e-4, 0.1, "s")?;
         check_range("duration", self.duration, 1e-6, 3600.0, "s")?;
         if self.duration <= 0.0 {
@@ -392,6 +460,14 @@ impl SceneDef {
                 ));
             }
         }
+        for (i, e) in self.emitters.iter().enumerate() {
+            let field = format!("emitters[{i}]");
+            e.validate(&field, f.spacing)?;
+            let p = Vec2::new(e.position[0], e.position[1]);
+            if !self.inside_some_container(p) {
+                return Err(err(format!("{field}.position"), "is outside every closed container"));
+            }
+        }
         let n = self.initial_particles();
         if n > MAX_PARTICLES as u64 {
             return Err(err(
@@ -416,7 +492,7 @@ impl SceneDef {
         Ok(())
     }
 
-    fn inside_some_container(&self, p: Vec2) -> bool {
+    pub fn inside_some_container(&self, p: Vec2) -> bool {
         self.containers
             .iter()
             .filter(|c| c.closed)

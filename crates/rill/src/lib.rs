@@ -9,6 +9,7 @@
 
 pub mod boundary;
 pub mod def;
+pub mod emit;
 pub mod fluid;
 pub mod force;
 pub mod geometry;
@@ -24,7 +25,7 @@ pub mod viscosity;
 pub mod world;
 
 pub use def::{
-    BlockDef, ContainerDef, DefError, EquationOfState, FluidDef, SceneDef, SolverDef, SolverMethod,
+    BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, FluidDef, SceneDef, SolverDef, SolverMethod,
 };
 pub use kernel::KernelKind;
 pub use math::{Real, Vec2};

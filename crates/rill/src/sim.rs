@@ -53,14 +53,26 @@ impl Params {
         let dx = f.spacing;
         let support = f.support_ratio * dx;
         let gravity = Vec2::new(def.gravity[0], def.gravity[1]);
-        // Reference speed of the flow: free fall over the tallest block.
+        // Reference speed of the flow: free fall over the tallest block, or
+        // from the highest nozzle to the lowest floor plus its exit speed.
+        let g = gravity.length().max(0.1);
         let height = def
             .blocks
             .iter()
             .map(|b| b.max[1] - b.min[1])
             .fold(0.0, Real::max)
             .max(10.0 * dx);
-        let v_ref = (2.0 * gravity.length().max(0.1) * height).sqrt();
+        let floor = def
+            .containers
+            .iter()
+            .flat_map(|c| c.outline.iter().map(|p| p[1]))
+            .fold(Real::MAX, Real::min);
+        let v_pour = def
+            .emitters
+            .iter()
+            .map(|e| (2.0 * g * (e.position[1] - floor).max(0.0)).sqrt() + e.speed)
+            .fold(0.0, Real::max);
+        let v_ref = (2.0 * g * height).sqrt().max(v_pour);
         let sound_speed = s.sound_speed.unwrap_or(10.0 * v_ref);
         // Mass so that the interior of the initial lattice is at ρ₀ exactly
         // (the lattice sum of the kernel is 1 only up to quadrature error).

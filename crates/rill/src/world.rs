@@ -2,6 +2,7 @@
 
 use crate::boundary::{Boundary, Outline, WallGuard};
 use crate::def::{DefError, SceneDef, SolverMethod};
+use crate::emit::{self, Emitter};
 use crate::fluid::Fluid;
 use crate::geometry::{outline_segments, Segment};
 use crate::grid::Grid;
@@ -32,6 +33,7 @@ pub struct FrameStats {
 pub struct World {
     sim: Sim,
     solver: Box<dyn PressureSolver>,
+    emitters: Vec<Emitter>,
     def: SceneDef,
     time: f64,
     frames: u64,
@@ -106,6 +108,7 @@ impl World {
         Ok(World {
             sim,
             solver,
+            emitters: def.emitters.iter().cloned().map(Emitter::new).collect(),
             def: def.clone(),
             time: 0.0,
             frames: 0,
@@ -127,6 +130,7 @@ impl World {
         };
         let mut remaining = frame_dt;
         while remaining > 0.0 {
+            self.sim.params.gravity = self.gravity_now();
             let s = self.solver.substep(&mut self.sim, remaining);
             stats.substeps += 1;
             stats.dt_min = stats.dt_min.min(s.dt);
@@ -134,6 +138,9 @@ impl World {
             stats.density_iterations += s.density_iterations;
             stats.divergence_iterations += s.divergence_iterations;
             self.time += s.dt as f64;
+            for e in &mut self.emitters {
+                e.advance(&mut self.sim, &self.def, s.dt);
+            }
             // `substep_length` returns exactly `remaining` for the last one.
             remaining = if s.dt >= remaining {
                 0.0
@@ -152,6 +159,98 @@ impl World {
         let dt = self.def.frame_dt;
         // `frame_dt` was validated at construction.
         self.step(dt).unwrap_or_default()
+    }
+
+    /// Gravity in effect now, m/s² (see `SceneDef::gravity_ramp`).
+    pub fn gravity_now(&self) -> Vec2 {
+        let g = Vec2::new(self.def.gravity[0], self.def.gravity[1]);
+        let ramp = self.def.gravity_ramp as f64;
+        if ramp > 0.0 && self.time < ramp {
+            let s = 0.5 * (1.0 + (core::f64::consts::PI * (self.time / ramp - 0.5)).sin());
+            g * s as Real
+        } else {
+            g
+        }
+    }
+
+    /// Gravity, m/s²; each component in [−100, 100].
+    pub fn set_gravity(&mut self, g: [Real; 2]) -> Result<(), DefError> {
+        let mut def = self.def.clone();
+        def.gravity = g;
+        def.validate()?;
+        let auto_c = self.def.solver.sound_speed.is_none();
+        self.def = def;
+        self.sim.params.gravity = self.gravity_now();
+        if auto_c {
+            // Keep the compressibility bound gH/c₀² as the gravity changes.
+            self.sim.params.sound_speed = Params::from_def(&self.def).sound_speed;
+        }
+        Ok(())
+    }
+
+    /// Dynamic viscosity μ, Pa·s; range [0, 100].
+    pub fn set_viscosity(&mut self, mu: Real) -> Result<(), DefError> {
+        let mut def = self.def.clone();
+        def.fluid.viscosity = mu;
+        def.validate()?;
+        self.def = def;
+        self.sim.params.viscosity = mu;
+        Ok(())
+    }
+
+    /// Pour rate of emitter `index`, particles/s.
+    pub fn set_emitter_rate(&mut self, index: usize, rate: Real) -> Result<(), DefError> {
+        let field = format!("emitters[{index}].rate");
+        let Some(e) = self.emitters.get_mut(index) else {
+            return Err(DefError { field, message: format!("there are only {} emitters", self.def.emitters.len()) });
+        };
+        let mut d = e.def.clone();
+        d.rate = rate;
+        d.validate(&format!("emitters[{index}]"), self.sim.params.spacing)?;
+        e.def = d.clone();
+        self.def.emitters[index] = d;
+        Ok(())
+    }
+
+    /// Drops a disc of liquid (radius in m) centred at `centre`, on a lattice
+    /// of the particle spacing, skipping places taken by liquid or walls and
+    /// stopping at capacity. Returns particles added.
+    pub fn burst(&mut self, centre: Vec2, radius: Real) -> Result<usize, DefError> {
+        if !centre.is_finite() {
+            return Err(DefError { field: "burst.centre".into(), message: "must be finite".into() });
+        }
+        if !(radius.is_finite() && radius > 0.0 && radius <= 10.0) {
+            return Err(DefError { field: "burst.radius".into(), message: format!("{radius} m is not in (0, 10] m") });
+        }
+        Ok(emit::burst(&mut self.sim, &self.def, centre, radius))
+    }
+
+    /// User force: adds `delta_v` (m/s) to the particles within `radius` m
+    /// of `centre`, weighted by (1 − r/radius)² so the push has no edge.
+    pub fn push(&mut self, centre: Vec2, radius: Real, delta_v: Vec2) -> Result<(), DefError> {
+        if !centre.is_finite() || !delta_v.is_finite() {
+            return Err(DefError { field: "push".into(), message: "centre and velocity must be finite".into() });
+        }
+        if !(radius.is_finite() && radius > 0.0 && radius <= 10.0) {
+            return Err(DefError { field: "push.radius".into(), message: format!("{radius} m is not in (0, 10] m") });
+        }
+        if delta_v.length() > 50.0 {
+            return Err(DefError { field: "push.delta_v".into(), message: "more than 50 m/s".into() });
+        }
+        let f = &mut self.sim.fluid;
+        for i in 0..f.len() {
+            let r = (f.x[i] - centre).length();
+            if r < radius {
+                let w = 1.0 - r / radius;
+                f.v[i] += delta_v * (w * w);
+            }
+        }
+        Ok(())
+    }
+
+    /// Particle capacity (max particles).
+    pub fn capacity(&self) -> usize {
+        self.sim.fluid.capacity()
     }
 
     /// Simulated time, s.

@@ -1,95 +1,87 @@
 //! Hydrostatic tank at rest (validation.md, "Hydrostatic tank"):
-//! p = ρ g (H − y) within 2 % RMS of ρgH away from walls and surface.
+//! p = ρ g (H − y) within 2 % RMS of ρgH away from walls and surface, and
+//! the liquid settles: max speed < 1e-3·√(gH).
 //!
 //! Scene `hydrostatic.json`: 0.5 m of water in a 0.5 m wide tank, dx =
 //! 0.025 m (20 × 20 particles, coarse for CI), WCSPH with the default
-//! c₀ = 10 √(2gH), simulated for 10 s.
+//! c₀ = 10 √(2gH), gravity ramped up over the first 2 s (Adami et al.
+//! 2012), 12 s simulated. The weakly compressible liquid keeps tiny acoustic
+//! oscillations, so the probes average the pressure over the last second.
 
 mod common;
 use rill::{measure, Vec2, World};
+use std::sync::OnceLock;
 
-fn settled_tank() -> World {
-    let def = common::scene("hydrostatic.json");
-    let mut w = World::new(&def).unwrap();
-    common::run_until(&mut w, def.duration as f64, |_| {});
-    w
+struct Tank {
+    world: World,
+    /// Depth the particles fill at rest density, m.
+    height: f32,
+    /// (probe, time-averaged pressure in Pa) over the last second.
+    probes: Vec<(Vec2, f64)>,
+    /// Largest particle speed during the last second, m/s.
+    max_speed: f32,
 }
 
-/// H from the mass: the depth the particles fill at rest density, m.
-fn mass_height(w: &World) -> f32 {
-    let b = &w.def().blocks[0];
-    let f = w.fluid();
-    f.len() as f32 * f.mass / (w.params().rest_density * (b.max[0] - b.min[0]))
-}
-
-/// The weakly compressible liquid keeps small acoustic oscillations, so the
-/// probes average the pressure over the last second (60 frames) of 10 s.
-#[test]
-fn pressure_is_hydrostatic() {
-    let def = common::scene("hydrostatic.json");
-    let mut w = World::new(&def).unwrap();
-    common::run_until(&mut w, def.duration as f64 - 1.0, |_| {});
-    let b = &def.blocks[0];
-    let (rho, g) = (def.fluid.rest_density, def.gravity_magnitude());
-    let h = mass_height(&w);
-    // Two smoothing lengths from walls and surface (validation.md).
-    let margin = 2.0 * w.params().h;
-    let mut probes = Vec::new();
-    for i in 0..=40 {
-        for j in 0..=40 {
-            let x = b.min[0] + (b.max[0] - b.min[0]) * i as f32 / 40.0;
-            let y = h * j as f32 / 40.0;
-            if x >= b.min[0] + margin && x <= b.max[0] - margin && y >= margin && y <= h - margin {
-                probes.push((Vec2::new(x, y), 0.0f64));
+fn tank() -> &'static Tank {
+    static TANK: OnceLock<Tank> = OnceLock::new();
+    TANK.get_or_init(|| {
+        let def = common::scene("hydrostatic.json");
+        let mut w = World::new(&def).unwrap();
+        common::run_until(&mut w, def.duration as f64 - 1.0, |_| {});
+        let b = &def.blocks[0];
+        let width = b.max[0] - b.min[0];
+        let height = w.fluid().len() as f32 * w.fluid().mass / (def.fluid.rest_density * width);
+        // Two smoothing lengths from walls and surface (validation.md).
+        let margin = 2.0 * w.params().h;
+        let mut probes = Vec::new();
+        for i in 0..=40 {
+            for j in 0..=40 {
+                let p = Vec2::new(b.min[0] + width * i as f32 / 40.0, height * j as f32 / 40.0);
+                if p.x >= b.min[0] + margin && p.x <= b.max[0] - margin && p.y >= margin && p.y <= height - margin {
+                    probes.push((p, 0.0f64));
+                }
             }
         }
-    }
-    let frames = 60;
-    for _ in 0..frames {
-        w.step_frame();
-        for (x, sum) in probes.iter_mut() {
-            *sum +=
-                measure::pressure_at(&w, *x).expect("fluid at every probe") as f64 / frames as f64;
+        let frames = (1.0 / def.frame_dt).round() as usize;
+        let mut max_speed: f32 = 0.0;
+        for _ in 0..frames {
+            w.step_frame();
+            max_speed = max_speed.max(measure::max_speed(&w));
+            for (x, sum) in probes.iter_mut() {
+                *sum += measure::pressure_at(&w, *x).expect("fluid at every probe") as f64 / frames as f64;
+            }
         }
-    }
-    let n = probes.len();
-    let se: f64 = probes
-        .iter()
-        .map(|(x, p)| (p - (rho * g * (h - x.y)) as f64).powi(2))
-        .sum();
-    let rms = (se / n as f64).sqrt() / (rho * g * h) as f64;
-    assert!(n > 100, "too few probes: {n}");
-    assert!(
-        rms <= 0.02,
-        "pressure RMS error {:.2} % of ρgH (limit 2 %)",
-        100.0 * rms
-    );
+        Tank { world: w, height, probes, max_speed }
+    })
+}
+
+#[test]
+fn pressure_is_hydrostatic() {
+    let t = tank();
+    let def = t.world.def();
+    let (rho, g, h) = (def.fluid.rest_density as f64, def.gravity_magnitude() as f64, t.height as f64);
+    let se: f64 = t.probes.iter().map(|(x, p)| (p - rho * g * (h - x.y as f64)).powi(2)).sum();
+    let rms = (se / t.probes.len() as f64).sqrt() / (rho * g * h);
+    eprintln!("hydrostatic pressure RMS error: {:.2} % of ρgH over {} probes", 100.0 * rms, t.probes.len());
+    assert!(t.probes.len() > 100, "too few probes: {}", t.probes.len());
+    assert!(rms <= 0.02, "pressure RMS error {:.2} % of ρgH (limit 2 %)", 100.0 * rms);
+}
+
+#[test]
+fn tank_settles() {
+    let t = tank();
+    let limit = 1e-3 * (t.world.def().gravity_magnitude() * t.height).sqrt();
+    eprintln!("max speed in the last second: {:.2e} m/s (limit {limit:.2e})", t.max_speed);
+    assert!(t.max_speed < limit, "max speed {} m/s, limit {limit}", t.max_speed);
 }
 
 #[test]
 fn mass_and_count_are_exact_and_nothing_leaves_the_tank() {
-    let w = settled_tank();
+    let w = &tank().world;
     let f = w.fluid();
     let n0 = w.def().initial_particles() as usize;
     assert_eq!(f.len(), n0);
-    // Mass is per particle and constant: total = N·m exactly.
     let ids: std::collections::BTreeSet<u32> = f.id.iter().copied().collect();
     assert_eq!(ids.len(), n0, "particle ids must stay unique");
-    assert_eq!(measure::particles_outside(&w), 0);
-}
-
-/// validation.md asks for max speed < 1e-3·√(gH) at rest. WCSPH here keeps
-/// a residual particle noise of about 1e-2·√(gH) (0.019 m/s measured at
-/// 10 s) that artificial viscosity does not remove. Kept as the target.
-#[test]
-#[ignore = "not met yet: residual WCSPH noise ~9e-3·√(gH), see issue 2 closing note"]
-fn tank_settles() {
-    let w = settled_tank();
-    let h = mass_height(&w);
-    let limit = 1e-3 * (w.def().gravity_magnitude() * h).sqrt();
-    assert!(
-        measure::max_speed(&w) < limit,
-        "max speed {} m/s, limit {limit}",
-        measure::max_speed(&w)
-    );
+    assert_eq!(measure::particles_outside(w), 0);
 }

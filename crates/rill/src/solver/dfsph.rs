@@ -60,6 +60,7 @@ impl Dfsph {
         self.resize(sim.len());
         sim.find_neighbours(&mut [&mut self.kappa, &mut self.kappa_v]);
         let m = sim.fluid.mass;
+        let floor = 0.25 * lattice_denominator(&sim.params, m);
         let psi = &sim.boundary.psi;
         let (fl, bl, rho) = (&sim.nb.fluid, &sim.nb.boundary, &sim.fluid.rho);
         par::map(&mut self.alpha, |i| {
@@ -75,12 +76,10 @@ impl Dfsph {
                 bsum += g * psi[b];
             }
             let denom = (sum + bsum).length_squared() + sum_sq;
-            // An isolated particle has no neighbours to push against.
-            if denom > 1e-9 * rho[i] {
-                rho[i] / denom
-            } else {
-                0.0
-            }
+            // Few fluid neighbours and wall gradients that nearly cancel (a
+            // droplet in a corner) make the denominator tiny and the step
+            // αᵢ enormous; bound it by a quarter of the full-lattice value.
+            rho[i] / denom.max(floor)
         });
     }
 
@@ -182,6 +181,24 @@ impl Dfsph {
         } = kappa;
         iterations
     }
+}
+
+/// Σⱼ |m ∇Wᵢⱼ|² for a particle inside a full square lattice of the
+/// spacing (where |Σⱼ m ∇Wᵢⱼ| = 0): the DFSPH denominator of bulk liquid.
+fn lattice_denominator(p: &crate::sim::Params, m: Real) -> Real {
+    use crate::kernel::SmoothingKernel;
+    let dx = p.spacing;
+    crate::with_kernel!(p.kernel, p.support, |k| {
+        let n = (p.support / dx).ceil() as i32;
+        let mut sum = 0.0;
+        for i in -n..=n {
+            for j in -n..=n {
+                let x = Vec2::new(i as Real * dx, j as Real * dx);
+                sum += (k.grad(x, x.length()) * m).length_squared();
+            }
+        }
+        sum
+    })
 }
 
 #[derive(Clone, Copy)]

@@ -18,7 +18,7 @@ pub struct SubstepStats {
 }
 
 /// A pressure solver advances the whole fluid by one substep.
-pub trait PressureSolver: Send {
+pub trait PressureSolver: Send + Sync {
     /// The name used in scene files (`"solver": {"method": ...}`).
     fn name(&self) -> &'static str;
     /// Advances by one substep no longer than `remaining` seconds (the rest

@@ -1,0 +1,126 @@
+//! Adding liquid: pouring nozzles and bursts.
+//!
+//! New particles are never placed on top of others (closer than
+//! [`MIN_GAP`] spacings) or inside a wall (closer than half a spacing to a
+//! wall line, or outside every closed container): an overlapping pair would
+//! get a huge pressure and explode.
+
+use crate::def::{EmitterDef, SceneDef};
+use crate::math::{Real, Vec2};
+use crate::sim::Sim;
+
+/// Closest allowed distance of a new particle to an existing one, in spacings.
+pub const MIN_GAP: Real = 0.75;
+
+/// Runtime state of one nozzle.
+#[derive(Clone, Debug)]
+pub struct Emitter {
+    pub def: EmitterDef,
+    /// Seconds since the last row.
+    since_row: Real,
+    /// Fractional particles carried to the next row.
+    carry: Real,
+    /// Rotates which slots of a partial row are used.
+    row: u32,
+}
+
+impl Emitter {
+    pub fn new(def: EmitterDef) -> Self {
+        Emitter { def, since_row: Real::INFINITY, carry: 0.0, row: 0 }
+    }
+
+    /// Advances by `dt` and adds the rows that are due. Returns particles added.
+    pub fn advance(&mut self, sim: &mut Sim, scene: &SceneDef, dt: Real) -> usize {
+        let dx = sim.params.spacing;
+        let e = &self.def;
+        if e.rate <= 0.0 {
+            return 0;
+        }
+        let row_period = dx / e.speed;
+        self.since_row += dt;
+        let mut added = 0;
+        if self.since_row < row_period {
+            return 0;
+        }
+        // At most one row per call: substeps are shorter than a row period
+        // (the CFL limit keeps motion per substep below a spacing).
+        self.since_row = if self.since_row.is_finite() { self.since_row - row_period } else { 0.0 };
+        self.since_row = self.since_row.min(row_period);
+        let slots = (e.width / dx).floor().max(1.0) as u32;
+        let want = e.rate * row_period + self.carry;
+        let n = (want.floor() as u32).min(slots);
+        self.carry = (want - n as Real).min(slots as Real);
+        let dir = Vec2::new(e.direction[0], e.direction[1]).normalized_or_zero();
+        let across = dir.perp();
+        let centre = Vec2::new(e.position[0], e.position[1]);
+        let v = dir * e.speed;
+        for k in 0..n {
+            // Spread n particles over the slots, rotating the start so that
+            // partial rows fill the nozzle evenly over time.
+            let slot = ((k as u64 * slots as u64) / n.max(1) as u64 + self.row as u64) % slots as u64;
+            let offset = (slot as Real + 0.5) * (e.width / slots as Real) - 0.5 * e.width;
+            let p = centre + across * offset;
+            if place_ok(sim, scene, p) && sim.fluid.push(p, v, sim.params.rest_density) {
+                added += 1;
+            }
+        }
+        self.row = self.row.wrapping_add(1);
+        if added > 0 {
+            sim.neighbours_valid = false;
+        }
+        added
+    }
+}
+
+/// Can a new particle go at `p`?
+pub fn place_ok(sim: &Sim, scene: &SceneDef, p: Vec2) -> bool {
+    let dx = sim.params.spacing;
+    if !p.is_finite() || !scene.inside_some_container(p) {
+        return false;
+    }
+    if sim.guard.segments().iter().any(|s| (p - s.closest_point(p)).length() < 0.5 * dx) {
+        return false;
+    }
+    let gap2 = (MIN_GAP * dx) * (MIN_GAP * dx);
+    let x = &sim.fluid.x;
+    if sim.neighbours_valid {
+        // Particles sorted at the last neighbour search are in the grid;
+        // ones added since (this row) are checked one by one.
+        let sorted = sim.nb.grid.order.len().min(x.len());
+        let mut clear = true;
+        sim.nb.grid.for_each_neighbour_range(p, |r| {
+            if x[r].iter().any(|q| (*q - p).length_squared() < gap2) {
+                clear = false;
+            }
+        });
+        clear && x[sorted..].iter().all(|q| (*q - p).length_squared() >= gap2)
+    } else {
+        x.iter().all(|q| (*q - p).length_squared() >= gap2)
+    }
+}
+
+/// Adds particles on a lattice of the spacing in a disc; returns how many.
+pub fn burst(sim: &mut Sim, scene: &SceneDef, centre: Vec2, radius: Real) -> usize {
+    let dx = sim.params.spacing;
+    let n = (radius / dx).ceil() as i32;
+    let mut added = 0;
+    for j in -n..=n {
+        for i in -n..=n {
+            let off = Vec2::new(i as Real * dx, j as Real * dx);
+            if off.length() > radius {
+                continue;
+            }
+            let p = centre + off;
+            if place_ok(sim, scene, p) {
+                if !sim.fluid.push(p, Vec2::ZERO, sim.params.rest_density) {
+                    return added;
+                }
+                added += 1;
+            }
+        }
+    }
+    if added > 0 {
+        sim.neighbours_valid = false;
+    }
+    added
+}

@@ -1,0 +1,122 @@
+//! Pouring and bursts: the rate is kept, particles never overlap, walls
+//! and capacity are respected, bad values are refused and change nothing.
+
+use rill::{measure, ContainerDef, EmitterDef, SceneDef, Vec2, World};
+
+fn pour_scene(rate: f32, max: u32) -> SceneDef {
+    SceneDef {
+        fluid: rill::FluidDef { spacing: 0.01, ..Default::default() },
+        containers: vec![ContainerDef::rect([0.0, 0.0], [0.3, 0.4])],
+        emitters: vec![EmitterDef { position: [0.15, 0.35], direction: [0.0, -1.0], width: 0.03, speed: 1.0, rate }],
+        max_particles: Some(max),
+        duration: 1.0,
+        ..Default::default()
+    }
+}
+
+/// Closest distance from a particle with id ≥ `first_new` to any other.
+fn closest_to_new(w: &World, first_new: u32) -> f32 {
+    let f = w.fluid();
+    let mut m = f32::MAX;
+    for i in 0..f.len() {
+        if f.id[i] >= first_new {
+            for j in 0..f.len() {
+                if j != i {
+                    m = m.min((f.x[i] - f.x[j]).length());
+                }
+            }
+        }
+    }
+    m
+}
+
+#[test]
+fn pour_keeps_its_rate() {
+    let rate = 150.0;
+    let mut w = World::new(&pour_scene(rate, 25_000)).unwrap();
+    for _ in 0..60 {
+        w.step_frame();
+    }
+    // One second at 150/s; a row holds at most 3 particles.
+    let n = w.particle_count() as f32;
+    assert!((n - rate).abs() <= 3.0, "{n} particles after 1 s at {rate}/s");
+    assert_eq!(measure::particles_outside(&w), 0);
+}
+
+#[test]
+fn pour_stops_at_capacity_and_never_overlaps() {
+    let mut w = World::new(&pour_scene(300.0, 200)).unwrap();
+    let mut closest = f32::MAX;
+    for _ in 0..90 {
+        let before = w.particle_count() as u32;
+        w.step_frame();
+        // Particles emitted during this frame, checked before they splash.
+        if w.particle_count() as u32 > before {
+            closest = closest.min(closest_to_new(&w, before));
+        }
+    }
+    assert_eq!(w.particle_count(), 200);
+    // Placed ≥ 0.75 dx from everything; within one frame of the nozzle the
+    // stream keeps its spacing.
+    assert!(closest > 0.7 * 0.01, "a new particle {closest} m from another");
+}
+
+#[test]
+fn burst_fills_a_disc_inside_the_walls() {
+    let mut def = pour_scene(0.0, 10_000);
+    def.emitters.clear();
+    let mut w = World::new(&def).unwrap();
+    let added = w.burst(Vec2::new(0.15, 0.2), 0.03).unwrap();
+    // π r²/dx² ≈ 28 lattice points in the disc.
+    assert!((25..=32).contains(&added), "{added}");
+    // A second burst at the same place finds it full.
+    assert_eq!(w.burst(Vec2::new(0.15, 0.2), 0.03).unwrap(), 0);
+    // A burst over the wall only places particles inside the container.
+    let n0 = w.particle_count();
+    w.burst(Vec2::new(0.0, 0.2), 0.03).unwrap();
+    assert!(w.particle_count() > n0);
+    assert_eq!(measure::particles_outside(&w), 0);
+    assert!(w.fluid().x.iter().all(|p| p.x >= 0.005 - 1e-6));
+}
+
+#[test]
+fn bad_values_are_refused_and_change_nothing() {
+    let mut w = World::new(&pour_scene(100.0, 1000)).unwrap();
+    assert_eq!(w.set_gravity([0.0, f32::NAN]).unwrap_err().field, "gravity[1]");
+    assert_eq!(w.set_gravity([0.0, -200.0]).unwrap_err().field, "gravity[1]");
+    assert_eq!(w.def().gravity, [0.0, -9.81]);
+    assert_eq!(w.set_viscosity(-1.0).unwrap_err().field, "fluid.viscosity");
+    assert_eq!(w.def().fluid.viscosity, 0.001);
+    // 3 slots × 100 rows/s = 300/s at most.
+    let e = w.set_emitter_rate(0, 1000.0).unwrap_err();
+    assert_eq!(e.field, "emitters[0].rate");
+    assert!(e.message.contains("do not fit"), "{e}");
+    assert_eq!(w.def().emitters[0].rate, 100.0);
+    assert!(w.set_emitter_rate(1, 10.0).is_err());
+    assert!(w.burst(Vec2::new(f32::INFINITY, 0.0), 0.1).is_err());
+    assert!(w.push(Vec2::new(0.1, 0.1), -1.0, Vec2::ZERO).is_err());
+    assert!(w.step(f32::NAN).is_err());
+    assert!(w.step(0.0).is_err());
+    // Valid changes apply.
+    w.set_gravity([0.0, -15.0]).unwrap();
+    w.set_emitter_rate(0, 200.0).unwrap();
+    assert_eq!(w.def().emitters[0].rate, 200.0);
+}
+
+#[test]
+fn emitter_outside_the_container_is_refused() {
+    let mut def = pour_scene(100.0, 1000);
+    def.emitters[0].position = [0.5, 0.2];
+    assert_eq!(World::new(&def).err().unwrap().field, "emitters[0].position");
+}
+
+#[test]
+fn push_moves_the_liquid() {
+    let mut def = pour_scene(0.0, 10_000);
+    def.emitters.clear();
+    def.blocks = vec![rill::BlockDef { min: [0.0, 0.0], max: [0.3, 0.05] }];
+    let mut w = World::new(&def).unwrap();
+    w.push(Vec2::new(0.15, 0.025), 0.05, Vec2::new(1.0, 0.0)).unwrap();
+    let px: f32 = w.fluid().v.iter().map(|v| v.x).sum();
+    assert!(px > 1.0, "momentum {px}");
+}
