@@ -54,9 +54,9 @@ fn check_range(field: &str, v: Real, lo: Real, hi: Real, unit: &str) -> Result<(
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum SolverMethod {
-    /// Divergence-free SPH (Bender & Koschier 2015, 2017). Experimental:
-    /// refused by [`SceneDef::validate`] until it passes the validation
-    /// suite (it blows up in the dam break after the wave hits the far wall).
+    /// Divergence-free SPH (Bender & Koschier 2015, 2017): 5–10× fewer
+    /// substeps than WCSPH. At rest it keeps a velocity noise of about
+    /// 0.05·√(gH) at the default tolerance (see README).
     Dfsph,
     /// Weakly compressible SPH with an equation of state (Monaghan 1994).
     #[default]
@@ -123,7 +123,7 @@ impl Default for FluidDef {
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct SolverDef {
-    /// `wcsph` (default); `dfsph` is not yet accepted (experimental).
+    /// `wcsph` (default) or `dfsph`.
     pub method: SolverMethod,
     /// WCSPH equation of state: `linear` (default) or `tait`.
     pub eos: EquationOfState,
@@ -237,15 +237,33 @@ impl EmitterDef {
 
     pub fn validate(&self, field: &str, dx: Real) -> Result<(), DefError> {
         for a in 0..2 {
-            check_range(&format!("{field}.position[{a}]"), self.position[a], -1e4, 1e4, "m")?;
-            check_range(&format!("{field}.direction[{a}]"), self.direction[a], -1e4, 1e4, "")?;
+            check_range(
+                &format!("{field}.position[{a}]"),
+                self.position[a],
+                -1e4,
+                1e4,
+                "m",
+            )?;
+            check_range(
+                &format!("{field}.direction[{a}]"),
+                self.direction[a],
+                -1e4,
+                1e4,
+                "",
+            )?;
         }
         if Vec2::new(self.direction[0], self.direction[1]).length() == 0.0 {
             return Err(err(format!("{field}.direction"), "must not be zero"));
         }
         check_range(&format!("{field}.width"), self.width, dx, 10.0, "m")?;
         check_range(&format!("{field}.speed"), self.speed, 0.01, 50.0, "m/s")?;
-        check_range(&format!("{field}.rate"), self.rate, 0.0, 100_000.0, "particles/s")?;
+        check_range(
+            &format!("{field}.rate"),
+            self.rate,
+            0.0,
+            100_000.0,
+            "particles/s",
+        )?;
         let max = self.max_rate(dx);
         if self.rate > max {
             return Err(err(
@@ -360,12 +378,6 @@ impl SceneDef {
             "",
         )?;
         let s = &self.solver;
-        if s.method == SolverMethod::Dfsph && std::env::var_os("RILL_EXPERIMENTAL_DFSPH").is_none() {
-            return Err(err(
-                "solver.method",
-                "`dfsph` is experimental and not yet stable in this build (it diverges after splashes); use `wcsph`",
-            ));
-        }
         if let Some(c) = s.sound_speed {
             check_range("solver.sound_speed", c, 0.1, 2000.0, "m/s")?;
         }
@@ -465,7 +477,10 @@ impl SceneDef {
             e.validate(&field, f.spacing)?;
             let p = Vec2::new(e.position[0], e.position[1]);
             if !self.inside_some_container(p) {
-                return Err(err(format!("{field}.position"), "is outside every closed container"));
+                return Err(err(
+                    format!("{field}.position"),
+                    "is outside every closed container",
+                ));
             }
         }
         let n = self.initial_particles();

@@ -26,7 +26,12 @@ pub struct Emitter {
 
 impl Emitter {
     pub fn new(def: EmitterDef) -> Self {
-        Emitter { def, since_row: Real::INFINITY, carry: 0.0, row: 0 }
+        Emitter {
+            def,
+            since_row: Real::INFINITY,
+            carry: 0.0,
+            row: 0,
+        }
     }
 
     /// Advances by `dt` and adds the rows that are due. Returns particles added.
@@ -44,7 +49,11 @@ impl Emitter {
         }
         // At most one row per call: substeps are shorter than a row period
         // (the CFL limit keeps motion per substep below a spacing).
-        self.since_row = if self.since_row.is_finite() { self.since_row - row_period } else { 0.0 };
+        self.since_row = if self.since_row.is_finite() {
+            self.since_row - row_period
+        } else {
+            0.0
+        };
         self.since_row = self.since_row.min(row_period);
         let slots = (e.width / dx).floor().max(1.0) as u32;
         let want = e.rate * row_period + self.carry;
@@ -57,7 +66,8 @@ impl Emitter {
         for k in 0..n {
             // Spread n particles over the slots, rotating the start so that
             // partial rows fill the nozzle evenly over time.
-            let slot = ((k as u64 * slots as u64) / n.max(1) as u64 + self.row as u64) % slots as u64;
+            let slot =
+                ((k as u64 * slots as u64) / n.max(1) as u64 + self.row as u64) % slots as u64;
             let offset = (slot as Real + 0.5) * (e.width / slots as Real) - 0.5 * e.width;
             let p = centre + across * offset;
             if place_ok(sim, scene, p) && sim.fluid.push(p, v, sim.params.rest_density) {
@@ -78,7 +88,12 @@ pub fn place_ok(sim: &Sim, scene: &SceneDef, p: Vec2) -> bool {
     if !p.is_finite() || !scene.inside_some_container(p) {
         return false;
     }
-    if sim.guard.segments().iter().any(|s| (p - s.closest_point(p)).length() < 0.5 * dx) {
+    if sim
+        .guard
+        .segments()
+        .iter()
+        .any(|s| (p - s.closest_point(p)).length() < 0.5 * dx)
+    {
         return false;
     }
     let gap2 = (MIN_GAP * dx) * (MIN_GAP * dx);
@@ -93,7 +108,10 @@ pub fn place_ok(sim: &Sim, scene: &SceneDef, p: Vec2) -> bool {
                 clear = false;
             }
         });
-        clear && x[sorted..].iter().all(|q| (*q - p).length_squared() >= gap2)
+        clear
+            && x[sorted..]
+                .iter()
+                .all(|q| (*q - p).length_squared() >= gap2)
     } else {
         x.iter().all(|q| (*q - p).length_squared() >= gap2)
     }

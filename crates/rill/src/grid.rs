@@ -47,11 +47,12 @@ impl Grid {
     /// Cell coordinates of `p`, clamped to the grid.
     #[inline(always)]
     pub fn coords(&self, p: Vec2) -> (usize, usize) {
-        let fx = ((p.x - self.origin.x) * self.inv_cell).floor();
-        let fy = ((p.y - self.origin.y) * self.inv_cell).floor();
-        // `as usize` saturates negatives (and NaN) to 0.
-        let cx = (fx.max(0.0) as usize).min(self.nx - 1);
-        let cy = (fy.max(0.0) as usize).min(self.ny - 1);
+        // For x ≥ 0, truncation is floor; `max` also maps NaN to 0, and
+        // `as usize` saturates, so every input lands in the grid.
+        let fx = ((p.x - self.origin.x) * self.inv_cell).max(0.0);
+        let fy = ((p.y - self.origin.y) * self.inv_cell).max(0.0);
+        let cx = (fx as usize).min(self.nx - 1);
+        let cy = (fy as usize).min(self.ny - 1);
         (cx, cy)
     }
 

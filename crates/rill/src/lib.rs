@@ -25,7 +25,8 @@ pub mod viscosity;
 pub mod world;
 
 pub use def::{
-    BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, FluidDef, SceneDef, SolverDef, SolverMethod,
+    BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, FluidDef, SceneDef, SolverDef,
+    SolverMethod,
 };
 pub use kernel::KernelKind;
 pub use math::{Real, Vec2};

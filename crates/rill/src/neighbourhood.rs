@@ -45,13 +45,28 @@ impl NeighbourList {
     }
 }
 
+/// Particles per work unit of the neighbour search: fixed, so the result
+/// does not depend on the thread count.
+const CHUNK: usize = 1024;
+
+/// One work unit's lists, kept between steps so a step allocates nothing
+/// once the buffers have grown to the liquid's needs.
+#[derive(Clone, Debug, Default)]
+struct ChunkLists {
+    counts: Vec<(u32, u32)>,
+    fluid_index: Vec<u32>,
+    fluid_grad: Vec<Vec2>,
+    boundary_index: Vec<u32>,
+    boundary_grad: Vec<Vec2>,
+}
+
 /// Scratch of the neighbour search, owned by the world, reused every step.
 #[derive(Clone, Debug)]
 pub struct Neighbourhood {
     pub grid: Grid,
     pub fluid: NeighbourList,
     pub boundary: NeighbourList,
-    counts: Vec<(u32, u32)>,
+    chunks: Vec<ChunkLists>,
 }
 
 impl Neighbourhood {
@@ -60,12 +75,22 @@ impl Neighbourhood {
             grid,
             fluid: NeighbourList::default(),
             boundary: NeighbourList::default(),
-            counts: Vec::new(),
+            chunks: Vec::new(),
         }
     }
 
     pub fn bytes(&self) -> usize {
-        self.fluid.bytes() + self.boundary.bytes() + self.counts.capacity() * 8
+        self.fluid.bytes()
+            + self.boundary.bytes()
+            + self
+                .chunks
+                .iter()
+                .map(|c| {
+                    c.counts.capacity() * 8
+                        + (c.fluid_index.capacity() + c.boundary_index.capacity()) * 4
+                        + (c.fluid_grad.capacity() + c.boundary_grad.capacity()) * 8
+                })
+                .sum::<usize>()
     }
 
     /// Builds both lists for sorted fluid positions `x` and writes densities
@@ -86,6 +111,8 @@ impl Neighbourhood {
             .build_with(&k, x, mass, bx, bgrid, psi, rho))
     }
 
+    /// One pass over the 3×3 cells of every particle, chunk by chunk in
+    /// parallel, then the chunks' lists are concatenated.
     #[allow(clippy::too_many_arguments)]
     fn build_with<K: SmoothingKernel>(
         &mut self,
@@ -101,48 +128,84 @@ impl Neighbourhood {
         let r2max = k.support() * k.support();
         let grid = &self.grid;
         let w0 = k.w(0.0);
-        self.counts.resize(n, (0, 0));
-        // Pass 1: counts and density.
-        par::map2(&mut self.counts, rho, |i| {
-            let xi = x[i];
-            let mut nf = 0u32;
-            let mut wsum = 0.0;
-            grid.for_each_neighbour_range(xi, |r| {
-                let s = r.start;
-                for (o, xj) in x[r].iter().enumerate() {
-                    let d = xi - *xj;
-                    let r2 = d.length_squared();
-                    if r2 < r2max && s + o != i {
-                        nf += 1;
-                        wsum += k.w(r2.sqrt());
+        let n_chunks = n.div_ceil(CHUNK);
+        self.chunks
+            .resize_with(n_chunks.max(self.chunks.len()), ChunkLists::default);
+        let fill = |c: usize, buf: &mut ChunkLists, rho: &mut [Real]| {
+            buf.counts.clear();
+            buf.fluid_index.clear();
+            buf.fluid_grad.clear();
+            buf.boundary_index.clear();
+            buf.boundary_grad.clear();
+            for (o, r) in rho.iter_mut().enumerate() {
+                let i = c * CHUNK + o;
+                let xi = x[i];
+                let (f0, b0) = (buf.fluid_index.len(), buf.boundary_index.len());
+                let mut wsum = 0.0;
+                grid.for_each_neighbour_range(xi, |range| {
+                    let s = range.start;
+                    for (q, xj) in x[range].iter().enumerate() {
+                        let d = xi - *xj;
+                        let r2 = d.length_squared();
+                        if r2 < r2max && s + q != i {
+                            let rr = r2.sqrt();
+                            wsum += k.w(rr);
+                            buf.fluid_index.push((s + q) as u32);
+                            buf.fluid_grad.push(k.grad(d, rr));
+                        }
                     }
-                }
-            });
-            let mut nb = 0u32;
-            let mut bsum = 0.0;
-            bgrid.for_each_neighbour_range(xi, |r| {
-                let s = r.start;
-                for (o, xb) in bx[r].iter().enumerate() {
-                    let d = xi - *xb;
-                    let r2 = d.length_squared();
-                    if r2 < r2max {
-                        nb += 1;
-                        bsum += psi[s + o] * k.w(r2.sqrt());
+                });
+                let mut bsum = 0.0;
+                bgrid.for_each_neighbour_range(xi, |range| {
+                    let s = range.start;
+                    for (q, xb) in bx[range].iter().enumerate() {
+                        let d = xi - *xb;
+                        let r2 = d.length_squared();
+                        if r2 < r2max {
+                            let rr = r2.sqrt();
+                            bsum += psi[s + q] * k.w(rr);
+                            buf.boundary_index.push((s + q) as u32);
+                            buf.boundary_grad.push(k.grad(d, rr));
+                        }
                     }
-                }
-            });
-            ((nf, nb), mass * (w0 + wsum) + bsum)
-        });
-        // Prefix sums (serial: cheap and deterministic).
+                });
+                buf.counts.push((
+                    (buf.fluid_index.len() - f0) as u32,
+                    (buf.boundary_index.len() - b0) as u32,
+                ));
+                *r = mass * (w0 + wsum) + bsum;
+            }
+        };
+        let chunks = &mut self.chunks[..n_chunks];
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            chunks
+                .par_iter_mut()
+                .zip(rho.par_chunks_mut(CHUNK))
+                .enumerate()
+                .for_each(|(c, (buf, r))| fill(c, buf, r));
+        }
+        #[cfg(not(feature = "parallel"))]
+        chunks
+            .iter_mut()
+            .zip(rho.chunks_mut(CHUNK))
+            .enumerate()
+            .for_each(|(c, (buf, r))| fill(c, buf, r));
+        // Offsets (serial: cheap and deterministic), then copy the chunks.
         let (fl, bl) = (&mut self.fluid, &mut self.boundary);
         fl.start.resize(n + 1, 0);
         bl.start.resize(n + 1, 0);
         let (mut sf, mut sb) = (0u32, 0u32);
-        for (i, &(nf, nb)) in self.counts.iter().enumerate() {
-            fl.start[i] = sf;
-            bl.start[i] = sb;
-            sf += nf;
-            sb += nb;
+        let mut i = 0;
+        for buf in chunks.iter() {
+            for &(nf, nb) in &buf.counts {
+                fl.start[i] = sf;
+                bl.start[i] = sb;
+                sf += nf;
+                sb += nb;
+                i += 1;
+            }
         }
         fl.start[n] = sf;
         bl.start[n] = sb;
@@ -150,46 +213,20 @@ impl Neighbourhood {
         fl.grad.resize(sf as usize, Vec2::ZERO);
         bl.index.resize(sb as usize, 0);
         bl.grad.resize(sb as usize, Vec2::ZERO);
-        // Pass 2: fill. Particle i owns its own ranges of the output arrays.
         let (fi, fg) = (Scatter::new(&mut fl.index), Scatter::new(&mut fl.grad));
         let (bi, bg) = (Scatter::new(&mut bl.index), Scatter::new(&mut bl.grad));
         let (fstart, bstart) = (&fl.start, &bl.start);
-        par::for_each(n, |i| {
-            let xi = x[i];
-            let mut c = fstart[i] as usize;
-            grid.for_each_neighbour_range(xi, |r| {
-                let s = r.start;
-                for (o, xj) in x[r].iter().enumerate() {
-                    let d = xi - *xj;
-                    let r2 = d.length_squared();
-                    if r2 < r2max && s + o != i {
-                        // SAFETY: c ∈ start[i]..start[i+1], owned by i alone.
-                        unsafe {
-                            fi.write(c, (s + o) as u32);
-                            fg.write(c, k.grad(d, r2.sqrt()));
-                        }
-                        c += 1;
-                    }
-                }
-            });
-            debug_assert_eq!(c, fstart[i + 1] as usize);
-            let mut c = bstart[i] as usize;
-            bgrid.for_each_neighbour_range(xi, |r| {
-                let s = r.start;
-                for (o, xb) in bx[r].iter().enumerate() {
-                    let d = xi - *xb;
-                    let r2 = d.length_squared();
-                    if r2 < r2max {
-                        // SAFETY: as above.
-                        unsafe {
-                            bi.write(c, (s + o) as u32);
-                            bg.write(c, k.grad(d, r2.sqrt()));
-                        }
-                        c += 1;
-                    }
-                }
-            });
-            debug_assert_eq!(c, bstart[i + 1] as usize);
+        let chunks: &[ChunkLists] = chunks;
+        par::for_each_chunk(n_chunks, |c| {
+            let buf = &chunks[c];
+            let (f0, b0) = (fstart[c * CHUNK] as usize, bstart[c * CHUNK] as usize);
+            // SAFETY: chunk c owns entries start[c·CHUNK]..start[(c+1)·CHUNK].
+            unsafe {
+                fi.copy_from(f0, &buf.fluid_index);
+                fg.copy_from(f0, &buf.fluid_grad);
+                bi.copy_from(b0, &buf.boundary_index);
+                bg.copy_from(b0, &buf.boundary_grad);
+            }
         });
     }
 }

@@ -88,6 +88,15 @@ pub fn for_each<F: Fn(usize) + Sync + Send>(n: usize, f: F) {
     (0..n).for_each(f);
 }
 
+/// `f(c)` for every chunk index c in 0..n (one task per chunk).
+#[inline]
+pub fn for_each_chunk<F: Fn(usize) + Sync + Send>(n: usize, f: F) {
+    #[cfg(feature = "parallel")]
+    (0..n).into_par_iter().for_each(f);
+    #[cfg(not(feature = "parallel"))]
+    (0..n).for_each(f);
+}
+
 /// Deterministic sum in f64, in index order, whatever the thread count.
 #[inline]
 pub fn sum_f64(values: impl Iterator<Item = f64>) -> f64 {
@@ -114,6 +123,19 @@ impl<'a, T> Scatter<'a, T> {
             _marker: core::marker::PhantomData,
         }
     }
+    /// Copy `src` to `[at, at + src.len())`.
+    ///
+    /// # Safety
+    /// No concurrent call may write an overlapping range.
+    #[inline]
+    pub unsafe fn copy_from(&self, at: usize, src: &[T])
+    where
+        T: Copy,
+    {
+        assert!(at + src.len() <= self.len);
+        unsafe { core::ptr::copy_nonoverlapping(src.as_ptr(), self.ptr.add(at), src.len()) }
+    }
+
     /// Write `v` at `i`.
     ///
     /// # Safety

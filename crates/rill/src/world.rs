@@ -202,7 +202,10 @@ impl World {
     pub fn set_emitter_rate(&mut self, index: usize, rate: Real) -> Result<(), DefError> {
         let field = format!("emitters[{index}].rate");
         let Some(e) = self.emitters.get_mut(index) else {
-            return Err(DefError { field, message: format!("there are only {} emitters", self.def.emitters.len()) });
+            return Err(DefError {
+                field,
+                message: format!("there are only {} emitters", self.def.emitters.len()),
+            });
         };
         let mut d = e.def.clone();
         d.rate = rate;
@@ -217,10 +220,16 @@ impl World {
     /// stopping at capacity. Returns particles added.
     pub fn burst(&mut self, centre: Vec2, radius: Real) -> Result<usize, DefError> {
         if !centre.is_finite() {
-            return Err(DefError { field: "burst.centre".into(), message: "must be finite".into() });
+            return Err(DefError {
+                field: "burst.centre".into(),
+                message: "must be finite".into(),
+            });
         }
         if !(radius.is_finite() && radius > 0.0 && radius <= 10.0) {
-            return Err(DefError { field: "burst.radius".into(), message: format!("{radius} m is not in (0, 10] m") });
+            return Err(DefError {
+                field: "burst.radius".into(),
+                message: format!("{radius} m is not in (0, 10] m"),
+            });
         }
         Ok(emit::burst(&mut self.sim, &self.def, centre, radius))
     }
@@ -229,13 +238,22 @@ impl World {
     /// of `centre`, weighted by (1 − r/radius)² so the push has no edge.
     pub fn push(&mut self, centre: Vec2, radius: Real, delta_v: Vec2) -> Result<(), DefError> {
         if !centre.is_finite() || !delta_v.is_finite() {
-            return Err(DefError { field: "push".into(), message: "centre and velocity must be finite".into() });
+            return Err(DefError {
+                field: "push".into(),
+                message: "centre and velocity must be finite".into(),
+            });
         }
         if !(radius.is_finite() && radius > 0.0 && radius <= 10.0) {
-            return Err(DefError { field: "push.radius".into(), message: format!("{radius} m is not in (0, 10] m") });
+            return Err(DefError {
+                field: "push.radius".into(),
+                message: format!("{radius} m is not in (0, 10] m"),
+            });
         }
         if delta_v.length() > 50.0 {
-            return Err(DefError { field: "push.delta_v".into(), message: "more than 50 m/s".into() });
+            return Err(DefError {
+                field: "push.delta_v".into(),
+                message: "more than 50 m/s".into(),
+            });
         }
         let f = &mut self.sim.fluid;
         for i in 0..f.len() {

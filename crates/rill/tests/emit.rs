@@ -5,9 +5,18 @@ use rill::{measure, ContainerDef, EmitterDef, SceneDef, Vec2, World};
 
 fn pour_scene(rate: f32, max: u32) -> SceneDef {
     SceneDef {
-        fluid: rill::FluidDef { spacing: 0.01, ..Default::default() },
+        fluid: rill::FluidDef {
+            spacing: 0.01,
+            ..Default::default()
+        },
         containers: vec![ContainerDef::rect([0.0, 0.0], [0.3, 0.4])],
-        emitters: vec![EmitterDef { position: [0.15, 0.35], direction: [0.0, -1.0], width: 0.03, speed: 1.0, rate }],
+        emitters: vec![EmitterDef {
+            position: [0.15, 0.35],
+            direction: [0.0, -1.0],
+            width: 0.03,
+            speed: 1.0,
+            rate,
+        }],
         max_particles: Some(max),
         duration: 1.0,
         ..Default::default()
@@ -39,7 +48,10 @@ fn pour_keeps_its_rate() {
     }
     // One second at 150/s; a row holds at most 3 particles.
     let n = w.particle_count() as f32;
-    assert!((n - rate).abs() <= 3.0, "{n} particles after 1 s at {rate}/s");
+    assert!(
+        (n - rate).abs() <= 3.0,
+        "{n} particles after 1 s at {rate}/s"
+    );
     assert_eq!(measure::particles_outside(&w), 0);
 }
 
@@ -58,7 +70,10 @@ fn pour_stops_at_capacity_and_never_overlaps() {
     assert_eq!(w.particle_count(), 200);
     // Placed ≥ 0.75 dx from everything; within one frame of the nozzle the
     // stream keeps its spacing.
-    assert!(closest > 0.7 * 0.01, "a new particle {closest} m from another");
+    assert!(
+        closest > 0.7 * 0.01,
+        "a new particle {closest} m from another"
+    );
 }
 
 #[test]
@@ -82,8 +97,14 @@ fn burst_fills_a_disc_inside_the_walls() {
 #[test]
 fn bad_values_are_refused_and_change_nothing() {
     let mut w = World::new(&pour_scene(100.0, 1000)).unwrap();
-    assert_eq!(w.set_gravity([0.0, f32::NAN]).unwrap_err().field, "gravity[1]");
-    assert_eq!(w.set_gravity([0.0, -200.0]).unwrap_err().field, "gravity[1]");
+    assert_eq!(
+        w.set_gravity([0.0, f32::NAN]).unwrap_err().field,
+        "gravity[1]"
+    );
+    assert_eq!(
+        w.set_gravity([0.0, -200.0]).unwrap_err().field,
+        "gravity[1]"
+    );
     assert_eq!(w.def().gravity, [0.0, -9.81]);
     assert_eq!(w.set_viscosity(-1.0).unwrap_err().field, "fluid.viscosity");
     assert_eq!(w.def().fluid.viscosity, 0.001);
@@ -107,16 +128,23 @@ fn bad_values_are_refused_and_change_nothing() {
 fn emitter_outside_the_container_is_refused() {
     let mut def = pour_scene(100.0, 1000);
     def.emitters[0].position = [0.5, 0.2];
-    assert_eq!(World::new(&def).err().unwrap().field, "emitters[0].position");
+    assert_eq!(
+        World::new(&def).err().unwrap().field,
+        "emitters[0].position"
+    );
 }
 
 #[test]
 fn push_moves_the_liquid() {
     let mut def = pour_scene(0.0, 10_000);
     def.emitters.clear();
-    def.blocks = vec![rill::BlockDef { min: [0.0, 0.0], max: [0.3, 0.05] }];
+    def.blocks = vec![rill::BlockDef {
+        min: [0.0, 0.0],
+        max: [0.3, 0.05],
+    }];
     let mut w = World::new(&def).unwrap();
-    w.push(Vec2::new(0.15, 0.025), 0.05, Vec2::new(1.0, 0.0)).unwrap();
+    w.push(Vec2::new(0.15, 0.025), 0.05, Vec2::new(1.0, 0.0))
+        .unwrap();
     let px: f32 = w.fluid().v.iter().map(|v| v.x).sum();
     assert!(px > 1.0, "momentum {px}");
 }

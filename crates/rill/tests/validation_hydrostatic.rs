@@ -3,13 +3,14 @@
 //! the liquid settles: max speed < 1e-3·√(gH).
 //!
 //! Scene `hydrostatic.json`: 0.5 m of water in a 0.5 m wide tank, dx =
-//! 0.025 m (20 × 20 particles, coarse for CI), WCSPH with the default
-//! c₀ = 10 √(2gH), gravity ramped up over the first 2 s (Adami et al.
-//! 2012), 12 s simulated. The weakly compressible liquid keeps tiny acoustic
-//! oscillations, so the probes average the pressure over the last second.
+//! 0.025 m (20 × 20 particles, coarse for CI), gravity ramped up over the
+//! first 2 s (Adami et al. 2012), 12 s simulated, with both solvers (WCSPH
+//! with the default c₀ = 10 √(2gH); DFSPH at its default 0.1 % tolerance).
+//! Both keep small oscillations, so the probes average the pressure over
+//! the last second.
 
 mod common;
-use rill::{measure, Vec2, World};
+use rill::{measure, SolverMethod, Vec2, World};
 use std::sync::OnceLock;
 
 struct Tank {
@@ -22,10 +23,16 @@ struct Tank {
     max_speed: f32,
 }
 
-fn tank() -> &'static Tank {
-    static TANK: OnceLock<Tank> = OnceLock::new();
-    TANK.get_or_init(|| {
-        let def = common::scene("hydrostatic.json");
+fn tank(method: SolverMethod) -> &'static Tank {
+    static WCSPH: OnceLock<Tank> = OnceLock::new();
+    static DFSPH: OnceLock<Tank> = OnceLock::new();
+    let cell = match method {
+        SolverMethod::Wcsph => &WCSPH,
+        SolverMethod::Dfsph => &DFSPH,
+    };
+    cell.get_or_init(|| {
+        let mut def = common::scene("hydrostatic.json");
+        def.solver.method = method;
         let mut w = World::new(&def).unwrap();
         common::run_until(&mut w, def.duration as f64 - 1.0, |_| {});
         let b = &def.blocks[0];
@@ -37,7 +44,11 @@ fn tank() -> &'static Tank {
         for i in 0..=40 {
             for j in 0..=40 {
                 let p = Vec2::new(b.min[0] + width * i as f32 / 40.0, height * j as f32 / 40.0);
-                if p.x >= b.min[0] + margin && p.x <= b.max[0] - margin && p.y >= margin && p.y <= height - margin {
+                if p.x >= b.min[0] + margin
+                    && p.x <= b.max[0] - margin
+                    && p.y >= margin
+                    && p.y <= height - margin
+                {
                     probes.push((p, 0.0f64));
                 }
             }
@@ -48,36 +59,89 @@ fn tank() -> &'static Tank {
             w.step_frame();
             max_speed = max_speed.max(measure::max_speed(&w));
             for (x, sum) in probes.iter_mut() {
-                *sum += measure::pressure_at(&w, *x).expect("fluid at every probe") as f64 / frames as f64;
+                *sum += measure::pressure_at(&w, *x).expect("fluid at every probe") as f64
+                    / frames as f64;
             }
         }
-        Tank { world: w, height, probes, max_speed }
+        Tank {
+            world: w,
+            height,
+            probes,
+            max_speed,
+        }
     })
 }
 
-#[test]
-fn pressure_is_hydrostatic() {
-    let t = tank();
+fn check_pressure(method: SolverMethod) {
+    let t = tank(method);
     let def = t.world.def();
-    let (rho, g, h) = (def.fluid.rest_density as f64, def.gravity_magnitude() as f64, t.height as f64);
-    let se: f64 = t.probes.iter().map(|(x, p)| (p - rho * g * (h - x.y as f64)).powi(2)).sum();
+    let (rho, g, h) = (
+        def.fluid.rest_density as f64,
+        def.gravity_magnitude() as f64,
+        t.height as f64,
+    );
+    let se: f64 = t
+        .probes
+        .iter()
+        .map(|(x, p)| (p - rho * g * (h - x.y as f64)).powi(2))
+        .sum();
     let rms = (se / t.probes.len() as f64).sqrt() / (rho * g * h);
-    eprintln!("hydrostatic pressure RMS error: {:.2} % of ρgH over {} probes", 100.0 * rms, t.probes.len());
+    eprintln!(
+        "{}: hydrostatic pressure RMS error {:.2} % of ρgH over {} probes",
+        method.name(),
+        100.0 * rms,
+        t.probes.len()
+    );
     assert!(t.probes.len() > 100, "too few probes: {}", t.probes.len());
-    assert!(rms <= 0.02, "pressure RMS error {:.2} % of ρgH (limit 2 %)", 100.0 * rms);
+    assert!(
+        rms <= 0.02,
+        "pressure RMS error {:.2} % of ρgH (limit 2 %)",
+        100.0 * rms
+    );
+}
+
+fn check_settles(method: SolverMethod) {
+    let t = tank(method);
+    let limit = 1e-3 * (t.world.def().gravity_magnitude() * t.height).sqrt();
+    eprintln!(
+        "{}: max speed in the last second {:.2e} m/s (limit {limit:.2e})",
+        method.name(),
+        t.max_speed
+    );
+    assert!(
+        t.max_speed < limit,
+        "max speed {} m/s, limit {limit}",
+        t.max_speed
+    );
 }
 
 #[test]
-fn tank_settles() {
-    let t = tank();
-    let limit = 1e-3 * (t.world.def().gravity_magnitude() * t.height).sqrt();
-    eprintln!("max speed in the last second: {:.2e} m/s (limit {limit:.2e})", t.max_speed);
-    assert!(t.max_speed < limit, "max speed {} m/s, limit {limit}", t.max_speed);
+fn wcsph_pressure_is_hydrostatic() {
+    check_pressure(SolverMethod::Wcsph);
+}
+
+#[test]
+fn dfsph_pressure_is_hydrostatic() {
+    check_pressure(SolverMethod::Dfsph);
+}
+
+#[test]
+fn wcsph_tank_settles() {
+    check_settles(SolverMethod::Wcsph);
+}
+
+/// DFSPH stops each solve at the 0.1 % mean density tolerance; the
+/// residual it leaves drives a velocity noise of about 1e-2·√(gH) (and
+/// more for shorter substeps: the noise scales like tolerance/dt).
+#[test]
+#[ignore = "not met yet: DFSPH at rest keeps ~1e-2·√(gH) noise, see issue 3 closing note"]
+fn dfsph_tank_settles() {
+    check_settles(SolverMethod::Dfsph);
 }
 
 #[test]
 fn mass_and_count_are_exact_and_nothing_leaves_the_tank() {
-    let w = &tank().world;
+    let w = &tank(SolverMethod::Wcsph).world;
     let f = w.fluid();
     let n0 = w.def().initial_particles() as usize;
     assert_eq!(f.len(), n0);

@@ -2,10 +2,17 @@
 //! gravity from 0 to 15 m/s², in any direction.
 
 mod common;
-use rill::{measure, World};
+use rill::{measure, SolverMethod, World};
 
 fn run_with_gravity(g: [f32; 2], seconds: f64) -> (usize, u64) {
+    let wcsph = run_with(SolverMethod::Wcsph, g, seconds);
+    let dfsph = run_with(SolverMethod::Dfsph, g, seconds);
+    (wcsph.0.max(dfsph.0), wcsph.1 + dfsph.1)
+}
+
+fn run_with(method: SolverMethod, g: [f32; 2], seconds: f64) -> (usize, u64) {
     let mut def = common::scene("dam-break.json");
+    def.solver.method = method;
     def.fluid.spacing = 0.04;
     def.gravity = g;
     let mut w = World::new(&def).unwrap();

@@ -35,12 +35,23 @@ pub struct Dfsph {
     stiffness: Vec<Real>,
     /// Per-iteration residual: predicted density or density rate.
     residual: Vec<Real>,
+    /// Per-iteration pressure applied to each fluid particle, κ·ρ, Pa.
+    dp: Vec<Real>,
+    /// Per-iteration stiffness p_b/ρ₀² of each wall particle.
+    wall: Vec<Real>,
 }
 
 /// Fewest iterations of each solve (Bender & Koschier 2017: two for the
 /// density solve, one for the divergence solve).
 const MIN_DENSITY_ITERATIONS: u32 = 2;
 const MIN_DIVERGENCE_ITERATIONS: u32 = 1;
+
+/// Fraction of the last substep's κ used as the warm start. The authors'
+/// SPlisHSPlasH uses ½; measured here in the hydrostatic tank, ¾ and 0.9
+/// ring 3–10× more (a κ that only grows within a substep cannot correct
+/// an over-pressure), and a full warm start with κ allowed to shrink
+/// (projected Jacobi) diverges for relaxations above ½.
+const WARM_START: Real = 0.5;
 
 impl Dfsph {
     fn resize(&mut self, n: usize) {
@@ -50,6 +61,7 @@ impl Dfsph {
             &mut self.kappa_v,
             &mut self.stiffness,
             &mut self.residual,
+            &mut self.dp,
         ] {
             a.resize(n, 0.0);
         }
@@ -83,9 +95,10 @@ impl Dfsph {
         });
     }
 
-    /// vᵢ −= dt [Σⱼ mⱼ (sᵢ + sⱼ) ∇Wᵢⱼ + Σ_b Ψ_b sᵢ ∇W_ib] with s = κ/ρ
-    /// (Akinci et al. 2012 boundary term).
-    fn apply_stiffness(sim: &mut Sim, s: &[Real], dt: Real) {
+    /// vᵢ −= dt [Σⱼ mⱼ (sᵢ + sⱼ) ∇Wᵢⱼ + Σ_b Ψ_b (sᵢ + s_b) ∇W_ib], with
+    /// s = κ/ρ for the fluid and s_b = p_b/ρ₀² for wall particles, whose
+    /// pressure p_b is extrapolated from the fluid (see `wall_stiffness`).
+    fn apply_stiffness(sim: &mut Sim, s: &[Real], sb: &[Real], dt: Real) {
         let m = sim.fluid.mass;
         let psi = &sim.boundary.psi;
         let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
@@ -97,10 +110,35 @@ impl Dfsph {
             }
             let mut b = Vec2::ZERO;
             for (k, g) in bl.of(i) {
-                b += g * psi[k];
+                b += g * (psi[k] * (si + sb[k]));
             }
-            *v -= (f * m + b * si) * dt;
+            *v -= (f * m + b) * dt;
         });
+    }
+
+    /// Wall stiffness s_b = p_b/ρ₀² from the pressure `dp` just applied to
+    /// the fluid, by the generalised wall condition of Adami et al. (2012)
+    /// (`Boundary::extrapolate`). The hydrostatic term ρ g·(x_b − x_f) is
+    /// part of the total pressure of the density solve, so it is added once,
+    /// with the warm start; later iterations extrapolate their increments.
+    /// Without it the particles along a vertical wall get half the vertical
+    /// pressure gradient and slide down the wall.
+    fn wall_stiffness(&mut self, sim: &Sim, hydrostatic: bool) {
+        let p = &sim.params;
+        let g = if hydrostatic { p.gravity } else { Vec2::ZERO };
+        sim.boundary.extrapolate(
+            p.kernel,
+            p.support,
+            &sim.nb.grid,
+            &sim.fluid.x,
+            &self.dp,
+            &sim.fluid.rho,
+            g,
+            hydrostatic,
+            &mut self.wall,
+        );
+        let inv = 1.0 / (p.rest_density * p.rest_density);
+        self.wall.iter_mut().for_each(|s| *s *= inv);
     }
 
     /// Residual rᵢ of the solve: predicted density error ρᵢ + dt·Dρᵢ/Dt − ρ₀
@@ -149,11 +187,14 @@ impl Dfsph {
         {
             let (rho, res) = (&sim.fluid.rho, &self.residual);
             par::update2(&mut self.stiffness, &mut kappa, |i, s, k| {
-                *k = if res[i] > 0.0 { 0.5 * *k } else { 0.0 };
+                *k = if res[i] > 0.0 { WARM_START * *k } else { 0.0 };
                 *s = *k / rho[i];
             });
+            let k: &[Real] = &kappa;
+            par::map(&mut self.dp, |i| k[i] * rho[i]);
         }
-        Self::apply_stiffness(sim, &self.stiffness, dt);
+        self.wall_stiffness(sim, matches!(which, Solve::Density));
+        Self::apply_stiffness(sim, &self.stiffness, &self.wall, dt);
         let mut iterations = 0;
         loop {
             self.residuals(sim, dt, which);
@@ -171,8 +212,11 @@ impl Dfsph {
                     *s = dk / rho[i];
                     *k += dk;
                 });
+                let st = &self.stiffness;
+                par::map(&mut self.dp, |i| st[i] * rho[i] * rho[i]);
             }
-            Self::apply_stiffness(sim, &self.stiffness, dt);
+            self.wall_stiffness(sim, false);
+            Self::apply_stiffness(sim, &self.stiffness, &self.wall, dt);
             iterations += 1;
         }
         *match which {
