@@ -14,7 +14,8 @@ pub fn from_json(text: &str) -> Result<SceneDef, DefError> {
         let inner = e.into_inner();
         // serde_json reports positions; keep them, they help in long files.
         DefError {
-            field: if path == "." {
+            // "." is the root; "?" a syntax error before any field.
+            field: if path == "." || path == "?" {
                 "(scene)".to_string()
             } else {
                 path
@@ -89,6 +90,17 @@ mod tests {
     fn block_outside_container_is_refused() {
         let e = from_json(&OK.replace(r#""max": [0.5,0.5]"#, r#""max": [1.5,0.5]"#)).unwrap_err();
         assert_eq!(e.field, "blocks[0]");
+    }
+
+    #[test]
+    fn a_world_too_large_for_memory_is_refused() {
+        let e = from_json(&OK.replace(
+            "[[0,0],[1,0],[1,1],[0,1]]",
+            "[[0,0],[9000,0],[9000,9000],[0,9000]]",
+        ))
+        .unwrap_err();
+        assert_eq!(e.field, "containers");
+        assert!(e.message.contains("grid cells"), "{e}");
     }
 
     #[test]

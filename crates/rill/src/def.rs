@@ -328,6 +328,9 @@ impl Default for SceneDef {
 /// Hard cap on particles: the largest world rill will allocate.
 pub const MAX_PARTICLES: u32 = 4_000_000;
 
+/// Hard cap on neighbour-grid cells (4096²).
+pub const MAX_GRID_CELLS: u64 = 1 << 24;
+
 impl BlockDef {
     /// Lattice points of the block at spacing `dx`.
     pub fn lattice(&self, dx: Real) -> impl Iterator<Item = Vec2> + '_ {
@@ -439,6 +442,32 @@ impl SceneDef {
                     ));
                 }
             }
+        }
+        // The neighbour grid covers the containers with cells one kernel
+        // support wide; refuse a world whose grid would not fit in memory.
+        let (lo, hi) = self.containers.iter().flat_map(|c| c.outline.iter()).fold(
+            ([Real::MAX; 2], [Real::MIN; 2]),
+            |(lo, hi), p| {
+                (
+                    [lo[0].min(p[0]), lo[1].min(p[1])],
+                    [hi[0].max(p[0]), hi[1].max(p[1])],
+                )
+            },
+        );
+        let support = f.support_ratio * f.spacing;
+        let cells =
+            ((hi[0] - lo[0]) / support + 5.0) as f64 * ((hi[1] - lo[1]) / support + 5.0) as f64;
+        if cells > MAX_GRID_CELLS as f64 {
+            return Err(err(
+                "containers",
+                format!(
+                    "span {:.3} m × {:.3} m, {:.0} grid cells at spacing {} m (at most {MAX_GRID_CELLS}): use a coarser spacing or smaller containers",
+                    hi[0] - lo[0],
+                    hi[1] - lo[1],
+                    cells,
+                    f.spacing
+                ),
+            ));
         }
         for (i, b) in self.blocks.iter().enumerate() {
             for a in 0..2 {

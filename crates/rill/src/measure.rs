@@ -53,17 +53,29 @@ pub fn main_body(w: &World, link: Real) -> Vec<bool> {
         }
         i
     }
-    let nb = &w.neighbourhood().fluid;
+    if n == 0 {
+        return Vec::new();
+    }
+    // Its own grid: the solver's lists may be stale (after a burst).
+    let (lo, hi) =
+        f.x.iter()
+            .fold((f.x[0], f.x[0]), |(a, b), p| (a.min(*p), b.max(*p)));
+    let mut g = Grid::new(lo, hi, cell_at_least(link, lo, hi));
+    g.sort(&f.x);
     let l2 = link * link;
-    for i in 0..n {
-        for (j, _) in nb.of(i) {
-            if j > i && (f.x[i] - f.x[j]).length_squared() < l2 {
-                let (a, b) = (find(&mut parent, i as u32), find(&mut parent, j as u32));
-                if a != b {
-                    parent[a.max(b) as usize] = a.min(b);
+    for k in 0..n {
+        let i = g.order[k] as usize;
+        g.for_each_neighbour_range(f.x[i], |r| {
+            for &j in &g.order[r] {
+                let j = j as usize;
+                if j > i && (f.x[i] - f.x[j]).length_squared() < l2 {
+                    let (a, b) = (find(&mut parent, i as u32), find(&mut parent, j as u32));
+                    if a != b {
+                        parent[a.max(b) as usize] = a.min(b);
+                    }
                 }
             }
-        }
+        });
     }
     let mut size = vec![0u32; n];
     for i in 0..n {
@@ -76,6 +88,13 @@ pub fn main_body(w: &World, link: Real) -> Vec<bool> {
     (0..n)
         .map(|i| find(&mut parent, i as u32) == biggest as u32)
         .collect()
+}
+
+/// A cell size ≥ `r` that keeps a measurement grid over `[lo, hi]` within
+/// 2048 × 2048 cells, however far a droplet has flown.
+fn cell_at_least(r: Real, lo: Vec2, hi: Vec2) -> Real {
+    let extent = (hi.x - lo.x).max(hi.y - lo.y);
+    r.max(extent / 2048.0)
 }
 
 /// Dam-break front: the largest x of the main body, m.
@@ -131,7 +150,7 @@ pub fn median_neighbour_count(w: &World, radius: Real) -> f64 {
     let (lo, hi) = x
         .iter()
         .fold((x[0], x[0]), |(a, b), p| (a.min(*p), b.max(*p)));
-    let mut g = Grid::new(lo, hi, radius);
+    let mut g = Grid::new(lo, hi, cell_at_least(radius, lo, hi));
     g.sort(x);
     let sorted: Vec<Vec2> = g.order.iter().map(|&o| x[o as usize]).collect();
     let mut counts: Vec<u32> = sorted

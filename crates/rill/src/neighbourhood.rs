@@ -12,6 +12,20 @@ use crate::kernel::{KernelKind, SmoothingKernel};
 use crate::math::{Real, Vec2};
 use crate::par::{self, Scatter};
 
+/// `s[j]` for a neighbour index `j`, without a bounds check in the inner
+/// loops.
+///
+/// Neighbour indices are below the particle count of the build that made
+/// the list, and every per-particle array has that length while the lists
+/// are valid (`Sim::neighbours_valid`: anything that adds particles clears
+/// it, and the solvers rebuild before using the lists). Debug builds check.
+#[inline(always)]
+pub(crate) fn at<T: Copy>(s: &[T], j: usize) -> T {
+    debug_assert!(j < s.len(), "neighbour index {j} out of {}", s.len());
+    // SAFETY: see above.
+    unsafe { *s.get_unchecked(j) }
+}
+
 /// Compressed neighbour lists of one kind (fluid–fluid or fluid–boundary).
 #[derive(Clone, Debug, Default)]
 pub struct NeighbourList {

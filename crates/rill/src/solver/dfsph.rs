@@ -20,6 +20,7 @@
 
 use super::{density_rate, PressureSolver, SubstepStats};
 use crate::math::{Real, Vec2};
+use crate::neighbourhood::at;
 use crate::par;
 use crate::sim::Sim;
 
@@ -106,11 +107,11 @@ impl Dfsph {
             let si = s[i];
             let mut f = Vec2::ZERO;
             for (j, g) in fl.of(i) {
-                f += g * (si + s[j]);
+                f += g * (si + at(s, j));
             }
             let mut b = Vec2::ZERO;
             for (k, g) in bl.of(i) {
-                b += g * (psi[k] * (si + sb[k]));
+                b += g * (at(psi, k) * (si + at(sb, k)));
             }
             *v -= (f * m + b) * dt;
         });

@@ -4,6 +4,7 @@ pub mod dfsph;
 pub mod wcsph;
 
 use crate::math::Real;
+use crate::neighbourhood::at;
 use crate::sim::Sim;
 
 /// What one substep did.
@@ -37,12 +38,12 @@ pub(crate) fn density_rate(sim: &Sim, i: usize) -> Real {
     let vi = v[i];
     let mut s = 0.0;
     for (j, g) in sim.nb.fluid.of(i) {
-        s += (vi - v[j]).dot(g);
+        s += (vi - at(v, j)).dot(g);
     }
     let mut sb = 0.0;
     let (bv, psi) = (&sim.boundary.v, &sim.boundary.psi);
     for (b, g) in sim.nb.boundary.of(i) {
-        sb += psi[b] * (vi - bv[b]).dot(g);
+        sb += at(psi, b) * (vi - at(bv, b)).dot(g);
     }
     sim.fluid.mass * s + sb
 }

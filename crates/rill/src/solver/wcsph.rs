@@ -15,6 +15,7 @@
 use super::{PressureSolver, SubstepStats};
 use crate::def::EquationOfState;
 use crate::math::{Real, Vec2};
+use crate::neighbourhood::at;
 use crate::par;
 use crate::sim::Sim;
 
@@ -61,11 +62,12 @@ impl Wcsph {
             let pi = p[i] / (rho[i] * rho[i]);
             let mut s = Vec2::ZERO;
             for (j, g) in fl.of(i) {
-                s += g * (pi + p[j] / (rho[j] * rho[j]));
+                let rj = at(rho, j);
+                s += g * (pi + at(p, j) / (rj * rj));
             }
             let mut sb = Vec2::ZERO;
             for (b, g) in bl.of(i) {
-                sb += g * (psi[b] * (pi + pb[b] / (rho0 * rho0)));
+                sb += g * (at(psi, b) * (pi + at(pb, b) / (rho0 * rho0)));
             }
             *a -= s * m + sb;
         });

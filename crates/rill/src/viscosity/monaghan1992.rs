@@ -11,6 +11,7 @@
 
 use crate::force::NonPressureForce;
 use crate::math::Vec2;
+use crate::neighbourhood::at;
 use crate::par;
 use crate::sim::Sim;
 
@@ -37,19 +38,19 @@ impl NonPressureForce for Monaghan1992 {
             let (xi, vi, ri) = (x[i], v[i], rho[i]);
             let mut s = Vec2::ZERO;
             for (j, g) in fl.of(i) {
-                let d = xi - x[j];
-                let vd = (vi - v[j]).dot(d);
+                let d = xi - at(x, j);
+                let vd = (vi - at(v, j)).dot(d);
                 if vd < 0.0 {
-                    let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (ri + rho[j]));
+                    let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (ri + at(rho, j)));
                     s -= g * (m * pi);
                 }
             }
             for (b, g) in bl.of(i) {
-                let d = xi - bx[b];
-                let vd = (vi - bv[b]).dot(d);
+                let d = xi - at(bx, b);
+                let vd = (vi - at(bv, b)).dot(d);
                 if vd < 0.0 {
                     let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (ri + rho0));
-                    s -= g * (psi[b] * pi);
+                    s -= g * (at(psi, b) * pi);
                 }
             }
             *a += s;

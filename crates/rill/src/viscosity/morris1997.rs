@@ -9,6 +9,7 @@
 
 use crate::force::NonPressureForce;
 use crate::math::Vec2;
+use crate::neighbourhood::at;
 use crate::par;
 use crate::sim::Sim;
 
@@ -35,12 +36,13 @@ impl NonPressureForce for Morris1997 {
             let (xi, vi) = (x[i], v[i]);
             let mut s = Vec2::ZERO;
             for (j, g) in fl.of(i) {
-                let d = xi - x[j];
-                s += (v[i] - v[j]) * (m / rho[j] * d.dot(g) / (d.length_squared() + eta2));
+                let d = xi - at(x, j);
+                s += (vi - at(v, j)) * (m / at(rho, j) * d.dot(g) / (d.length_squared() + eta2));
             }
             for (b, g) in bl.of(i) {
-                let d = xi - bx[b];
-                s += (vi - bv[b]) * (psi[b] / rho0 * d.dot(g) / (d.length_squared() + eta2));
+                let d = xi - at(bx, b);
+                s +=
+                    (vi - at(bv, b)) * (at(psi, b) / rho0 * d.dot(g) / (d.length_squared() + eta2));
             }
             *a += s * (two_mu / rho[i]);
         });

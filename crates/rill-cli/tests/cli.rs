@@ -1,0 +1,118 @@
+//! The runner as a user meets it: a CSV for a good scene, exit code 2 and
+//! the field's name for a bad one.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn rill() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_rill"))
+}
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("rill-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn scene(name: &str) -> String {
+    format!("{}/../../scenes/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn run_writes_a_time_series() {
+    let out = temp("dam.csv");
+    let st = rill()
+        .args([
+            "run",
+            &scene("dam-break.json"),
+            "--duration",
+            "0.1",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with("time_s,substeps,"), "{header}");
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 6, "0.1 s at 60 frames/s");
+    let last: Vec<&str> = rows[5].split(',').collect();
+    assert_eq!(last.len(), header.split(',').count());
+    assert!((last[0].parse::<f64>().unwrap() - 0.1).abs() < 1e-6);
+    assert_eq!(last[9], "1250", "particle count");
+}
+
+fn refused(json: &str) -> (i32, String) {
+    let path = temp("bad.json");
+    std::fs::write(&path, json).unwrap();
+    let o = rill()
+        .args(["run", "--quiet", "--out"])
+        .arg(temp("bad.csv"))
+        .arg(&path)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn bad_scenes_exit_with_2_and_name_the_field() {
+    let good = std::fs::read_to_string(scene("dam-break.json")).unwrap();
+    let cases = [
+        (
+            good.replace("\"spacing\": 0.02", "\"spacing\": -0.02"),
+            "fluid.spacing",
+        ),
+        (
+            good.replace("\"spacing\": 0.02", "\"spacing\": \"fine\""),
+            "fluid.spacing",
+        ),
+        (
+            good.replace("\"method\": \"wcsph\"", "\"method\": \"pbf\""),
+            "solver.method",
+        ),
+        (
+            good.replace("[2.5, 0.0], [2.5, 1.5]", "[2.5, 1.5], [2.5, 0.0]"),
+            "containers[0].outline",
+        ),
+        (
+            good.replace("\"viscosity\": 0.001", "\"viscosity\": 1e999"),
+            "fluid.viscosity",
+        ),
+        ("{ not json".to_string(), "(scene)"),
+    ];
+    for (json, field) in cases {
+        let (code, err) = refused(&json);
+        assert_eq!(code, 2, "{field}: {err}");
+        assert!(err.contains(field), "expected `{field}` in: {err}");
+    }
+}
+
+#[test]
+fn bad_options_exit_with_2() {
+    let o = rill()
+        .args(["run", &scene("dam-break.json"), "--solver", "magic"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let o = rill()
+        .args(["run", &scene("dam-break.json"), "--duration", "-1"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn help_documents_every_option() {
+    let o = rill().args(["run", "--help"]).output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    for opt in ["--out", "--duration", "--solver", "--threads", "--quiet"] {
+        assert!(text.contains(opt), "{opt} missing from help:\n{text}");
+    }
+}
