@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up what the tests need and runs all of them: formatting, lints, unit,
-# validation and determinism tests.
+# validation and determinism tests of the engine; then the web app's type
+# check, lint, unit tests and end-to-end tests in headless Chromium.
 set -euo pipefail
 cd "$(dirname "$0")"
 if ! command -v cargo >/dev/null 2>&1; then
@@ -14,3 +15,17 @@ cargo fmt --all --check
 cargo clippy --workspace --all-targets --release -- -D warnings
 # The validation tests run whole simulations: optimised build.
 cargo test --workspace --release
+
+# Web app (web/): needs Node.js 20.19+, the wasm32-unknown-unknown target
+# (web/scripts/build-wasm.sh adds it through rustup) and Debian's chromium.
+if ! command -v npm >/dev/null 2>&1; then
+  echo "npm not found: install Node.js 20.19 or newer (with npm) and run again" >&2
+  exit 1
+fi
+if [ ! -x "${CHROMIUM_PATH:-/usr/bin/chromium}" ]; then
+  echo "chromium not found at ${CHROMIUM_PATH:-/usr/bin/chromium}: apt-get install -y chromium (or set CHROMIUM_PATH)" >&2
+  exit 1
+fi
+cd web
+npm ci
+npm test

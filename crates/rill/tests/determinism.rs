@@ -2,11 +2,18 @@
 //! number of threads.
 
 mod common;
-use rill::World;
+use rill::{SolverMethod, World};
 
 fn hash_after(frames: usize, threads: usize) -> u64 {
-    let mut def = common::scene("dam-break.json");
-    def.fluid.spacing = 0.04;
+    hash_of("dam-break.json", SolverMethod::Wcsph, 0.04, frames, threads)
+}
+
+/// State hash after `frames` frames of `scene` with `method`, on a pool of
+/// `threads` threads.
+fn hash_of(scene: &str, method: SolverMethod, spacing: f32, frames: usize, threads: usize) -> u64 {
+    let mut def = common::scene(scene);
+    def.fluid.spacing = spacing;
+    def.solver.method = method;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -29,6 +36,21 @@ fn state_hash_is_reproducible() {
 fn one_and_many_threads_give_the_same_state() {
     assert_eq!(hash_after(20, 1), hash_after(20, 2));
     assert_eq!(hash_after(20, 1), hash_after(20, 3));
+}
+
+#[test]
+fn dfsph_with_a_pour_is_bit_identical_for_any_thread_count() {
+    // DFSPH's solves reduce errors across particles, and the nozzle adds
+    // particles mid-frame: both must not depend on the thread count.
+    let one = hash_of("pour-rect.json", SolverMethod::Dfsph, 0.015, 30, 1);
+    assert_eq!(
+        one,
+        hash_of("pour-rect.json", SolverMethod::Dfsph, 0.015, 30, 2)
+    );
+    assert_eq!(
+        one,
+        hash_of("pour-rect.json", SolverMethod::Dfsph, 0.015, 30, 3)
+    );
 }
 
 #[test]

@@ -92,6 +92,12 @@ fn burst_fills_a_disc_inside_the_walls() {
     assert!(w.particle_count() > n0);
     assert_eq!(measure::particles_outside(&w), 0);
     assert!(w.fluid().x.iter().all(|p| p.x >= 0.005 - 1e-6));
+    // Measurements right after a burst (solver lists stale) still work.
+    let body = measure::main_body(&w, 0.02);
+    assert_eq!(body.len(), w.particle_count());
+    assert!(measure::surge_front(&w, &body).is_finite());
+    w.step_frame();
+    assert_eq!(measure::particles_outside(&w), 0);
 }
 
 #[test]

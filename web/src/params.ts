@@ -1,0 +1,442 @@
+// The one description of every user-settable parameter. The sliders, the
+// number boxes, the URL query string, input validation and the scene JSON
+// are all driven from PARAMS below, so a range or default lives in one place.
+
+export type ContainerKind = 'rect' | 'cylinder' | 'cone' | 'ramp';
+export type SolverKind = 'wcsph' | 'dfsph';
+export type ViewKind = 'surface' | 'particles';
+export type ColourKind = 'depth' | 'speed';
+
+export interface Params {
+  container: ContainerKind;
+  width: number;
+  height: number;
+  tilt: number;
+  fill: number;
+  gravity: number;
+  zeroG: boolean;
+  viscosity: number;
+  pourRate: number;
+  maxParticles: number;
+  solver: SolverKind;
+  view: ViewKind;
+  colour: ColourKind;
+}
+
+export type ParamId = keyof Params;
+
+/**
+ * What changing a parameter does: `rebuild` makes a new world from a new
+ * scene (geometry, resolution, solver), `live` calls a setter on the running
+ * world, `view` only changes the drawing.
+ */
+export type Effect = 'rebuild' | 'live' | 'view';
+
+interface SpecBase {
+  label: string;
+  effect: Effect;
+  /** One line for the control's tooltip. */
+  help: string;
+}
+
+export interface NumberSpec extends SpecBase {
+  kind: 'number';
+  unit: string;
+  min: number;
+  max: number;
+  default: number;
+  scale: 'lin' | 'log';
+  /** Decimals shown and kept (lin), or significant digits (log). */
+  digits: number;
+  integer: boolean;
+  /** Named values, e.g. viscosity of water. */
+  presets?: readonly { label: string; value: number }[];
+}
+
+export interface ChoiceSpec<T extends string> extends SpecBase {
+  kind: 'choice';
+  options: readonly { value: T; label: string }[];
+  default: T;
+}
+
+export interface ToggleSpec extends SpecBase {
+  kind: 'toggle';
+  default: boolean;
+}
+
+// [V] (not V): a union of choice values must stay one ChoiceSpec, not
+// distribute into one spec per value.
+export type SpecOf<V> = [V] extends [number]
+  ? NumberSpec
+  : [V] extends [boolean]
+    ? ToggleSpec
+    : [V] extends [string]
+      ? ChoiceSpec<V>
+      : never;
+
+export type ParamSpecs = { [K in ParamId]: SpecOf<Params[K]> & { id: K } };
+export type AnySpec = ParamSpecs[ParamId];
+
+/** Gravity with the zero-g toggle on, m/s²: small, so the pour still moves. */
+export const ZERO_G = 0.1;
+
+export const PARAMS: ParamSpecs = {
+  container: {
+    id: 'container',
+    kind: 'choice',
+    label: 'Container',
+    effect: 'rebuild',
+    help: 'Cross-section of the vessel the liquid is poured into',
+    options: [
+      { value: 'rect', label: 'rectangular' },
+      { value: 'cylinder', label: 'cylindrical (round bottom)' },
+      { value: 'cone', label: 'conical' },
+      { value: 'ramp', label: 'inclined ramp' },
+    ],
+    default: 'rect',
+  },
+  width: {
+    id: 'width',
+    kind: 'number',
+    label: 'Width',
+    unit: 'm',
+    min: 0.1,
+    max: 1,
+    default: 0.3,
+    scale: 'lin',
+    digits: 2,
+    integer: false,
+    effect: 'rebuild',
+    help: 'Inner width of the container',
+  },
+  height: {
+    id: 'height',
+    kind: 'number',
+    label: 'Height',
+    unit: 'm',
+    min: 0.1,
+    max: 1,
+    default: 0.4,
+    scale: 'lin',
+    digits: 2,
+    integer: false,
+    effect: 'rebuild',
+    help: 'Inner height of the container (the lid is at this height)',
+  },
+  tilt: {
+    id: 'tilt',
+    kind: 'number',
+    label: 'Tilt',
+    unit: '°',
+    min: -30,
+    max: 30,
+    default: 0,
+    scale: 'lin',
+    digits: 0,
+    integer: false,
+    effect: 'rebuild',
+    help: 'Rotation of the container about its bottom centre, counter-clockwise',
+  },
+  fill: {
+    id: 'fill',
+    kind: 'number',
+    label: 'Initial fill',
+    unit: '%',
+    min: 0,
+    max: 90,
+    default: 0,
+    scale: 'lin',
+    digits: 0,
+    integer: false,
+    effect: 'rebuild',
+    help: 'Liquid at rest in the container at the start, % of its area',
+  },
+  gravity: {
+    id: 'gravity',
+    kind: 'number',
+    label: 'Gravity',
+    unit: 'm/s²',
+    min: 0.5,
+    max: 15,
+    default: 9.81,
+    scale: 'lin',
+    digits: 2,
+    integer: false,
+    effect: 'live',
+    help: 'Downward acceleration (Earth 9.81, Moon 1.62, Mars 3.71)',
+    presets: [
+      { label: 'Moon', value: 1.62 },
+      { label: 'Mars', value: 3.71 },
+      { label: 'Earth', value: 9.81 },
+    ],
+  },
+  zeroG: {
+    id: 'zeroG',
+    kind: 'toggle',
+    label: `Zero g (${String(ZERO_G)} m/s²)`,
+    effect: 'live',
+    help: 'Nearly weightless: gravity drops to 0.1 m/s² while this is on',
+    default: false,
+  },
+  viscosity: {
+    id: 'viscosity',
+    kind: 'number',
+    label: 'Viscosity',
+    unit: 'Pa·s',
+    min: 0.001,
+    max: 0.1,
+    default: 0.001,
+    scale: 'log',
+    digits: 2,
+    integer: false,
+    effect: 'live',
+    help: 'Dynamic viscosity μ',
+    // Water at 20 °C is 0.001 Pa·s; light machine oil about 0.03; 0.1 is a
+    // glycerin–water mix of about 85 % (pure glycerin, 1.4 Pa·s, is beyond
+    // the range the solver is stable in here).
+    presets: [
+      { label: 'water', value: 0.001 },
+      { label: 'light oil', value: 0.03 },
+      { label: 'glycerin-like', value: 0.1 },
+    ],
+  },
+  pourRate: {
+    id: 'pourRate',
+    kind: 'number',
+    label: 'Pour rate',
+    unit: 'particles/s',
+    min: 5,
+    max: 500,
+    default: 100,
+    scale: 'log',
+    digits: 2,
+    integer: true,
+    effect: 'live',
+    help: 'Particles the nozzle adds per second of simulated time',
+  },
+  maxParticles: {
+    id: 'maxParticles',
+    kind: 'number',
+    label: 'Max particles',
+    unit: 'particles',
+    min: 1000,
+    max: 50000,
+    // About real time in headless Chromium on 2 cores (bench/web-pour.csv);
+    // more particles look finer and run slower than real time.
+    default: 1000,
+    scale: 'log',
+    digits: 2,
+    integer: true,
+    effect: 'rebuild',
+    help: 'Capacity; also sets the resolution: this many particles fill the container',
+  },
+  solver: {
+    id: 'solver',
+    kind: 'choice',
+    label: 'Solver',
+    effect: 'rebuild',
+    help: 'Pressure solver of the engine (scene field solver.method)',
+    options: [
+      { value: 'wcsph', label: 'WCSPH (weakly compressible)' },
+      { value: 'dfsph', label: 'DFSPH (divergence-free)' },
+    ],
+    // DFSPH takes 5–10× fewer substeps than WCSPH for the same liquid
+    // (bench/dam-break-*.csv), which is what makes the default real-time.
+    default: 'dfsph',
+  },
+  view: {
+    id: 'view',
+    kind: 'choice',
+    label: 'Show',
+    effect: 'view',
+    help: 'Liquid surface (metaballs) or the raw particles',
+    options: [
+      { value: 'surface', label: 'liquid surface' },
+      { value: 'particles', label: 'raw particles' },
+    ],
+    default: 'surface',
+  },
+  colour: {
+    id: 'colour',
+    kind: 'choice',
+    label: 'Colour by',
+    effect: 'view',
+    help: 'Shade the liquid by depth below the fill level or by speed',
+    options: [
+      { value: 'depth', label: 'depth' },
+      { value: 'speed', label: 'speed' },
+    ],
+    default: 'depth',
+  },
+};
+
+/** Display and URL order. */
+export const PARAM_IDS: readonly ParamId[] = [
+  'container',
+  'width',
+  'height',
+  'tilt',
+  'fill',
+  'maxParticles',
+  'solver',
+  'gravity',
+  'zeroG',
+  'viscosity',
+  'pourRate',
+  'view',
+  'colour',
+];
+
+export function defaults(): Params {
+  return {
+    container: PARAMS.container.default,
+    width: PARAMS.width.default,
+    height: PARAMS.height.default,
+    tilt: PARAMS.tilt.default,
+    fill: PARAMS.fill.default,
+    gravity: PARAMS.gravity.default,
+    zeroG: PARAMS.zeroG.default,
+    viscosity: PARAMS.viscosity.default,
+    pourRate: PARAMS.pourRate.default,
+    maxParticles: PARAMS.maxParticles.default,
+    solver: PARAMS.solver.default,
+    view: PARAMS.view.default,
+    colour: PARAMS.colour.default,
+  };
+}
+
+/** Gravity the world gets, m/s² (downward). */
+export function effectiveGravity(p: Params): number {
+  return p.zeroG ? ZERO_G : p.gravity;
+}
+
+export type Parsed<T> = { ok: true; value: T } | { ok: false; message: string };
+
+/**
+ * Plain decimal numbers only: `Number()` alone would accept "", " ", "0x10"
+ * and "Infinity", none of which a person means as a value.
+ */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+
+/** Rounds to the parameter's resolution (what the control shows). */
+export function roundTo(spec: NumberSpec, v: number): number {
+  // `+ 0` turns −0 (Math.round(−0.4)) into 0, which would print as "-0".
+  if (spec.integer) return Math.round(v) + 0;
+  if (spec.scale === 'log') return Number(v.toPrecision(spec.digits)) + 0;
+  const f = 10 ** spec.digits;
+  return Math.round(v * f) / f + 0;
+}
+
+export function formatNumber(spec: NumberSpec, v: number): string {
+  if (spec.integer) return Math.round(v).toString();
+  if (spec.scale === 'log') return String(Number(v.toPrecision(spec.digits)));
+  return v.toFixed(spec.digits);
+}
+
+function rangeText(spec: NumberSpec): string {
+  const unit = spec.unit === '' ? '' : ` ${spec.unit}`;
+  return `${formatNumber(spec, spec.min)}–${formatNumber(spec, spec.max)}${unit}`;
+}
+
+/** Checks a number against its spec: finite, whole if need be, in range. */
+export function checkNumber(spec: NumberSpec, v: number): Parsed<number> {
+  if (!Number.isFinite(v)) {
+    return { ok: false, message: `${spec.label}: ${String(v)} is not a finite number` };
+  }
+  if (spec.integer && !Number.isInteger(v)) {
+    return { ok: false, message: `${spec.label}: ${String(v)} is not a whole number` };
+  }
+  if (v < spec.min || v > spec.max) {
+    const unit = spec.unit === '' ? '' : ` ${spec.unit}`;
+    return {
+      ok: false,
+      message: `${spec.label}: ${String(v)}${unit} is out of range ${rangeText(spec)}`,
+    };
+  }
+  return { ok: true, value: v };
+}
+
+/** Parses what a person typed (or a URL value) for a number parameter. */
+export function parseNumber(spec: NumberSpec, text: string): Parsed<number> {
+  const t = text.trim();
+  if (t === '') return { ok: false, message: `${spec.label}: enter a number (${rangeText(spec)})` };
+  if (!DECIMAL.test(t)) {
+    return {
+      ok: false,
+      message: `${spec.label}: "${t}" is not a number (${rangeText(spec)})`,
+    };
+  }
+  return checkNumber(spec, Number(t));
+}
+
+export function parseChoice<T extends string>(spec: ChoiceSpec<T>, text: string): Parsed<T> {
+  const hit = spec.options.find((o) => o.value === text.trim());
+  if (hit === undefined) {
+    const names = spec.options.map((o) => o.value).join(', ');
+    return { ok: false, message: `${spec.label}: "${text}" is not one of ${names}` };
+  }
+  return { ok: true, value: hit.value };
+}
+
+export function parseToggle(spec: ToggleSpec, text: string): Parsed<boolean> {
+  const t = text.trim().toLowerCase();
+  if (t === '1' || t === 'true' || t === 'on') return { ok: true, value: true };
+  if (t === '0' || t === 'false' || t === 'off') return { ok: true, value: false };
+  return { ok: false, message: `${spec.label}: "${text}" is not on/off (1 or 0)` };
+}
+
+/**
+ * Returns `p` with parameter `id` set from text, or the reason it was
+ * refused (then nothing changes).
+ */
+export function withText(p: Params, id: ParamId, text: string): Parsed<Params> {
+  const spec: AnySpec = PARAMS[id];
+  switch (spec.kind) {
+    case 'number': {
+      const r = parseNumber(spec, text);
+      return r.ok ? { ok: true, value: { ...p, [id]: r.value } } : r;
+    }
+    case 'toggle': {
+      const r = parseToggle(spec, text);
+      return r.ok ? { ok: true, value: { ...p, [id]: r.value } } : r;
+    }
+    case 'choice': {
+      const r = parseChoice<string>(spec, text);
+      return r.ok ? { ok: true, value: { ...p, [id]: r.value } } : r;
+    }
+  }
+}
+
+/** The value as text (for number boxes and the URL). */
+export function valueText(p: Params, id: ParamId): string {
+  const spec: AnySpec = PARAMS[id];
+  const v = p[id];
+  if (spec.kind === 'number' && typeof v === 'number') return formatNumber(spec, v);
+  if (typeof v === 'boolean') return v ? '1' : '0';
+  return String(v);
+}
+
+/** Slider positions run over 0..SLIDER_STEPS. */
+export const SLIDER_STEPS = 1000;
+
+export function toSlider(spec: NumberSpec, v: number): number {
+  const t =
+    spec.scale === 'log'
+      ? Math.log(v / spec.min) / Math.log(spec.max / spec.min)
+      : (v - spec.min) / (spec.max - spec.min);
+  return Math.round(Math.min(1, Math.max(0, t)) * SLIDER_STEPS);
+}
+
+export function fromSlider(spec: NumberSpec, position: number): number {
+  const t = Math.min(1, Math.max(0, position / SLIDER_STEPS));
+  const v =
+    spec.scale === 'log'
+      ? spec.min * (spec.max / spec.min) ** t
+      : spec.min + t * (spec.max - spec.min);
+  return Math.min(spec.max, Math.max(spec.min, roundTo(spec, v)));
+}
+
+/** Which parameters differ between two settings. */
+export function changed(a: Params, b: Params): ParamId[] {
+  return PARAM_IDS.filter((id) => a[id] !== b[id]);
+}

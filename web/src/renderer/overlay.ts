@@ -1,0 +1,112 @@
+// The 2D layer over the liquid: container walls (the engine's segments),
+// the nozzle, the fill level, the pressure probe and the drag arrow. A 2D
+// canvas gives crisp lines of any width, which WebGL's lines do not.
+
+import type { Point } from '../geometry/polygon';
+import { worldToCss } from './view';
+import type { View } from './view';
+
+export interface OverlayScene {
+  /** (ax, ay, bx, by) per segment, m. */
+  walls: Float32Array;
+  nozzle: { position: Point; width: number };
+  probe: Point;
+  /** World height of the fill level, m, or null when empty. */
+  level: number | null;
+  levelLabel: string;
+  /** Current drag: from, to in world m. */
+  drag: { from: Point; to: Point } | null;
+}
+
+export class Overlay {
+  private readonly ctx: CanvasRenderingContext2D;
+
+  constructor(readonly canvas: HTMLCanvasElement) {
+    const ctx = canvas.getContext('2d');
+    if (ctx === null) throw new Error('2D canvas is not available');
+    this.ctx = ctx;
+  }
+
+  resize(cssWidth: number, cssHeight: number, dpr: number): void {
+    const w = Math.max(1, Math.round(cssWidth * dpr));
+    const h = Math.max(1, Math.round(cssHeight * dpr));
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+    // Draw in CSS pixels; the transform makes them device pixels.
+    this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  }
+
+  draw(view: View, s: OverlayScene): void {
+    const c = this.ctx;
+    c.clearRect(0, 0, view.width, view.height);
+    const px = (p: Point): Point => worldToCss(view, p);
+
+    // Fill level: dashed, across the container.
+    if (s.level !== null) {
+      let minX = Infinity;
+      let maxX = -Infinity;
+      for (let i = 0; i < s.walls.length; i += 2) {
+        minX = Math.min(minX, s.walls[i] ?? Infinity);
+        maxX = Math.max(maxX, s.walls[i] ?? -Infinity);
+      }
+      const [x0, y] = px([minX, s.level]);
+      const [x1] = px([maxX, s.level]);
+      c.save();
+      c.setLineDash([6, 5]);
+      c.strokeStyle = 'rgba(255, 214, 102, 0.85)';
+      c.lineWidth = 1.5;
+      c.beginPath();
+      c.moveTo(x0, y);
+      c.lineTo(x1, y);
+      c.stroke();
+      c.restore();
+      c.fillStyle = 'rgba(255, 214, 102, 0.95)';
+      c.font = '12px system-ui, sans-serif';
+      c.textBaseline = 'bottom';
+      c.fillText(s.levelLabel, x1 + 6, y + 6);
+    }
+
+    // Walls.
+    c.strokeStyle = '#c9d1d9';
+    c.lineWidth = 3;
+    c.lineCap = 'round';
+    c.beginPath();
+    for (let i = 0; i + 3 < s.walls.length; i += 4) {
+      const a = px([s.walls[i] ?? 0, s.walls[i + 1] ?? 0]);
+      const b = px([s.walls[i + 2] ?? 0, s.walls[i + 3] ?? 0]);
+      c.moveTo(a[0], a[1]);
+      c.lineTo(b[0], b[1]);
+    }
+    c.stroke();
+
+    // Nozzle: a small bar where the jet leaves.
+    const [nx, ny] = px(s.nozzle.position);
+    const half = 0.5 * s.nozzle.width * view.scale;
+    c.fillStyle = '#8b949e';
+    c.fillRect(nx - half - 3, ny - 10, 2 * half + 6, 7);
+
+    // Probe.
+    const [qx, qy] = px(s.probe);
+    c.strokeStyle = 'rgba(255, 214, 102, 0.95)';
+    c.lineWidth = 1.5;
+    c.beginPath();
+    c.arc(qx, qy, 4, 0, 2 * Math.PI);
+    c.stroke();
+
+    if (s.drag !== null) {
+      const [ax, ay] = px(s.drag.from);
+      const [bx, by] = px(s.drag.to);
+      c.strokeStyle = 'rgba(255, 255, 255, 0.8)';
+      c.lineWidth = 2;
+      c.beginPath();
+      c.moveTo(ax, ay);
+      c.lineTo(bx, by);
+      c.stroke();
+      c.beginPath();
+      c.arc(bx, by, 5, 0, 2 * Math.PI);
+      c.stroke();
+    }
+  }
+}

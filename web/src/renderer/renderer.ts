@@ -1,0 +1,266 @@
+// WebGL2 liquid renderer: screen-space metaballs. Pass 1 splats every
+// particle as a soft kernel into an offscreen field texture (additive
+// blending); pass 2 thresholds the field into one shaded surface. Or, as a
+// toggle, the raw particles. Walls and labels are drawn by overlay.ts on a
+// 2D canvas on top.
+//
+// The surface is clipped to the inside of the container with a stencil:
+// the field reaches about one spacing past the outermost particles, which
+// sit half a spacing from the wall, so unclipped the liquid would seem to
+// soak into the walls.
+
+import splatVert from '../shaders/splat.vert.glsl?raw';
+import splatFrag from '../shaders/splat.frag.glsl?raw';
+import fullscreenVert from '../shaders/fullscreen.vert.glsl?raw';
+import surfaceFrag from '../shaders/surface.frag.glsl?raw';
+import pointsVert from '../shaders/points.vert.glsl?raw';
+import pointsFrag from '../shaders/points.frag.glsl?raw';
+import outlineVert from '../shaders/outline.vert.glsl?raw';
+import outlineFrag from '../shaders/outline.frag.glsl?raw';
+import type { Point } from '../geometry/polygon';
+import type { ColourKind, ViewKind } from '../params';
+import { createTarget, deleteTarget, fieldFormat, program } from './gl';
+import type { FieldFormat, Program, Target } from './gl';
+import { clipTransform } from './view';
+import type { View } from './view';
+
+/** Kernel radius of a splat, in particle spacings. */
+export const SPLAT_RADIUS = 2;
+/** Surface threshold of the summed field (a lone particle peaks at 1, the
+ * interior of the liquid sums to about π with a radius of 2 spacings). */
+export const THRESHOLD = 0.6;
+/** The field is rendered at this fraction of the canvas resolution: it is
+ * smooth, and the splat pass is the costly one. */
+export const FIELD_SCALE = 0.5;
+export const BACKGROUND: readonly [number, number, number] = [0.055, 0.067, 0.086];
+
+export interface Frame {
+  count: number;
+  positions: Float32Array;
+  velocities: Float32Array;
+}
+
+export interface Style {
+  view: ViewKind;
+  colour: ColourKind;
+  /** Particle spacing, m. */
+  spacing: number;
+  /** World height of the fill level, m. */
+  level: number;
+  /** Depth of the darkest shade, m. */
+  depthRef: number;
+  /** Speed shown as "fast", m/s. */
+  speedRef: number;
+}
+
+export class LiquidRenderer {
+  readonly gl: WebGL2RenderingContext;
+  readonly format: FieldFormat;
+  private readonly splat: Program;
+  private readonly surface: Program;
+  private readonly points: Program;
+  private readonly outline: Program;
+  private readonly outlineVao: WebGLVertexArrayObject;
+  private readonly outlineBuffer: WebGLBuffer;
+  private outlineVertices = 0;
+  private readonly hasStencil: boolean;
+  private readonly vao: WebGLVertexArrayObject;
+  private readonly emptyVao: WebGLVertexArrayObject;
+  private readonly positionBuffer: WebGLBuffer;
+  private readonly velocityBuffer: WebGLBuffer;
+  private target: Target | null = null;
+  private count = 0;
+
+  constructor(readonly canvas: HTMLCanvasElement) {
+    const gl = canvas.getContext('webgl2', { antialias: false, alpha: false, premultipliedAlpha: true, stencil: true });
+    if (gl === null) throw new Error('WebGL2 is not available in this browser');
+    this.gl = gl;
+    this.splat = program(gl, splatVert, splatFrag, 'splat');
+    this.surface = program(gl, fullscreenVert, surfaceFrag, 'surface');
+    this.points = program(gl, pointsVert, pointsFrag, 'points');
+    this.outline = program(gl, outlineVert, outlineFrag, 'outline');
+    this.format = this.pickFormat();
+    this.hasStencil = gl.getContextAttributes()?.stencil === true;
+
+    this.vao = gl.createVertexArray();
+    gl.bindVertexArray(this.vao);
+    const corners = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, corners);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-1, -1, 1, -1, -1, 1, 1, 1]), gl.STATIC_DRAW);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+    this.positionBuffer = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.positionBuffer);
+    gl.enableVertexAttribArray(1);
+    gl.vertexAttribPointer(1, 2, gl.FLOAT, false, 0, 0);
+    gl.vertexAttribDivisor(1, 1);
+    this.velocityBuffer = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.velocityBuffer);
+    gl.enableVertexAttribArray(2);
+    gl.vertexAttribPointer(2, 2, gl.FLOAT, false, 0, 0);
+    gl.vertexAttribDivisor(2, 1);
+    gl.bindVertexArray(null);
+    this.emptyVao = gl.createVertexArray();
+
+    this.outlineVao = gl.createVertexArray();
+    gl.bindVertexArray(this.outlineVao);
+    this.outlineBuffer = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.outlineBuffer);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+    gl.bindVertexArray(null);
+  }
+
+  /** The container the surface is clipped to (world m, any simple polygon). */
+  setContainer(outline: readonly Point[]): void {
+    const gl = this.gl;
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.outlineBuffer);
+    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(outline.flatMap((p) => [p[0], p[1]])), gl.STATIC_DRAW);
+    this.outlineVertices = outline.length;
+  }
+
+  /**
+   * Stencil = inside the outline. A triangle fan from vertex 0 with INVERT
+   * covers every point inside a simple polygon an odd number of times and
+   * every point outside an even number, concave or not.
+   */
+  private stencilContainer(t: ReturnType<typeof clipTransform>): void {
+    const gl = this.gl;
+    if (!this.hasStencil) return; // unclipped, still correct inside
+    gl.enable(gl.STENCIL_TEST);
+    gl.clearStencil(0);
+    gl.clear(gl.STENCIL_BUFFER_BIT);
+    if (this.outlineVertices < 3) {
+      gl.disable(gl.STENCIL_TEST);
+      return;
+    }
+    gl.colorMask(false, false, false, false);
+    gl.stencilFunc(gl.ALWAYS, 0, 0xff);
+    gl.stencilOp(gl.KEEP, gl.KEEP, gl.INVERT);
+    const o = this.outline;
+    gl.useProgram(o.program);
+    gl.uniform2f(o.uniform('u_scale'), t.scale[0], t.scale[1]);
+    gl.uniform2f(o.uniform('u_offset'), t.offset[0], t.offset[1]);
+    gl.bindVertexArray(this.outlineVao);
+    gl.drawArrays(gl.TRIANGLE_FAN, 0, this.outlineVertices);
+    gl.bindVertexArray(null);
+    gl.colorMask(true, true, true, true);
+    gl.stencilFunc(gl.NOTEQUAL, 0, 0xff);
+    gl.stencilOp(gl.KEEP, gl.KEEP, gl.KEEP);
+  }
+
+  /** RGBA16F if it is renderable here, else RGBA8. */
+  private pickFormat(): FieldFormat {
+    const f = fieldFormat(this.gl);
+    if (f.name === 'RGBA8') return f;
+    try {
+      deleteTarget(this.gl, createTarget(this.gl, f, 4, 4));
+      return f;
+    } catch {
+      return { internalFormat: this.gl.RGBA8, type: this.gl.UNSIGNED_BYTE, name: 'RGBA8', gain: 1 / 6 };
+    }
+  }
+
+  /** Canvas size in device pixels from its CSS size and devicePixelRatio. */
+  resize(cssWidth: number, cssHeight: number, dpr: number): void {
+    const w = Math.max(1, Math.round(cssWidth * dpr));
+    const h = Math.max(1, Math.round(cssHeight * dpr));
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+    const fw = Math.max(1, Math.round(w * FIELD_SCALE));
+    const fh = Math.max(1, Math.round(h * FIELD_SCALE));
+    if (this.target?.width !== fw || this.target.height !== fh) {
+      if (this.target !== null) deleteTarget(this.gl, this.target);
+      this.target = createTarget(this.gl, this.format, fw, fh);
+    }
+  }
+
+  upload(frame: Frame): void {
+    const gl = this.gl;
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.positionBuffer);
+    gl.bufferData(gl.ARRAY_BUFFER, frame.positions, gl.DYNAMIC_DRAW);
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.velocityBuffer);
+    gl.bufferData(gl.ARRAY_BUFFER, frame.velocities, gl.DYNAMIC_DRAW);
+    this.count = frame.count;
+  }
+
+  draw(view: View, style: Style): void {
+    const gl = this.gl;
+    const t = clipTransform(view);
+    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.clearColor(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2], 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+    if (this.count === 0) return;
+    if (style.view === 'particles') {
+      this.drawPoints(t, style);
+    } else {
+      this.drawSurface(t, style);
+    }
+  }
+
+  private drawPoints(t: ReturnType<typeof clipTransform>, style: Style): void {
+    const gl = this.gl;
+    const p = this.points;
+    gl.useProgram(p.program);
+    gl.uniform2f(p.uniform('u_scale'), t.scale[0], t.scale[1]);
+    gl.uniform2f(p.uniform('u_offset'), t.offset[0], t.offset[1]);
+    gl.uniform1f(p.uniform('u_radius'), 0.45 * style.spacing);
+    gl.uniform1f(p.uniform('u_speedRef'), style.speedRef);
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    gl.bindVertexArray(this.vao);
+    gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, this.count);
+    gl.bindVertexArray(null);
+    gl.disable(gl.BLEND);
+  }
+
+  private drawSurface(t: ReturnType<typeof clipTransform>, style: Style): void {
+    const gl = this.gl;
+    const target = this.target;
+    if (target === null) return;
+    // Pass 1: splat into the field.
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+    gl.viewport(0, 0, target.width, target.height);
+    gl.clearColor(0, 0, 0, 0);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+    const s = this.splat;
+    gl.useProgram(s.program);
+    gl.uniform2f(s.uniform('u_scale'), t.scale[0], t.scale[1]);
+    gl.uniform2f(s.uniform('u_offset'), t.offset[0], t.offset[1]);
+    gl.uniform1f(s.uniform('u_radius'), SPLAT_RADIUS * style.spacing);
+    gl.uniform1f(s.uniform('u_speedRef'), style.speedRef);
+    gl.uniform1f(s.uniform('u_gain'), this.format.gain);
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.ONE, gl.ONE);
+    gl.bindVertexArray(this.vao);
+    gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, this.count);
+    // Pass 2: threshold onto the screen, blended over the background,
+    // inside the container only.
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, this.canvas.width, this.canvas.height);
+    gl.disable(gl.BLEND);
+    this.stencilContainer(t);
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    const q = this.surface;
+    gl.useProgram(q.program);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, target.texture);
+    gl.uniform1i(q.uniform('u_field'), 0);
+    gl.uniform1f(q.uniform('u_gain'), this.format.gain);
+    gl.uniform1f(q.uniform('u_threshold'), THRESHOLD);
+    gl.uniform2f(q.uniform('u_scale'), t.scale[0], t.scale[1]);
+    gl.uniform2f(q.uniform('u_offset'), t.offset[0], t.offset[1]);
+    gl.uniform1f(q.uniform('u_level'), style.level);
+    gl.uniform1f(q.uniform('u_depthRef'), style.depthRef);
+    gl.uniform1i(q.uniform('u_mode'), style.colour === 'depth' ? 0 : 1);
+    gl.bindVertexArray(this.emptyVao);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindVertexArray(null);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.STENCIL_TEST);
+  }
+}

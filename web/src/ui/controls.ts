@@ -1,0 +1,217 @@
+// The control panel, built from the parameter description: a slider and a
+// number box for each number (values and units always shown), a select for
+// each choice, a checkbox for each toggle. What a person types is checked
+// with the same rules as URL values; a refused value shows its reason under
+// the control and changes nothing.
+
+import {
+  formatNumber,
+  fromSlider,
+  PARAM_IDS,
+  PARAMS,
+  SLIDER_STEPS,
+  toSlider,
+  valueText,
+  withText,
+} from '../params';
+import type { AnySpec, NumberSpec, ParamId, Params } from '../params';
+
+export type OnChange = (next: Params, id: ParamId) => void;
+
+interface Widgets {
+  root: HTMLElement;
+  error: HTMLElement;
+  slider?: HTMLInputElement;
+  box?: HTMLInputElement;
+  select?: HTMLSelectElement;
+  check?: HTMLInputElement;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  attrs: Record<string, string> = {},
+  text = '',
+): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (text !== '') e.textContent = text;
+  return e;
+}
+
+function rangeText(spec: NumberSpec): string {
+  const unit = spec.unit === '' ? '' : ` ${spec.unit}`;
+  const scale = spec.scale === 'log' ? ', log scale' : '';
+  return `${formatNumber(spec, spec.min)}–${formatNumber(spec, spec.max)}${unit}${scale}`;
+}
+
+/** Groups of the panel, in order. */
+const GROUPS: readonly { title: string; ids: readonly ParamId[] }[] = [
+  { title: 'Container', ids: ['container', 'width', 'height', 'tilt', 'fill'] },
+  { title: 'Liquid', ids: ['gravity', 'zeroG', 'viscosity', 'pourRate'] },
+  { title: 'Simulation', ids: ['maxParticles', 'solver'] },
+  { title: 'Display', ids: ['view', 'colour'] },
+];
+
+export class Controls {
+  private params: Params;
+  private readonly widgets = new Map<ParamId, Widgets>();
+
+  constructor(
+    root: HTMLElement,
+    initial: Params,
+    private readonly onChange: OnChange,
+  ) {
+    this.params = initial;
+    const covered = new Set(GROUPS.flatMap((g) => g.ids));
+    const missing = PARAM_IDS.filter((id) => !covered.has(id));
+    if (missing.length > 0) throw new Error(`controls: no group for ${missing.join(', ')}`);
+    for (const g of GROUPS) {
+      const fs = el('fieldset', { class: 'group' });
+      fs.append(el('legend', {}, g.title));
+      for (const id of g.ids) fs.append(this.build(PARAMS[id]));
+      root.append(fs);
+    }
+    this.set(initial);
+  }
+
+  private build(spec: AnySpec): HTMLElement {
+    const id = spec.id;
+    const root = el('div', { class: `control control-${spec.kind}`, 'data-param': id, title: spec.help });
+    const error = el('div', { class: 'error', id: `p-${id}-error`, role: 'alert' });
+    error.hidden = true;
+    const w: Widgets = { root, error };
+    switch (spec.kind) {
+      case 'number': {
+        root.append(el('label', { for: `p-${id}` }, spec.label));
+        const row = el('div', { class: 'row' });
+        const slider = el('input', {
+          type: 'range',
+          min: '0',
+          max: String(SLIDER_STEPS),
+          step: '1',
+          'aria-label': `${spec.label} slider`,
+          id: `p-${id}-slider`,
+        });
+        const box = el('input', {
+          type: 'text',
+          inputmode: 'decimal',
+          id: `p-${id}`,
+          class: 'num',
+          autocomplete: 'off',
+          spellcheck: 'false',
+          'aria-describedby': `p-${id}-error p-${id}-range`,
+        });
+        row.append(slider, box, el('span', { class: 'unit' }, spec.unit));
+        root.append(row, el('div', { class: 'range', id: `p-${id}-range` }, rangeText(spec)));
+        if (spec.presets !== undefined) {
+          const presets = el('div', { class: 'presets' });
+          for (const pr of spec.presets) {
+            const b = el('button', { type: 'button', 'data-value': String(pr.value) }, `${pr.label} ${String(pr.value)}`);
+            b.addEventListener('click', () => {
+              this.commit(id, String(pr.value));
+            });
+            presets.append(b);
+          }
+          root.append(presets);
+        }
+        // Live parameters follow the slider as it moves; ones that rebuild
+        // the world wait for the release, so dragging does not rebuild it
+        // dozens of times.
+        slider.addEventListener('input', () => {
+          const v = fromSlider(spec, Number(slider.value));
+          box.value = formatNumber(spec, v);
+          if (spec.effect !== 'rebuild') this.commit(id, box.value);
+        });
+        slider.addEventListener('change', () => {
+          this.commit(id, formatNumber(spec, fromSlider(spec, Number(slider.value))));
+        });
+        box.addEventListener('change', () => {
+          this.commit(id, box.value);
+        });
+        box.addEventListener('keydown', (e) => {
+          if (e.key === 'Enter') this.commit(id, box.value);
+          if (e.key === 'Escape') this.set(this.params);
+        });
+        w.slider = slider;
+        w.box = box;
+        break;
+      }
+      case 'choice': {
+        root.append(el('label', { for: `p-${id}` }, spec.label));
+        const select = el('select', { id: `p-${id}` });
+        for (const o of spec.options) select.append(el('option', { value: o.value }, o.label));
+        select.addEventListener('change', () => {
+          this.commit(id, select.value);
+        });
+        root.append(select);
+        w.select = select;
+        break;
+      }
+      case 'toggle': {
+        const label = el('label', { class: 'toggle' });
+        const check = el('input', { type: 'checkbox', id: `p-${id}` });
+        label.append(check, document.createTextNode(` ${spec.label}`));
+        check.addEventListener('change', () => {
+          this.commit(id, check.checked ? '1' : '0');
+        });
+        root.append(label);
+        w.check = check;
+        break;
+      }
+    }
+    root.append(error);
+    this.widgets.set(id, w);
+    return root;
+  }
+
+  /** Validates and applies one value; a refusal shows why and restores
+   * the control to the value in force. */
+  private commit(id: ParamId, text: string): void {
+    const r = withText(this.params, id, text);
+    if (!r.ok) {
+      this.showError(id, r.message);
+      this.reflect(id, this.params);
+      return;
+    }
+    this.showError(id, null);
+    if (r.value[id] === this.params[id]) {
+      this.reflect(id, r.value);
+      return;
+    }
+    this.params = r.value;
+    this.reflect(id, r.value);
+    this.onChange(r.value, id);
+  }
+
+  /** Shows (or clears, with null) the message under a control. */
+  showError(id: ParamId, message: string | null): void {
+    const w = this.widgets.get(id);
+    if (w === undefined) return;
+    w.error.textContent = message ?? '';
+    w.error.hidden = message === null;
+    w.root.classList.toggle('invalid', message !== null);
+  }
+
+  private reflect(id: ParamId, p: Params): void {
+    const w = this.widgets.get(id);
+    if (w === undefined) return;
+    const spec: AnySpec = PARAMS[id];
+    const v = p[id];
+    if (spec.kind === 'number' && typeof v === 'number') {
+      if (w.slider !== undefined) w.slider.value = String(toSlider(spec, v));
+      if (w.box !== undefined) w.box.value = formatNumber(spec, v);
+    } else if (w.select !== undefined) {
+      w.select.value = valueText(p, id);
+    } else if (w.check !== undefined) {
+      w.check.checked = v === true;
+    }
+    if (id === 'gravity') this.widgets.get('gravity')?.root.classList.toggle('disabled', p.zeroG);
+  }
+
+  /** Shows `p` in every control (after a refusal upstream, or the URL). */
+  set(p: Params): void {
+    this.params = p;
+    for (const id of PARAM_IDS) this.reflect(id, p);
+    this.widgets.get('gravity')?.root.classList.toggle('disabled', p.zeroG);
+  }
+}

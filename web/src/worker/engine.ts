@@ -1,0 +1,284 @@
+// Typed wrapper over rill.wasm's C-ABI exports (crates/rill-wasm). Works in
+// the worker and in Node (the unit tests load the same module).
+//
+// Per-particle data is read through typed-array views straight over wasm
+// memory. Any call into the module may grow memory, which detaches every
+// view made before; so views are made fresh on each read and never kept.
+
+/** The module's exports, as crates/rill-wasm/src/lib.rs declares them
+ * (pointers are byte offsets into `memory`). */
+interface RillExports {
+  memory: WebAssembly.Memory;
+  rill_init(): void;
+  rill_alloc(len: number): number;
+  rill_free(ptr: number, len: number): void;
+  rill_world_new(ptr: number, len: number): number;
+  rill_world_free(h: number): void;
+  rill_step(h: number, dt: number): number;
+  rill_last_substeps(h: number): number;
+  rill_last_dt_max(h: number): number;
+  rill_last_guard_corrections(h: number): number;
+  rill_time(h: number): number;
+  rill_count(h: number): number;
+  rill_capacity(h: number): number;
+  rill_spacing(h: number): number;
+  rill_rest_density(h: number): number;
+  rill_particle_volume(h: number): number;
+  rill_positions(h: number): number;
+  rill_velocities(h: number): number;
+  rill_densities(h: number): number;
+  rill_walls(h: number): number;
+  rill_walls_len(h: number): number;
+  rill_set_gravity(h: number, gx: number, gy: number): number;
+  rill_set_viscosity(h: number, mu: number): number;
+  rill_set_emitter_rate(h: number, index: number, rate: number): number;
+  rill_burst(h: number, x: number, y: number, radius: number): number;
+  rill_push(h: number, x: number, y: number, radius: number, dvx: number, dvy: number): number;
+  rill_pressure_at(h: number, x: number, y: number): number;
+  rill_max_speed(h: number): number;
+  rill_max_density_error(h: number): number;
+  rill_last_error_ptr(): number;
+  rill_last_error_len(): number;
+}
+
+const FUNCTIONS = [
+  'rill_init',
+  'rill_alloc',
+  'rill_free',
+  'rill_world_new',
+  'rill_world_free',
+  'rill_step',
+  'rill_last_substeps',
+  'rill_last_dt_max',
+  'rill_last_guard_corrections',
+  'rill_time',
+  'rill_count',
+  'rill_capacity',
+  'rill_spacing',
+  'rill_rest_density',
+  'rill_particle_volume',
+  'rill_positions',
+  'rill_velocities',
+  'rill_densities',
+  'rill_walls',
+  'rill_walls_len',
+  'rill_set_gravity',
+  'rill_set_viscosity',
+  'rill_set_emitter_rate',
+  'rill_burst',
+  'rill_push',
+  'rill_pressure_at',
+  'rill_max_speed',
+  'rill_max_density_error',
+  'rill_last_error_ptr',
+  'rill_last_error_len',
+] as const satisfies readonly (keyof RillExports)[];
+
+/** A refusal or failure reported by the engine, with its text
+ * (`field: message`). */
+export class EngineError extends Error {
+  constructor(
+    message: string,
+    /** The module trapped (a panic): this instance must not be used again. */
+    readonly fatal: boolean,
+  ) {
+    super(message);
+    this.name = 'EngineError';
+  }
+}
+
+function checkExports(e: WebAssembly.Exports): RillExports {
+  if (!(e.memory instanceof WebAssembly.Memory)) throw new EngineError('rill.wasm exports no memory', true);
+  const missing = FUNCTIONS.filter((name) => typeof e[name] !== 'function');
+  if (missing.length > 0) {
+    throw new EngineError(`rill.wasm lacks ${missing.join(', ')}: rebuild it (npm run wasm)`, true);
+  }
+  return e as unknown as RillExports;
+}
+
+const decoder = new TextDecoder();
+const encoder = new TextEncoder();
+
+/** One instance of the module. */
+export class Engine {
+  private readonly x: RillExports;
+  /** Set once the module has trapped. */
+  private broken: string | null = null;
+
+  private constructor(instance: WebAssembly.Instance) {
+    this.x = checkExports(instance.exports);
+    this.x.rill_init();
+  }
+
+  static async instantiate(module: WebAssembly.Module): Promise<Engine> {
+    const instance = await WebAssembly.instantiate(module, {});
+    return new Engine(instance);
+  }
+
+  static async compile(bytes: BufferSource): Promise<WebAssembly.Module> {
+    return WebAssembly.compile(bytes);
+  }
+
+  /** Memory bytes now (for tests of the view handling). */
+  get memoryBytes(): number {
+    return this.x.memory.buffer.byteLength;
+  }
+
+  lastError(): string {
+    const len = this.x.rill_last_error_len();
+    if (len === 0) return 'unknown engine error';
+    const ptr = this.x.rill_last_error_ptr() >>> 0;
+    return decoder.decode(new Uint8Array(this.x.memory.buffer, ptr, len));
+  }
+
+  /**
+   * Runs a call into the module; a trap (Rust panic → `unreachable`)
+   * becomes a fatal EngineError carrying the panic message.
+   */
+  call<T>(f: (x: RillExports) => T): T {
+    if (this.broken !== null) throw new EngineError(this.broken, true);
+    try {
+      return f(this.x);
+    } catch (e) {
+      if (e instanceof WebAssembly.RuntimeError) {
+        const len = this.x.rill_last_error_len();
+        const why = len > 0 ? this.lastError() : e.message;
+        this.broken = `the engine stopped: ${why}`;
+        throw new EngineError(this.broken, true);
+      }
+      throw e;
+    }
+  }
+
+  /** Builds a world from scene JSON; throws EngineError with the field and
+   * reason if the scene is refused. */
+  createWorld(sceneJson: string): World {
+    const bytes = encoder.encode(sceneJson);
+    const handle = this.call((x) => {
+      const ptr = x.rill_alloc(bytes.length) >>> 0;
+      new Uint8Array(x.memory.buffer, ptr, bytes.length).set(bytes);
+      const h = x.rill_world_new(ptr, bytes.length) >>> 0;
+      x.rill_free(ptr, bytes.length);
+      return h;
+    });
+    if (handle === 0) throw new EngineError(this.lastError(), false);
+    return new World(this, handle);
+  }
+}
+
+/** A world inside an Engine. */
+export class World {
+  private freed = false;
+
+  constructor(
+    private readonly engine: Engine,
+    private readonly handle: number,
+  ) {}
+
+  private ok(status: number): void {
+    if (status !== 1) throw new EngineError(this.engine.lastError(), false);
+  }
+
+  private get h(): number {
+    if (this.freed) throw new EngineError('world already freed', false);
+    return this.handle;
+  }
+
+  step(dt: number): void {
+    this.ok(this.engine.call((x) => x.rill_step(this.h, dt)));
+  }
+
+  get count(): number {
+    return this.engine.call((x) => x.rill_count(this.h));
+  }
+  get time(): number {
+    return this.engine.call((x) => x.rill_time(this.h));
+  }
+  get capacity(): number {
+    return this.engine.call((x) => x.rill_capacity(this.h));
+  }
+  get spacing(): number {
+    return this.engine.call((x) => x.rill_spacing(this.h));
+  }
+  get restDensity(): number {
+    return this.engine.call((x) => x.rill_rest_density(this.h));
+  }
+  get particleVolume(): number {
+    return this.engine.call((x) => x.rill_particle_volume(this.h));
+  }
+  get lastSubsteps(): number {
+    return this.engine.call((x) => x.rill_last_substeps(this.h));
+  }
+  get lastDtMax(): number {
+    return this.engine.call((x) => x.rill_last_dt_max(this.h));
+  }
+  get lastGuardCorrections(): number {
+    return this.engine.call((x) => x.rill_last_guard_corrections(this.h));
+  }
+
+  /** A view of `n` f32 at the pointer `f` returns, valid until the next call. */
+  private view(f: (x: RillExports) => number, n: number): Float32Array {
+    return this.engine.call((x) => {
+      const ptr = f(x) >>> 0;
+      return n === 0 ? new Float32Array(0) : new Float32Array(x.memory.buffer, ptr, n);
+    });
+  }
+
+  /** Positions x, y (m), interleaved: a view valid until the next call. */
+  positionsView(): Float32Array {
+    return this.view((x) => x.rill_positions(this.h), 2 * this.count);
+  }
+  velocitiesView(): Float32Array {
+    return this.view((x) => x.rill_velocities(this.h), 2 * this.count);
+  }
+  densitiesView(): Float32Array {
+    return this.view((x) => x.rill_densities(this.h), this.count);
+  }
+  /** Wall segments (ax, ay, bx, by), m: a copy. */
+  walls(): Float32Array {
+    const n = this.engine.call((x) => x.rill_walls_len(this.h));
+    return this.view((x) => x.rill_walls(this.h), n).slice();
+  }
+
+  setGravity(gx: number, gy: number): void {
+    this.ok(this.engine.call((x) => x.rill_set_gravity(this.h, gx, gy)));
+  }
+  setViscosity(mu: number): void {
+    this.ok(this.engine.call((x) => x.rill_set_viscosity(this.h, mu)));
+  }
+  setEmitterRate(index: number, rate: number): void {
+    this.ok(this.engine.call((x) => x.rill_set_emitter_rate(this.h, index, rate)));
+  }
+  /** Particles added. */
+  burst(cx: number, cy: number, radius: number): number {
+    const n = this.engine.call((x) => x.rill_burst(this.h, cx, cy, radius));
+    if (n < 0) throw new EngineError(this.engine.lastError(), false);
+    return n;
+  }
+  push(cx: number, cy: number, radius: number, dvx: number, dvy: number): void {
+    this.ok(this.engine.call((x) => x.rill_push(this.h, cx, cy, radius, dvx, dvy)));
+  }
+  /** Pa, or null where no liquid is near. */
+  pressureAt(px: number, py: number): number | null {
+    const p = this.engine.call((x) => x.rill_pressure_at(this.h, px, py));
+    return Number.isNaN(p) ? null : p;
+  }
+  maxSpeed(): number {
+    return this.engine.call((x) => x.rill_max_speed(this.h));
+  }
+  maxDensityError(): number {
+    return this.engine.call((x) => x.rill_max_density_error(this.h));
+  }
+
+  free(): void {
+    if (this.freed) return;
+    this.freed = true;
+    try {
+      this.engine.call((x) => {
+        x.rill_world_free(this.handle);
+      });
+    } catch {
+      // A broken instance is dropped whole; nothing to free.
+    }
+  }
+}

@@ -1,0 +1,131 @@
+import { describe, expect, it } from 'vitest';
+import {
+  checkNumber,
+  defaults,
+  effectiveGravity,
+  fromSlider,
+  PARAM_IDS,
+  PARAMS,
+  parseNumber,
+  SLIDER_STEPS,
+  toSlider,
+  withText,
+  ZERO_G,
+} from '../../src/params';
+import type { AnySpec } from '../../src/params';
+
+type NumberParam = Extract<AnySpec, { kind: 'number' }>;
+const numbers = PARAM_IDS.map((id): AnySpec => PARAMS[id]).filter((s): s is NumberParam => s.kind === 'number');
+
+describe('parameter description', () => {
+  it('lists every parameter once, each under its own id', () => {
+    expect(new Set(PARAM_IDS).size).toBe(PARAM_IDS.length);
+    expect([...PARAM_IDS].sort()).toEqual(Object.keys(PARAMS).sort());
+    for (const id of PARAM_IDS) expect(PARAMS[id].id).toBe(id);
+  });
+
+  it('has defaults inside the ranges the issue asks for', () => {
+    const d = defaults();
+    for (const s of numbers) {
+      expect(s.min).toBeLessThan(s.max);
+      expect(checkNumber(s, d[s.id]).ok, s.label).toBe(true);
+    }
+    expect([PARAMS.gravity.min, PARAMS.gravity.max, PARAMS.gravity.default]).toEqual([0.5, 15, 9.81]);
+    expect([PARAMS.viscosity.min, PARAMS.viscosity.max, PARAMS.viscosity.scale]).toEqual([0.001, 0.1, 'log']);
+    expect([PARAMS.pourRate.min, PARAMS.pourRate.max]).toEqual([5, 500]);
+    expect([PARAMS.maxParticles.min, PARAMS.maxParticles.max]).toEqual([1000, 50000]);
+    expect(PARAMS.container.options.map((o) => o.value)).toEqual(['rect', 'cylinder', 'cone', 'ramp']);
+  });
+
+  it('keeps viscosity presets in range', () => {
+    for (const p of PARAMS.viscosity.presets ?? []) expect(checkNumber(PARAMS.viscosity, p.value).ok).toBe(true);
+    expect(PARAMS.viscosity.presets?.map((p) => p.value)).toEqual([0.001, 0.03, 0.1]);
+  });
+});
+
+describe('typed values', () => {
+  const g = PARAMS.gravity;
+
+  it('accepts plain decimals in range', () => {
+    expect(parseNumber(g, ' 3.5 ')).toEqual({ ok: true, value: 3.5 });
+    expect(parseNumber(g, '1e1')).toEqual({ ok: true, value: 10 });
+  });
+
+  it.each([
+    ['abc', 'is not a number'],
+    ['', 'enter a number'],
+    ['0x10', 'is not a number'],
+    ['Infinity', 'is not a number'],
+    ['NaN', 'is not a number'],
+    ['3,5', 'is not a number'],
+    ['99', 'out of range 0.50–15.00 m/s²'],
+    ['-1', 'out of range'],
+    ['0.4', 'out of range'],
+  ])('refuses %j with a reason', (text, why) => {
+    const r = parseNumber(g, text);
+    expect(r.ok).toBe(false);
+    if (!r.ok) {
+      expect(r.message).toContain(why);
+      expect(r.message.startsWith('Gravity')).toBe(true);
+    }
+  });
+
+  it('refuses fractions for whole-number parameters', () => {
+    const r = parseNumber(PARAMS.maxParticles, '1500.5');
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.message).toContain('whole number');
+  });
+
+  it('changes nothing when refusing', () => {
+    const p = defaults();
+    const r = withText(p, 'gravity', 'abc');
+    expect(r.ok).toBe(false);
+    expect(p).toEqual(defaults());
+  });
+
+  it('parses choices and toggles strictly', () => {
+    const p = defaults();
+    const c = withText(p, 'container', 'cone');
+    expect(c.ok && c.value.container).toBe('cone');
+    expect(withText(p, 'container', 'sphere').ok).toBe(false);
+    const z = withText(p, 'zeroG', '1');
+    expect(z.ok && z.value.zeroG).toBe(true);
+    expect(withText(p, 'zeroG', 'maybe').ok).toBe(false);
+  });
+
+  it('uses 0.1 m/s² for zero g', () => {
+    expect(effectiveGravity({ ...defaults(), gravity: 12, zeroG: true })).toBe(ZERO_G);
+    expect(ZERO_G).toBe(0.1);
+    expect(effectiveGravity({ ...defaults(), gravity: 12 })).toBe(12);
+  });
+});
+
+describe('sliders', () => {
+  it('map the ends of the range to the ends of the slider', () => {
+    for (const s of numbers) {
+      expect(toSlider(s, s.min)).toBe(0);
+      expect(toSlider(s, s.max)).toBe(SLIDER_STEPS);
+      expect(fromSlider(s, 0)).toBe(s.min);
+      expect(fromSlider(s, SLIDER_STEPS)).toBe(s.max);
+    }
+  });
+
+  it('are logarithmic where the description says so', () => {
+    // The middle of a log slider is the geometric mean.
+    expect(fromSlider(PARAMS.viscosity, SLIDER_STEPS / 2)).toBeCloseTo(0.01, 5);
+    expect(fromSlider(PARAMS.gravity, SLIDER_STEPS / 2)).toBeCloseTo(7.75, 2);
+  });
+
+  it('show a slider value without changing it, and stay monotonic', () => {
+    for (const s of numbers) {
+      let prev = -Infinity;
+      for (let k = 0; k <= SLIDER_STEPS; k += 7) {
+        const v = fromSlider(s, k);
+        expect(checkNumber(s, v).ok).toBe(true);
+        expect(fromSlider(s, toSlider(s, v))).toBe(v);
+        expect(v).toBeGreaterThanOrEqual(prev);
+        prev = v;
+      }
+    }
+  });
+});
