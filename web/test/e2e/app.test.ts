@@ -214,7 +214,9 @@ void describe('Liquid Pour Simulator', () => {
   });
 
   void it('shows liquid below the fill line and none above it', LONG, async () => {
-    const { page } = await open('?fill=50&pourRate=5&maxParticles=1000');
+    // A rendering check: WCSPH, whose surface is stiller at rest than
+    // DFSPH's (README, Status), so a stray droplet cannot blur the line.
+    const { page } = await open('?fill=50&pourRate=5&maxParticles=1000&solver=wcsph');
     await simUntil(page, 0.3);
     await pause(page);
     await page.waitForTimeout(300);
