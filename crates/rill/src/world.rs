@@ -29,6 +29,18 @@ pub struct FrameStats {
     pub guard_corrections: u32,
 }
 
+/// Radius of a burst or push: (0, 10] m.
+fn check_radius(field: &str, radius: Real) -> Result<(), DefError> {
+    if radius.is_finite() && radius > 0.0 && radius <= 10.0 {
+        Ok(())
+    } else {
+        Err(DefError {
+            field: field.into(),
+            message: format!("{radius} m is not in (0, 10] m"),
+        })
+    }
+}
+
 /// A fluid simulation.
 pub struct World {
     sim: Sim,
@@ -225,12 +237,7 @@ impl World {
                 message: "must be finite".into(),
             });
         }
-        if !(radius.is_finite() && radius > 0.0 && radius <= 10.0) {
-            return Err(DefError {
-                field: "burst.radius".into(),
-                message: format!("{radius} m is not in (0, 10] m"),
-            });
-        }
+        check_radius("burst.radius", radius)?;
         Ok(emit::burst(&mut self.sim, &self.def, centre, radius))
     }
 
@@ -243,12 +250,7 @@ impl World {
                 message: "centre and velocity must be finite".into(),
             });
         }
-        if !(radius.is_finite() && radius > 0.0 && radius <= 10.0) {
-            return Err(DefError {
-                field: "push.radius".into(),
-                message: format!("{radius} m is not in (0, 10] m"),
-            });
-        }
+        check_radius("push.radius", radius)?;
         if delta_v.length() > 50.0 {
             return Err(DefError {
                 field: "push.delta_v".into(),

@@ -3,7 +3,7 @@
 // canvas gives crisp lines of any width, which WebGL's lines do not.
 
 import type { Point } from '../geometry/polygon';
-import { worldToCss } from './view';
+import { fitCanvas, worldToCss } from './view';
 import type { View } from './view';
 
 export interface OverlayScene {
@@ -28,12 +28,7 @@ export class Overlay {
   }
 
   resize(cssWidth: number, cssHeight: number, dpr: number): void {
-    const w = Math.max(1, Math.round(cssWidth * dpr));
-    const h = Math.max(1, Math.round(cssHeight * dpr));
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
-    }
+    fitCanvas(this.canvas, cssWidth, cssHeight, dpr);
     // Draw in CSS pixels; the transform makes them device pixels.
     this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   }

@@ -19,6 +19,7 @@ import outlineVert from '../shaders/outline.vert.glsl?raw';
 import outlineFrag from '../shaders/outline.frag.glsl?raw';
 import type { Point } from '../geometry/polygon';
 import type { ColourKind, ViewKind } from '../params';
+import { fitCanvas } from './view';
 import { createTarget, deleteTarget, fieldFormat, program } from './gl';
 import type { FieldFormat, Program, Target } from './gl';
 import { clipTransform } from './view';
@@ -163,12 +164,7 @@ export class LiquidRenderer {
 
   /** Canvas size in device pixels from its CSS size and devicePixelRatio. */
   resize(cssWidth: number, cssHeight: number, dpr: number): void {
-    const w = Math.max(1, Math.round(cssWidth * dpr));
-    const h = Math.max(1, Math.round(cssHeight * dpr));
-    if (this.canvas.width !== w || this.canvas.height !== h) {
-      this.canvas.width = w;
-      this.canvas.height = h;
-    }
+    const [w, h] = fitCanvas(this.canvas, cssWidth, cssHeight, dpr);
     const fw = Math.max(1, Math.round(w * FIELD_SCALE));
     const fh = Math.max(1, Math.round(h * FIELD_SCALE));
     if (this.target?.width !== fw || this.target.height !== fh) {

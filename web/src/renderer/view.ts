@@ -43,3 +43,22 @@ export function clipTransform(v: View): { scale: [number, number]; offset: [numb
     offset: [(2 * v.originX) / v.width - 1, 1 - (2 * v.originY) / v.height],
   };
 }
+
+/**
+ * Sizes `canvas` to its CSS size in device pixels (HiDPI), touching it only
+ * when the size changed (that clears it); returns the device size.
+ */
+export function fitCanvas(
+  canvas: { width: number; height: number },
+  cssWidth: number,
+  cssHeight: number,
+  dpr: number,
+): [number, number] {
+  const w = Math.max(1, Math.round(cssWidth * dpr));
+  const h = Math.max(1, Math.round(cssHeight * dpr));
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+  return [w, h];
+}
