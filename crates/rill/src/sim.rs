@@ -213,14 +213,16 @@ impl Sim {
     /// Stage: the substep length from the stability limits (validation.md,
     /// "Stability and time step"), fitted to the rest of the frame.
     ///
-    /// `velocity_limit` is the solver's CFL limit; the viscous limit
-    /// dt ≤ 0.125 h²/ν and the body-force limit dt ≤ 0.25 √(h/|a|) apply to
-    /// every solver. The result divides `remaining` into equal parts, so a
-    /// frame never ends with a sliver of a substep.
+    /// `velocity_limit` is the solver's CFL limit and `max_accel` the force
+    /// per unit mass the solver integrates explicitly; the viscous limit
+    /// dt ≤ 0.125 h²/ν, with ν the physical kinematic viscosity plus the
+    /// artificial one (α c₀ h/8 in 2D, Monaghan 1992), and the force limit
+    /// dt ≤ 0.25 √(h/|a|) apply to every solver. The result divides
+    /// `remaining` into equal parts, so a frame never ends with a sliver.
     pub fn substep_length(&self, velocity_limit: Real, max_accel: Real, remaining: Real) -> Real {
         let p = &self.params;
         let mut dt = velocity_limit.min(p.max_dt);
-        let nu = p.viscosity / p.rest_density;
+        let nu = p.viscosity / p.rest_density + p.artificial_viscosity * p.sound_speed * p.h / 8.0;
         if nu > 0.0 {
             dt = dt.min(0.125 * p.h * p.h / nu);
         }

@@ -266,7 +266,10 @@ impl PressureSolver for Dfsph {
         // 2. time step
         let (dx, cfl) = (sim.params.spacing, sim.params.cfl);
         let v_max = sim.max_speed();
-        let a_max = Sim::max_magnitude(&sim.acc);
+        // The force limit is for body forces (gravity): the viscous
+        // accelerations, which spike at impacts, are dissipative and held by
+        // the viscous limit; pressure is implicit here.
+        let a_max = sim.params.gravity.length();
         let cfl_dt = if v_max > 0.0 {
             cfl * dx / v_max
         } else {
