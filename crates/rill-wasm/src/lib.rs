@@ -180,6 +180,16 @@ pub unsafe extern "C" fn rill_last_dt_max(h: *mut Handle) -> f32 {
     unsafe { handle(h) }.map_or(0.0, |h| h.world.last_frame().dt_max)
 }
 
+/// The substep the engine would take next, s ([`World::stable_dt`]): the
+/// worker sizes the pieces it steps from this.
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_stable_dt(h: *mut Handle) -> f32 {
+    unsafe { handle(h) }.map_or(0.0, |h| h.world.stable_dt())
+}
+
 /// Wall-guard corrections of the last step (should stay near zero).
 ///
 /// # Safety

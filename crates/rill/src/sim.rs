@@ -220,6 +220,13 @@ impl Sim {
     /// dt ≤ 0.25 √(h/|a|) apply to every solver. The result divides
     /// `remaining` into equal parts, so a frame never ends with a sliver.
     pub fn substep_length(&self, velocity_limit: Real, max_accel: Real, remaining: Real) -> Real {
+        let dt = self.stability_limit(velocity_limit, max_accel);
+        let n = (remaining / dt).ceil().max(1.0);
+        remaining / n
+    }
+
+    /// The longest stable substep under the limits of [`Sim::substep_length`].
+    pub fn stability_limit(&self, velocity_limit: Real, max_accel: Real) -> Real {
         let p = &self.params;
         let mut dt = velocity_limit.min(p.max_dt);
         let nu = p.viscosity / p.rest_density + p.artificial_viscosity * p.sound_speed * p.h / 8.0;
@@ -229,8 +236,7 @@ impl Sim {
         if max_accel > 0.0 {
             dt = dt.min(0.25 * (p.h / max_accel).sqrt());
         }
-        let n = (remaining / dt).ceil().max(1.0);
-        remaining / n
+        dt
     }
 
     /// Stage: x += dt·v, with the wall guard on every move.

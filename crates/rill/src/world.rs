@@ -268,6 +268,15 @@ impl World {
         Ok(())
     }
 
+    /// The substep the solver would take next, s: step by a multiple of it
+    /// (times 0.999, against rounding) to advance in whole substeps. A
+    /// caller that steps in pieces shorter than a frame should size them
+    /// from this, not from the last substep taken: a piece slightly longer
+    /// than one stable substep is split into two half-length ones.
+    pub fn stable_dt(&self) -> Real {
+        self.solver.stable_dt(&self.sim)
+    }
+
     /// Particle capacity (max particles).
     pub fn capacity(&self) -> usize {
         self.sim.fluid.capacity()

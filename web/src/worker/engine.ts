@@ -17,6 +17,7 @@ interface RillExports {
   rill_step(h: number, dt: number): number;
   rill_last_substeps(h: number): number;
   rill_last_dt_max(h: number): number;
+  rill_stable_dt(h: number): number;
   rill_last_guard_corrections(h: number): number;
   rill_time(h: number): number;
   rill_count(h: number): number;
@@ -50,6 +51,7 @@ const FUNCTIONS = [
   'rill_step',
   'rill_last_substeps',
   'rill_last_dt_max',
+  'rill_stable_dt',
   'rill_last_guard_corrections',
   'rill_time',
   'rill_count',
@@ -211,6 +213,10 @@ export class World {
   }
   get lastDtMax(): number {
     return this.engine.call((x) => x.rill_last_dt_max(this.h));
+  }
+  /** The next substep's length, s: step pieces of at least this (×0.999). */
+  get stableDt(): number {
+    return this.engine.call((x) => x.rill_stable_dt(this.h));
   }
   get lastGuardCorrections(): number {
     return this.engine.call((x) => x.rill_last_guard_corrections(this.h));

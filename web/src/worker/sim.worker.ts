@@ -161,7 +161,10 @@ function tick(): void {
     r = runTick(
       state.pacer,
       now - state.lastTick,
-      () => w.lastDtMax,
+      // One whole stable substep at least, sized from the state now: sizing
+      // from the last substep taken ratchets down (a piece a little longer
+      // than a substep is split in two halves, and the next piece is half).
+      () => 0.999 * w.stableDt,
       (dt) => stepOnce(w, dt),
       () => performance.now(),
     );

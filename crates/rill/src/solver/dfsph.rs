@@ -68,6 +68,19 @@ impl Dfsph {
         }
     }
 
+    /// CFL limit dt ≤ λ·dx/v_max. The force limit (see `substep`) is for
+    /// body forces, gravity: the viscous accelerations, which spike at
+    /// impacts, are dissipative and held by the viscous limit, and pressure
+    /// is implicit here.
+    fn cfl_limit(sim: &Sim) -> Real {
+        let v_max = sim.max_speed();
+        if v_max > 0.0 {
+            sim.params.cfl * sim.params.spacing / v_max
+        } else {
+            Real::INFINITY
+        }
+    }
+
     /// Stage 6: neighbours, densities, factors.
     fn find_neighbours_and_factors(&mut self, sim: &mut Sim) {
         self.resize(sim.len());
@@ -264,18 +277,7 @@ impl PressureSolver for Dfsph {
         // 1. non-pressure accelerations
         sim.non_pressure_accelerations();
         // 2. time step
-        let (dx, cfl) = (sim.params.spacing, sim.params.cfl);
-        let v_max = sim.max_speed();
-        // The force limit is for body forces (gravity): the viscous
-        // accelerations, which spike at impacts, are dissipative and held by
-        // the viscous limit; pressure is implicit here.
-        let a_max = sim.params.gravity.length();
-        let cfl_dt = if v_max > 0.0 {
-            cfl * dx / v_max
-        } else {
-            Real::INFINITY
-        };
-        let dt = sim.substep_length(cfl_dt, a_max, remaining);
+        let dt = sim.substep_length(Self::cfl_limit(sim), sim.params.gravity.length(), remaining);
         // 3. predict velocities
         let acc = &sim.acc;
         par::update(&mut sim.fluid.v, |i, v| *v += acc[i] * dt);
@@ -295,6 +297,10 @@ impl PressureSolver for Dfsph {
             density_iterations,
             divergence_iterations,
         }
+    }
+
+    fn stable_dt(&self, sim: &Sim) -> Real {
+        sim.stability_limit(Self::cfl_limit(sim), sim.params.gravity.length())
     }
 
     fn bytes(&self) -> usize {

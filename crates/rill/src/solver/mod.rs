@@ -25,6 +25,10 @@ pub trait PressureSolver: Send + Sync {
     /// Advances by one substep no longer than `remaining` seconds (the rest
     /// of the frame), chosen by the solver's stability limits.
     fn substep(&mut self, sim: &mut Sim, remaining: Real) -> SubstepStats;
+    /// The substep this solver would take now if the frame allowed it, s:
+    /// its stability limit for the current state (accelerations from the
+    /// last substep where the limit needs them).
+    fn stable_dt(&self, sim: &Sim) -> Real;
     /// Bytes held in per-particle arrays.
     fn bytes(&self) -> usize;
 }

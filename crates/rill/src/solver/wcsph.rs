@@ -87,9 +87,11 @@ impl PressureSolver for Wcsph {
         sim.non_pressure_accelerations();
         Self::add_pressure_accelerations(sim);
         let (h, c0, cfl) = (sim.params.h, sim.params.sound_speed, sim.params.cfl);
-        let v_max = sim.max_speed();
-        let a_max = Sim::max_magnitude(&sim.acc);
-        let dt = sim.substep_length(cfl * h / (c0 + v_max), a_max, remaining);
+        let dt = sim.substep_length(
+            cfl * h / (c0 + sim.max_speed()),
+            Sim::max_magnitude(&sim.acc),
+            remaining,
+        );
         let acc = &sim.acc;
         par::update(&mut sim.fluid.v, |i, v| *v += acc[i] * dt);
         sim.advect(dt);
@@ -99,6 +101,12 @@ impl PressureSolver for Wcsph {
             density_iterations: 0,
             divergence_iterations: 0,
         }
+    }
+
+    fn stable_dt(&self, sim: &Sim) -> Real {
+        let (h, c0, cfl) = (sim.params.h, sim.params.sound_speed, sim.params.cfl);
+        let a_max = Sim::max_magnitude(&sim.acc).max(sim.params.gravity.length());
+        sim.stability_limit(cfl * h / (c0 + sim.max_speed()), a_max)
     }
 
     fn bytes(&self) -> usize {
