@@ -20,8 +20,6 @@ pub struct Emitter {
     since_row: Real,
     /// Fractional particles carried to the next row.
     carry: Real,
-    /// Rotates which slots of a partial row are used.
-    row: u32,
 }
 
 impl Emitter {
@@ -30,7 +28,6 @@ impl Emitter {
             def,
             since_row: Real::INFINITY,
             carry: 0.0,
-            row: 0,
         }
     }
 
@@ -64,17 +61,16 @@ impl Emitter {
         let centre = Vec2::new(e.position[0], e.position[1]);
         let v = dir * e.speed;
         for k in 0..n {
-            // Spread n particles over the slots, rotating the start so that
-            // partial rows fill the nozzle evenly over time.
-            let slot =
-                ((k as u64 * slots as u64) / n.max(1) as u64 + self.row as u64) % slots as u64;
-            let offset = (slot as Real + 0.5) * (e.width / slots as Real) - 0.5 * e.width;
+            // n particles spread evenly over the width, symmetric about the
+            // centre, the same every row: a partial row makes straight
+            // streaks, not the staircase that rotating slots would draw.
+            // Their spacing width/n is at least dx since n ≤ slots.
+            let offset = ((k as Real + 0.5) / n as Real - 0.5) * e.width;
             let p = centre + across * offset;
             if place_ok(sim, scene, p) && sim.fluid.push(p, v, sim.params.rest_density) {
                 added += 1;
             }
         }
-        self.row = self.row.wrapping_add(1);
         if added > 0 {
             sim.neighbours_valid = false;
         }

@@ -154,3 +154,19 @@ fn push_moves_the_liquid() {
     let px: f32 = w.fluid().v.iter().map(|v| v.x).sum();
     assert!(px > 1.0, "momentum {px}");
 }
+
+#[test]
+fn a_thin_pour_falls_as_a_straight_stream() {
+    // 1 m/s through a 3 cm nozzle at dx = 1 cm: 100 rows/s, so 100/s is one
+    // particle a row. It must leave from the centre every time, not wander
+    // across the nozzle and draw a staircase.
+    let mut w = World::new(&pour_scene(100.0, 1000)).unwrap();
+    for _ in 0..15 {
+        w.step_frame();
+    }
+    let f = w.fluid();
+    assert!(f.len() >= 20);
+    for p in &f.x {
+        assert!((p.x - 0.15).abs() < 1e-3, "stream particle at x = {}", p.x);
+    }
+}

@@ -289,9 +289,11 @@ impl PressureSolver for Dfsph {
         self.find_neighbours_and_factors(sim);
         // 7. divergence solve
         let divergence_iterations = self.solve(sim, dt, Solve::Divergence);
-        // Pressure for readouts and probes: p = κ ρ.
-        let (kappa, rho) = (&self.kappa, &sim.fluid.rho);
-        par::map(&mut sim.fluid.p, |i| kappa[i] * rho[i]);
+        // Pressure for readouts and probes: both solves applied a pressure
+        // acceleration of the same form in this substep, so the pressure
+        // that acted is p = (κ + κᵥ) ρ.
+        let (kappa, kappa_v, rho) = (&self.kappa, &self.kappa_v, &sim.fluid.rho);
+        par::map(&mut sim.fluid.p, |i| (kappa[i] + kappa_v[i]) * rho[i]);
         SubstepStats {
             dt,
             density_iterations,
