@@ -27,11 +27,6 @@ pub fn from_json(text: &str) -> Result<SceneDef, DefError> {
     Ok(def)
 }
 
-/// Serialises a scene to pretty JSON (for `rill` tools that write scenes).
-pub fn to_json(def: &SceneDef) -> String {
-    serde_json::to_string_pretty(def).unwrap_or_default()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -413,9 +413,6 @@ impl SceneDef {
         check_range("gravity_ramp", self.gravity_ramp, 0.0, 60.0, "s")?;
         check_range("frame_dt", self.frame_dt, 1e-4, 0.1, "s")?;
         check_range("duration", self.duration, 1e-6, 3600.0, "s")?;
-        if self.duration <= 0.0 {
-            return Err(err("duration", "must be positive"));
-        }
         if self.containers.is_empty() {
             return Err(err("containers", "at least one container is needed"));
         }

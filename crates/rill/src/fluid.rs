@@ -16,8 +16,6 @@ pub struct Fluid {
     pub rho: Vec<Real>,
     /// Pressures, Pa (per unit depth: N/m).
     pub p: Vec<Real>,
-    /// Accelerations of the current substep, m/s².
-    pub a: Vec<Vec2>,
     /// Stable particle identifiers.
     pub id: Vec<u32>,
     /// Mass of every particle, kg (per metre of depth).
@@ -35,7 +33,6 @@ impl Fluid {
             v: Vec::with_capacity(capacity),
             rho: Vec::with_capacity(capacity),
             p: Vec::with_capacity(capacity),
-            a: Vec::with_capacity(capacity),
             id: Vec::with_capacity(capacity),
             mass,
             next_id: 0,
@@ -64,10 +61,14 @@ impl Fluid {
         self.v.push(v);
         self.rho.push(rest_density);
         self.p.push(0.0);
-        self.a.push(Vec2::ZERO);
         self.id.push(self.next_id);
         self.next_id += 1;
         true
+    }
+
+    /// Largest particle speed, m/s.
+    pub fn max_speed(&self) -> Real {
+        crate::math::max_length(&self.v)
     }
 
     /// Reorders every array by `order` (slot k ← old index order[k]).
@@ -77,11 +78,10 @@ impl Fluid {
         permute(&mut self.rho, &mut self.scratch_r, order);
         permute(&mut self.p, &mut self.scratch_r, order);
         permute(&mut self.id, &mut self.scratch_u, order);
-        // `a` is recomputed every substep before use.
     }
 
     pub fn bytes(&self) -> usize {
-        (self.x.capacity() + self.v.capacity() + self.a.capacity() + self.scratch_v.capacity()) * 8
+        (self.x.capacity() + self.v.capacity() + self.scratch_v.capacity()) * 8
             + (self.rho.capacity() + self.p.capacity() + self.scratch_r.capacity()) * 4
             + (self.id.capacity() + self.scratch_u.capacity()) * 4
     }

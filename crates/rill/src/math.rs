@@ -66,6 +66,13 @@ impl Vec2 {
     }
 }
 
+/// Largest length in `v` (0 for none).
+pub fn max_length(v: &[Vec2]) -> Real {
+    v.iter()
+        .fold(0.0, |m: Real, x| m.max(x.length_squared()))
+        .sqrt()
+}
+
 impl Add for Vec2 {
     type Output = Vec2;
     #[inline(always)]

@@ -53,30 +53,13 @@ pub fn main_body(w: &World, link: Real) -> Vec<bool> {
         }
         i
     }
-    if n == 0 {
-        return Vec::new();
-    }
     // Its own grid: the solver's lists may be stale (after a burst).
-    let (lo, hi) =
-        f.x.iter()
-            .fold((f.x[0], f.x[0]), |(a, b), p| (a.min(*p), b.max(*p)));
-    let mut g = Grid::new(lo, hi, cell_at_least(link, lo, hi));
-    g.sort(&f.x);
-    let l2 = link * link;
-    for k in 0..n {
-        let i = g.order[k] as usize;
-        g.for_each_neighbour_range(f.x[i], |r| {
-            for &j in &g.order[r] {
-                let j = j as usize;
-                if j > i && (f.x[i] - f.x[j]).length_squared() < l2 {
-                    let (a, b) = (find(&mut parent, i as u32), find(&mut parent, j as u32));
-                    if a != b {
-                        parent[a.max(b) as usize] = a.min(b);
-                    }
-                }
-            }
-        });
-    }
+    for_each_pair_within(&f.x, link, |i, j| {
+        let (a, b) = (find(&mut parent, i as u32), find(&mut parent, j as u32));
+        if a != b {
+            parent[a.max(b) as usize] = a.min(b);
+        }
+    });
     let mut size = vec![0u32; n];
     for i in 0..n {
         let r = find(&mut parent, i as u32);
@@ -90,11 +73,31 @@ pub fn main_body(w: &World, link: Real) -> Vec<bool> {
         .collect()
 }
 
-/// A cell size ≥ `r` that keeps a measurement grid over `[lo, hi]` within
-/// 2048 × 2048 cells, however far a droplet has flown.
-fn cell_at_least(r: Real, lo: Vec2, hi: Vec2) -> Real {
-    let extent = (hi.x - lo.x).max(hi.y - lo.y);
-    r.max(extent / 2048.0)
+/// Calls `f(i, j)` once for every pair i < j of points closer than
+/// `radius`, through a grid of its own (cells no smaller than `radius`,
+/// and at most 2048 × 2048 of them however far a droplet has flown).
+fn for_each_pair_within(x: &[Vec2], radius: Real, mut f: impl FnMut(usize, usize)) {
+    if x.is_empty() {
+        return;
+    }
+    let (lo, hi) = x
+        .iter()
+        .fold((x[0], x[0]), |(a, b), p| (a.min(*p), b.max(*p)));
+    let cell = radius.max((hi.x - lo.x).max(hi.y - lo.y) / 2048.0);
+    let mut g = Grid::new(lo, hi, cell);
+    g.sort(x);
+    let r2 = radius * radius;
+    for &i in &g.order {
+        let i = i as usize;
+        g.for_each_neighbour_range(x[i], |r| {
+            for &j in &g.order[r] {
+                let j = j as usize;
+                if j > i && (x[i] - x[j]).length_squared() < r2 {
+                    f(i, j);
+                }
+            }
+        });
+    }
 }
 
 /// Dam-break front: the largest x of the main body, m.
@@ -147,27 +150,11 @@ pub fn median_neighbour_count(w: &World, radius: Real) -> f64 {
     if x.is_empty() {
         return 0.0;
     }
-    let (lo, hi) = x
-        .iter()
-        .fold((x[0], x[0]), |(a, b), p| (a.min(*p), b.max(*p)));
-    let mut g = Grid::new(lo, hi, cell_at_least(radius, lo, hi));
-    g.sort(x);
-    let sorted: Vec<Vec2> = g.order.iter().map(|&o| x[o as usize]).collect();
-    let mut counts: Vec<u32> = sorted
-        .iter()
-        .enumerate()
-        .map(|(i, &p)| {
-            let mut c = 0;
-            g.for_each_neighbour_range(p, |r| {
-                for j in r {
-                    if j != i && (sorted[j] - p).length_squared() < radius * radius {
-                        c += 1;
-                    }
-                }
-            });
-            c
-        })
-        .collect();
+    let mut counts = vec![0u32; x.len()];
+    for_each_pair_within(x, radius, |i, j| {
+        counts[i] += 1;
+        counts[j] += 1;
+    });
     counts.sort_unstable();
     let n = counts.len();
     if n % 2 == 1 {

@@ -51,9 +51,6 @@ impl NeighbourList {
             .zip(self.grad[r].iter())
             .map(|(&j, &g)| (j as usize, g))
     }
-    pub fn count(&self, i: usize) -> usize {
-        (self.start[i + 1] - self.start[i]) as usize
-    }
     fn bytes(&self) -> usize {
         self.start.capacity() * 4 + self.index.capacity() * 4 + self.grad.capacity() * 8
     }

@@ -25,27 +25,6 @@ pub fn map<T: Send, F: Fn(usize) -> T + Sync + Send>(out: &mut [T], f: F) {
     out.iter_mut().enumerate().for_each(|(i, o)| *o = f(i));
 }
 
-/// `(a[i], b[i]) = f(i)` for every i.
-#[inline]
-pub fn map2<A: Send, B: Send, F: Fn(usize) -> (A, B) + Sync + Send>(
-    a: &mut [A],
-    b: &mut [B],
-    f: F,
-) {
-    debug_assert_eq!(a.len(), b.len());
-    #[cfg(feature = "parallel")]
-    a.par_iter_mut()
-        .zip(b.par_iter_mut())
-        .with_min_len(MIN_LEN)
-        .enumerate()
-        .for_each(|(i, (x, y))| (*x, *y) = f(i));
-    #[cfg(not(feature = "parallel"))]
-    a.iter_mut()
-        .zip(b.iter_mut())
-        .enumerate()
-        .for_each(|(i, (x, y))| (*x, *y) = f(i));
-}
-
 /// `f(i, &mut a[i])` for every i (update in place).
 #[inline]
 pub fn update<A: Send, F: Fn(usize, &mut A) + Sync + Send>(a: &mut [A], f: F) {

@@ -196,18 +196,7 @@ impl Sim {
 
     /// Largest particle speed, m/s.
     pub fn max_speed(&self) -> Real {
-        self.fluid
-            .v
-            .iter()
-            .fold(0.0, |m: Real, v| m.max(v.length_squared()))
-            .sqrt()
-    }
-
-    /// Largest magnitude in `a`, m/s².
-    pub fn max_magnitude(a: &[Vec2]) -> Real {
-        a.iter()
-            .fold(0.0, |m: Real, v| m.max(v.length_squared()))
-            .sqrt()
+        self.fluid.max_speed()
     }
 
     /// Stage: the substep length from the stability limits (validation.md,

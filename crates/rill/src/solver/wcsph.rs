@@ -14,7 +14,7 @@
 
 use super::{PressureSolver, SubstepStats};
 use crate::def::EquationOfState;
-use crate::math::{Real, Vec2};
+use crate::math::{max_length, Real, Vec2};
 use crate::neighbourhood::at;
 use crate::par;
 use crate::sim::Sim;
@@ -89,7 +89,7 @@ impl PressureSolver for Wcsph {
         let (h, c0, cfl) = (sim.params.h, sim.params.sound_speed, sim.params.cfl);
         let dt = sim.substep_length(
             cfl * h / (c0 + sim.max_speed()),
-            Sim::max_magnitude(&sim.acc),
+            max_length(&sim.acc),
             remaining,
         );
         let acc = &sim.acc;
@@ -105,7 +105,7 @@ impl PressureSolver for Wcsph {
 
     fn stable_dt(&self, sim: &Sim) -> Real {
         let (h, c0, cfl) = (sim.params.h, sim.params.sound_speed, sim.params.cfl);
-        let a_max = Sim::max_magnitude(&sim.acc).max(sim.params.gravity.length());
+        let a_max = max_length(&sim.acc).max(sim.params.gravity.length());
         sim.stability_limit(cfl * h / (c0 + sim.max_speed()), a_max)
     }
 
