@@ -18,6 +18,7 @@
 //! checks each particle's path against the wall segments near it and puts a
 //! particle that crossed one back on the fluid side, counting it.
 
+use crate::container::Container;
 use crate::geometry::{path_hits_segment, point_in_polygon, Segment};
 use crate::grid::{permute, Grid};
 use crate::kernel::{KernelKind, SmoothingKernel};
@@ -29,29 +30,72 @@ use std::collections::BTreeMap;
 pub struct Boundary {
     /// Positions in m.
     pub x: Vec<Vec2>,
-    /// Velocities in m/s (zero for static walls).
+    /// Velocities in m/s: the velocity of the wall they belong to.
     pub v: Vec<Vec2>,
     /// Ψ_b = ρ₀ V_b in kg/m (mass per unit depth in 2D).
     pub psi: Vec<Real>,
     /// Pressure extrapolated from the fluid (Adami et al. 2012), Pa; see
     /// [`Boundary::extrapolate_pressure`].
     pub p: Vec<Real>,
+    /// Position in the owning container's local frame (scale 1), m.
+    pub local: Vec<Vec2>,
+    /// Ψ_b at the scale the boundary was sampled at.
+    pub psi0: Vec<Real>,
+    /// Index of the owning container.
+    pub owner: Vec<u16>,
     pub grid: Grid,
+    scratch_v: Vec<Vec2>,
+    scratch_r: Vec<Real>,
+    scratch_u: Vec<u16>,
 }
 
-/// One wall outline, already checked, with its edges fluid-on-the-left.
+/// One wall outline in the frame it is sampled in, with its edges
+/// fluid-on-the-left.
 #[derive(Clone, Debug)]
 pub struct Outline {
     pub vertices: Vec<Vec2>,
     pub closed: bool,
-    pub segments: Vec<Segment>,
+    /// Every edge, openings included: the outline's sides.
+    pub edges: Vec<Segment>,
+    /// The parts of the edges that are walls.
+    pub walls: Vec<Segment>,
+    /// The parts that are open outlets.
+    pub openings: Vec<Segment>,
+}
+
+fn distance_to(segs: &[Segment], p: Vec2) -> Real {
+    segs.iter()
+        .map(|s| (p - s.closest_point(p)).length())
+        .fold(Real::INFINITY, Real::min)
 }
 
 impl Outline {
-    /// Signed distance to the outline, positive on the fluid side.
-    fn signed_distance(&self, p: Vec2) -> Real {
+    /// The outline of `c` scaled by `scale` (its local frame, stretched).
+    pub fn of(c: &Container, scale: Real) -> Outline {
+        let sc = |v: &[Segment]| -> Vec<Segment> {
+            v.iter()
+                .map(|s| Segment {
+                    a: s.a * scale,
+                    b: s.b * scale,
+                })
+                .collect()
+        };
+        Outline {
+            vertices: c.local.iter().map(|p| *p * scale).collect(),
+            closed: c.closed,
+            edges: sc(&c.edges),
+            walls: sc(&c.walls),
+            openings: sc(&c.openings),
+        }
+    }
+
+    /// Is `p` on the fluid side of the outline?
+    fn fluid_side(&self, p: Vec2) -> bool {
+        if self.closed {
+            return point_in_polygon(p, &self.vertices);
+        }
         let mut best = (Real::INFINITY, 0.0 as Real);
-        for s in &self.segments {
+        for s in &self.edges {
             let d = (p - s.closest_point(p)).length();
             // Equal distances happen at shared vertices: the edge that sees
             // the point more squarely decides the side.
@@ -60,98 +104,98 @@ impl Outline {
                 best = (d, side);
             }
         }
-        let fluid_side = if self.closed {
-            point_in_polygon(p, &self.vertices)
-        } else {
-            best.1 >= 0.0
-        };
-        if fluid_side {
-            best.0
-        } else {
-            -best.0
-        }
+        best.1 >= 0.0
     }
 }
 
 impl Boundary {
-    /// Samples the walls of `outlines` on the lattice `origin + (i+½, j+½)·dx`
-    /// and computes Akinci volumes.
+    /// Samples the walls of every container, each in its own frame at its
+    /// current scale, on the lattice `origin + (i+½, j+½)·dx` carried into
+    /// that frame, and computes Akinci volumes.
     pub fn sample(
-        outlines: &[Outline],
+        containers: &mut [Container],
         origin: Vec2,
         dx: Real,
         rest_density: Real,
         kernel: KernelKind,
         support: Real,
-        mut grid: Grid,
+        grid: Grid,
     ) -> Boundary {
-        // Boundary particles: solid-side lattice points within one support
-        // of the wall. Volume sums also count lattice points one further
-        // support out, on both sides, as if the lattice continued, so the
-        // wall particles' volumes are not inflated by the band's own edges.
-        let thickness = support;
-        let reach = 2.0 * support;
-        let mut points: BTreeMap<(i64, i64), bool> = BTreeMap::new();
-        let to_lattice = |p: Vec2| ((p.x - origin.x) / dx - 0.5, (p.y - origin.y) / dx - 0.5);
-        for o in outlines {
-            for s in &o.segments {
-                let lo = s.a.min(s.b) - Vec2::new(reach, reach);
-                let hi = s.a.max(s.b) + Vec2::new(reach, reach);
-                let (i0, j0) = to_lattice(lo);
-                let (i1, j1) = to_lattice(hi);
-                for j in (j0.floor() as i64)..=(j1.ceil() as i64) {
-                    for i in (i0.floor() as i64)..=(i1.ceil() as i64) {
-                        let p = origin + Vec2::new((i as Real + 0.5) * dx, (j as Real + 0.5) * dx);
-                        if (p - s.closest_point(p)).length() > reach {
-                            continue;
-                        }
-                        let d = o.signed_distance(p);
-                        let solid = d < 0.0 && -d <= thickness;
-                        let e = points.entry((i, j)).or_insert(false);
-                        *e |= solid;
-                    }
-                }
+        let mut b = Boundary {
+            x: Vec::new(),
+            v: Vec::new(),
+            psi: Vec::new(),
+            p: Vec::new(),
+            local: Vec::new(),
+            psi0: Vec::new(),
+            owner: Vec::new(),
+            grid,
+            scratch_v: Vec::new(),
+            scratch_r: Vec::new(),
+            scratch_u: Vec::new(),
+        };
+        for (ci, c) in containers.iter_mut().enumerate() {
+            let s = c.pose.scale;
+            c.sampled_scale = s;
+            c.rebuild_guard(dx, support);
+            let outline = Outline::of(c, s);
+            let o = c.pose.inverse(origin) * s;
+            let (pts, psi) = sample_outline(&outline, o, dx, rest_density, kernel, support);
+            for (p, ps) in pts.into_iter().zip(psi) {
+                let l = p / s;
+                b.local.push(l);
+                b.psi0.push(ps);
+                b.psi.push(ps);
+                b.owner.push(ci as u16);
+                b.x.push(c.pose.apply(l));
+                b.v.push(c.rate.velocity_at(&c.pose, c.pose.apply(l)));
             }
         }
-        let all: Vec<(Vec2, bool)> = points
-            .iter()
-            .map(|(&(i, j), &solid)| {
-                (
-                    origin + Vec2::new((i as Real + 0.5) * dx, (j as Real + 0.5) * dx),
-                    solid,
-                )
-            })
-            .collect();
-        let mut x: Vec<Vec2> = all.iter().filter(|(_, s)| *s).map(|(p, _)| *p).collect();
-        grid.sort(&x);
-        let mut scratch = Vec::new();
-        let order = grid.order.clone();
-        permute(&mut x, &mut scratch, &order);
-        // Volumes: sum over every band point (solid or virtual) near b.
-        let mut vgrid = grid.clone();
-        let band: Vec<Vec2> = all.iter().map(|(p, _)| *p).collect();
-        vgrid.sort(&band);
-        let band_sorted: Vec<Vec2> = vgrid.order.iter().map(|&o| band[o as usize]).collect();
-        let r2max = support * support;
-        let psi = crate::with_kernel!(kernel, support, |k| {
-            x.iter()
-                .map(|&xb| {
-                    let mut sum = 0.0;
-                    vgrid.for_each_neighbour_range(xb, |r| {
-                        for xk in &band_sorted[r] {
-                            let r2 = (xb - *xk).length_squared();
-                            if r2 < r2max {
-                                sum += k.w(r2.sqrt());
-                            }
-                        }
-                    });
-                    rest_density / sum
-                })
-                .collect::<Vec<Real>>()
-        });
-        let v = vec![Vec2::ZERO; x.len()];
-        let p = vec![0.0; x.len()];
-        Boundary { x, v, psi, p, grid }
+        b.p = vec![0.0; b.x.len()];
+        b.sort();
+        b
+    }
+
+    /// Sorts the particles into grid-cell order.
+    fn sort(&mut self) {
+        self.grid.sort(&self.x);
+        let order = &self.grid.order;
+        permute(&mut self.x, &mut self.scratch_v, order);
+        permute(&mut self.v, &mut self.scratch_v, order);
+        permute(&mut self.local, &mut self.scratch_v, order);
+        permute(&mut self.psi, &mut self.scratch_r, order);
+        permute(&mut self.psi0, &mut self.scratch_r, order);
+        permute(&mut self.p, &mut self.scratch_r, order);
+        permute(&mut self.owner, &mut self.scratch_u, order);
+    }
+
+    /// Moves the particles of every container to its pose and gives them
+    /// its velocity; `moved[c]` says which containers to update.
+    pub fn follow(&mut self, containers: &[Container], moved: &[bool]) {
+        for b in 0..self.x.len() {
+            let ci = self.owner[b] as usize;
+            if !moved[ci] {
+                continue;
+            }
+            let c = &containers[ci];
+            let x = c.pose.apply(self.local[b]);
+            self.x[b] = x;
+            self.v[b] = c.rate.velocity_at(&c.pose, x);
+            let r = c.pose.scale / c.sampled_scale;
+            self.psi[b] = self.psi0[b] * r * r;
+        }
+        self.sort();
+    }
+
+    /// Replaces the grid (when the domain grows) and re-sorts.
+    pub fn set_grid(&mut self, grid: Grid) {
+        self.grid = grid;
+        self.sort();
+    }
+
+    /// Largest wall speed, m/s.
+    pub fn max_speed(&self) -> Real {
+        crate::math::max_length(&self.v)
     }
 
     /// Wall pressure by the generalised wall condition of Adami, Hu & Adams
@@ -239,8 +283,94 @@ impl Boundary {
         self.x.is_empty()
     }
     pub fn bytes(&self) -> usize {
-        self.x.capacity() * 8 + self.v.capacity() * 8 + self.psi.capacity() * 4
+        (self.x.capacity() + self.v.capacity() + self.local.capacity() + self.scratch_v.capacity())
+            * 8
+            + (self.psi.capacity()
+                + self.psi0.capacity()
+                + self.p.capacity()
+                + self.scratch_r.capacity())
+                * 4
+            + (self.owner.capacity() + self.scratch_u.capacity()) * 2
     }
+}
+
+/// Boundary particles of one outline: solid-side lattice points within one
+/// kernel support of a wall (not of an opening), with their Akinci masses
+/// Ψ_b = ρ₀ / Σ_k W_bk. Volume sums also count lattice points one further
+/// support out, on both sides, as if the lattice continued, so the wall
+/// particles' volumes are not inflated by the band's own edges.
+fn sample_outline(
+    o: &Outline,
+    origin: Vec2,
+    dx: Real,
+    rest_density: Real,
+    kernel: KernelKind,
+    support: Real,
+) -> (Vec<Vec2>, Vec<Real>) {
+    let thickness = support;
+    let reach = 2.0 * support;
+    let mut points: BTreeMap<(i64, i64), bool> = BTreeMap::new();
+    let to_lattice = |p: Vec2| ((p.x - origin.x) / dx - 0.5, (p.y - origin.y) / dx - 0.5);
+    let at = |i: i64, j: i64| origin + Vec2::new((i as Real + 0.5) * dx, (j as Real + 0.5) * dx);
+    for s in &o.walls {
+        let lo = s.a.min(s.b) - Vec2::new(reach, reach);
+        let hi = s.a.max(s.b) + Vec2::new(reach, reach);
+        let (i0, j0) = to_lattice(lo);
+        let (i1, j1) = to_lattice(hi);
+        for j in (j0.floor() as i64)..=(j1.ceil() as i64) {
+            for i in (i0.floor() as i64)..=(i1.ceil() as i64) {
+                let p = at(i, j);
+                if (p - s.closest_point(p)).length() > reach {
+                    continue;
+                }
+                let e = points.entry((i, j)).or_insert(false);
+                if *e {
+                    continue;
+                }
+                let d_wall = distance_to(&o.walls, p);
+                // Under an opening the nearest part of the outline is the
+                // opening: no wall particle there.
+                let solid = d_wall <= thickness
+                    && d_wall <= distance_to(&o.openings, p)
+                    && !o.fluid_side(p);
+                *e = solid;
+            }
+        }
+    }
+    let all: Vec<(Vec2, bool)> = points
+        .iter()
+        .map(|(&(i, j), &solid)| (at(i, j), solid))
+        .collect();
+    let x: Vec<Vec2> = all.iter().filter(|(_, s)| *s).map(|(p, _)| *p).collect();
+    if x.is_empty() {
+        return (x, Vec::new());
+    }
+    // Volumes: sum over every band point (solid or virtual) near b.
+    let band: Vec<Vec2> = all.iter().map(|(p, _)| *p).collect();
+    let (lo, hi) = band
+        .iter()
+        .fold((band[0], band[0]), |(a, b), p| (a.min(*p), b.max(*p)));
+    let mut vgrid = Grid::new(lo, hi, support);
+    vgrid.sort(&band);
+    let band_sorted: Vec<Vec2> = vgrid.order.iter().map(|&o| band[o as usize]).collect();
+    let r2max = support * support;
+    let psi = crate::with_kernel!(kernel, support, |k| {
+        x.iter()
+            .map(|&xb| {
+                let mut sum = 0.0;
+                vgrid.for_each_neighbour_range(xb, |r| {
+                    for xk in &band_sorted[r] {
+                        let r2 = (xb - *xk).length_squared();
+                        if r2 < r2max {
+                            sum += k.w(r2.sqrt());
+                        }
+                    }
+                });
+                rest_density / sum
+            })
+            .collect::<Vec<Real>>()
+    });
+    (x, psi)
 }
 
 /// Finds particles whose path crossed a wall and puts them back.

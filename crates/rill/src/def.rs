@@ -160,34 +160,380 @@ impl Default for SolverDef {
     }
 }
 
-/// A wall outline. Closed outlines are containers (fluid inside); open ones
-/// keep the fluid on the left of travel from first to last vertex.
+/// A preset container shape, in its local frame: centred on the middle of
+/// its bounding box, floor down. Named in scene files, e.g.
+/// `"shape": {"rect": {"width": 0.3, "height": 0.4}}`. Lengths in m.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(rename_all = "snake_case", deny_unknown_fields)
+)]
+pub enum ShapeDef {
+    /// A rectangular tank: width × height.
+    Rect { width: Real, height: Real },
+    /// The axial cross-section of an upright cylinder (width = its
+    /// diameter), with a round bottom (default) or a flat one.
+    Cylinder {
+        width: Real,
+        height: Real,
+        #[cfg_attr(feature = "serde", serde(default = "default_true"))]
+        round_bottom: bool,
+    },
+    /// A cone frustum standing on its small end (a funnel), with an
+    /// optional opening of `opening` m at the bottom (default 0: closed).
+    Cone {
+        top_width: Real,
+        bottom_width: Real,
+        height: Real,
+        #[cfg_attr(feature = "serde", serde(default))]
+        opening: Real,
+    },
+    /// A basin width × height whose left part is an inclined ramp of
+    /// `length` m at `angle_deg` degrees above the floor, running down from
+    /// the left wall.
+    Ramp {
+        width: Real,
+        height: Real,
+        length: Real,
+        angle_deg: Real,
+    },
+}
+
+/// An opening in a container's wall (a drain or a slot): particles pass
+/// through it, and the ones that leave the domain are removed and counted
+/// as outflow.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct OutletDef {
+    /// Centre, in the container's local frame, m: the nearest point of the
+    /// outline (within one particle spacing of it).
+    pub at: [Real; 2],
+    /// Width along the outline, m (local, at scale 1); range [spacing, half
+    /// the outline's length].
+    pub width: Real,
+    /// Default true.
+    #[cfg_attr(feature = "serde", serde(default = "default_true"))]
+    pub open: bool,
+}
+
+/// A container: a preset `shape` or an `outline` polygon, in its local
+/// frame, placed at `position`, tilted and scaled. Closed outlines hold the
+/// fluid inside; open ones keep it on the left of travel from the first
+/// vertex to the last.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct ContainerDef {
-    /// Vertices, m.
+    /// A preset; exactly one of `shape` and `outline` is given.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub shape: Option<ShapeDef>,
+    /// Vertices in the local frame, m (with the default pose, the world).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty")
+    )]
     pub outline: Vec<[Real; 2]>,
-    /// Default true.
+    /// Default true. A preset with `closed: false` has no lid (its top edge).
     #[cfg_attr(feature = "serde", serde(default = "default_true"))]
     pub closed: bool,
+    /// Where the local origin is, m. Default [0, 0].
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub position: [Real; 2],
+    /// Tilt, degrees counter-clockwise about the local origin. Default 0;
+    /// range [−180, 180].
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub tilt_deg: Real,
+    /// Scale of the local outline. Default 1; range [0.5, 2].
+    #[cfg_attr(feature = "serde", serde(default = "default_one"))]
+    pub scale: Real,
+    /// Fastest tilt while running, degrees/s. Default 90; range [1, 720].
+    #[cfg_attr(feature = "serde", serde(default = "default_tilt_rate"))]
+    pub tilt_rate_deg: Real,
+    /// Openings in the walls.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty")
+    )]
+    pub outlets: Vec<OutletDef>,
+    /// Pressure probes in the local frame, m.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty")
+    )]
+    pub probes: Vec<[Real; 2]>,
 }
 
 #[cfg(feature = "serde")]
 fn default_true() -> bool {
     true
 }
+#[cfg(feature = "serde")]
+fn default_one() -> Real {
+    1.0
+}
+#[cfg(feature = "serde")]
+fn default_tilt_rate() -> Real {
+    90.0
+}
+
+impl Default for ContainerDef {
+    fn default() -> Self {
+        ContainerDef {
+            shape: None,
+            outline: Vec::new(),
+            closed: true,
+            position: [0.0, 0.0],
+            tilt_deg: 0.0,
+            scale: 1.0,
+            tilt_rate_deg: 90.0,
+            outlets: Vec::new(),
+            probes: Vec::new(),
+        }
+    }
+}
 
 impl ContainerDef {
-    /// Axis-aligned closed box.
+    /// Axis-aligned closed box, in world coordinates.
     pub fn rect(min: [Real; 2], max: [Real; 2]) -> Self {
         ContainerDef {
             outline: vec![min, [max[0], min[1]], max, [min[0], max[1]]],
-            closed: true,
+            ..ContainerDef::default()
         }
     }
-    pub fn vertices(&self) -> Vec<Vec2> {
+    /// A preset placed with its middle at `position`.
+    pub fn preset(shape: ShapeDef, position: [Real; 2]) -> Self {
+        ContainerDef {
+            shape: Some(shape),
+            position,
+            ..ContainerDef::default()
+        }
+    }
+    /// Local vertices, m: the preset's (without its lid if open) or the
+    /// outline's.
+    pub fn local_outline(&self) -> Vec<Vec2> {
+        match &self.shape {
+            Some(s) => {
+                let mut v = crate::container::preset_outline(s);
+                if !self.closed {
+                    // Presets end with the lid's two corners (top right, top
+                    // left); without the lid the polyline runs from the top
+                    // left corner round to the top right, fluid on its left.
+                    let top_left = v.pop().unwrap_or(Vec2::ZERO);
+                    v.insert(0, top_left);
+                }
+                v
+            }
+            None => self.vertices_local(),
+        }
+    }
+    fn vertices_local(&self) -> Vec<Vec2> {
         self.outline.iter().map(|p| Vec2::new(p[0], p[1])).collect()
+    }
+    /// The starting pose.
+    pub fn pose(&self) -> crate::container::Pose {
+        crate::container::Pose {
+            position: Vec2::new(self.position[0], self.position[1]),
+            angle: self.tilt_deg.to_radians(),
+            scale: self.scale,
+        }
+    }
+    /// Outlets, the preset's own (the cone's opening) included.
+    pub fn all_outlets(&self) -> Vec<OutletDef> {
+        let mut o = self
+            .shape
+            .as_ref()
+            .map(crate::container::preset_outlets)
+            .unwrap_or_default();
+        o.extend(self.outlets.iter().cloned());
+        o
+    }
+    /// World vertices at the starting pose.
+    pub fn vertices(&self) -> Vec<Vec2> {
+        let pose = self.pose();
+        self.local_outline()
+            .into_iter()
+            .map(|p| pose.apply(p))
+            .collect()
+    }
+
+    fn validate_shape(&self, field: &str, dx: Real) -> Result<(), DefError> {
+        let pos = |name: &str, v: Real| {
+            check_range(&format!("{field}.shape.{name}"), v, 4.0 * dx, 1e3, "m")
+        };
+        match (&self.shape, self.outline.is_empty()) {
+            (Some(_), false) => {
+                return Err(err(field, "give either `shape` or `outline`, not both"))
+            }
+            (None, true) => return Err(err(field, "needs a `shape` or an `outline`")),
+            (None, false) => return Ok(()),
+            (Some(_), true) => {}
+        }
+        match *self.shape.as_ref().expect("checked above") {
+            ShapeDef::Rect { width, height } | ShapeDef::Cylinder { width, height, .. } => {
+                pos("width", width)?;
+                pos("height", height)?;
+            }
+            ShapeDef::Cone {
+                top_width,
+                bottom_width,
+                height,
+                opening,
+            } => {
+                pos("top_width", top_width)?;
+                pos("height", height)?;
+                check_range(
+                    &format!("{field}.shape.bottom_width"),
+                    bottom_width,
+                    0.0,
+                    1e3,
+                    "m",
+                )?;
+                if bottom_width < 2.0 * dx {
+                    return Err(err(
+                        format!("{field}.shape.bottom_width"),
+                        format!(
+                            "{bottom_width} m is narrower than two particle spacings ({} m)",
+                            2.0 * dx
+                        ),
+                    ));
+                }
+                check_range(
+                    &format!("{field}.shape.opening"),
+                    opening,
+                    0.0,
+                    bottom_width,
+                    "m",
+                )?;
+                if opening > 0.0 && opening < dx {
+                    return Err(err(
+                        format!("{field}.shape.opening"),
+                        format!("{opening} m is narrower than one particle spacing ({dx} m): use 0 for no opening"),
+                    ));
+                }
+            }
+            ShapeDef::Ramp {
+                width,
+                height,
+                length,
+                angle_deg,
+            } => {
+                pos("width", width)?;
+                pos("height", height)?;
+                pos("length", length)?;
+                check_range(
+                    &format!("{field}.shape.angle_deg"),
+                    angle_deg,
+                    5.0,
+                    80.0,
+                    "°",
+                )?;
+                let t = angle_deg.to_radians();
+                if length * t.cos() >= width - 2.0 * dx || length * t.sin() >= height - 2.0 * dx {
+                    return Err(err(
+                        format!("{field}.shape.length"),
+                        format!(
+                            "a {length} m ramp at {angle_deg}° spans {:.3} m × {:.3} m and does not fit in the {width} m × {height} m basin",
+                            length * t.cos(),
+                            length * t.sin()
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks the container; `field` is its path, e.g. `containers[0]`.
+    pub fn validate(&self, field: &str, dx: Real) -> Result<(), DefError> {
+        self.validate_shape(field, dx)?;
+        for (k, p) in self.outline.iter().enumerate() {
+            for (a, &v) in p.iter().enumerate() {
+                check_range(&format!("{field}.outline[{k}][{a}]"), v, -1e4, 1e4, "m")?;
+            }
+        }
+        for a in 0..2 {
+            check_range(
+                &format!("{field}.position[{a}]"),
+                self.position[a],
+                -1e4,
+                1e4,
+                "m",
+            )?;
+        }
+        check_range(
+            &format!("{field}.tilt_deg"),
+            self.tilt_deg,
+            -180.0,
+            180.0,
+            "°",
+        )?;
+        check_range(
+            &format!("{field}.scale"),
+            self.scale,
+            crate::container::MIN_SCALE,
+            crate::container::MAX_SCALE,
+            "",
+        )?;
+        check_range(
+            &format!("{field}.tilt_rate_deg"),
+            self.tilt_rate_deg,
+            1.0,
+            720.0,
+            "°/s",
+        )?;
+        let local = self.local_outline();
+        let what = if self.shape.is_some() {
+            "shape"
+        } else {
+            "outline"
+        };
+        let segs = outline_segments(&local, self.closed)
+            .map_err(|e| err(format!("{field}.{what}"), e.to_string()))?;
+        if self.closed {
+            let area = crate::geometry::signed_area(&local).abs() * self.scale * self.scale;
+            if area < 4.0 * dx * dx {
+                return Err(err(
+                    format!("{field}.{what}"),
+                    "is smaller than a few particles",
+                ));
+            }
+        }
+        let perimeter: Real = segs.iter().map(|s| s.length()).sum();
+        for (k, o) in self.all_outlets().iter().enumerate() {
+            let f = format!("{field}.outlets[{k}]");
+            for a in 0..2 {
+                check_range(&format!("{f}.at[{a}]"), o.at[a], -1e4, 1e4, "m")?;
+            }
+            check_range(&format!("{f}.width"), o.width, dx, 0.5 * perimeter, "m")?;
+            let at = Vec2::new(o.at[0], o.at[1]);
+            let d = segs
+                .iter()
+                .map(|s| (at - s.closest_point(at)).length())
+                .fold(Real::INFINITY, Real::min);
+            if d > dx {
+                return Err(err(
+                    format!("{f}.at"),
+                    format!("({}, {}) m is {d:.4} m from the outline: an outlet must be on a wall (within one spacing, {dx} m)", o.at[0], o.at[1]),
+                ));
+            }
+        }
+        for (k, p) in self.probes.iter().enumerate() {
+            for (a, &v) in p.iter().enumerate() {
+                check_range(&format!("{field}.probes[{k}][{a}]"), v, -1e4, 1e4, "m")?;
+            }
+            if self.closed && !crate::geometry::point_in_polygon(Vec2::new(p[0], p[1]), &local) {
+                return Err(err(
+                    format!("{field}.probes[{k}]"),
+                    "is outside the container",
+                ));
+            }
+        }
+        Ok(())
     }
 }
 
@@ -331,6 +677,31 @@ pub const MAX_PARTICLES: u32 = 4_000_000;
 /// Hard cap on neighbour-grid cells (4096²).
 pub const MAX_GRID_CELLS: u64 = 1 << 24;
 
+/// Refuses a neighbour grid over `[lo, hi]` (cells one `support` wide, plus
+/// the margins) that would not fit in memory.
+pub fn check_grid_size(
+    field: &str,
+    lo: Vec2,
+    hi: Vec2,
+    support: Real,
+    spacing: Real,
+) -> Result<(), DefError> {
+    let cells = ((hi.x - lo.x) / support + 5.0) as f64 * ((hi.y - lo.y) / support + 5.0) as f64;
+    if cells > MAX_GRID_CELLS as f64 {
+        return Err(err(
+            field,
+            format!(
+                "span {:.3} m × {:.3} m, {:.0} grid cells at spacing {} m (at most {MAX_GRID_CELLS}): use a coarser spacing or smaller containers",
+                hi.x - lo.x,
+                hi.y - lo.y,
+                cells,
+                spacing
+            ),
+        ));
+    }
+    Ok(())
+}
+
 impl BlockDef {
     /// Lattice points of the block at spacing `dx`.
     pub fn lattice(&self, dx: Real) -> impl Iterator<Item = Vec2> + '_ {
@@ -417,55 +788,12 @@ impl SceneDef {
             return Err(err("containers", "at least one container is needed"));
         }
         for (i, c) in self.containers.iter().enumerate() {
-            for (k, p) in c.outline.iter().enumerate() {
-                for (a, &v) in p.iter().enumerate() {
-                    check_range(
-                        &format!("containers[{i}].outline[{k}][{a}]"),
-                        v,
-                        -1e4,
-                        1e4,
-                        "m",
-                    )?;
-                }
-            }
-            outline_segments(&c.vertices(), c.closed)
-                .map_err(|e| err(format!("containers[{i}].outline"), e.to_string()))?;
-            if c.closed {
-                let area = crate::geometry::signed_area(&c.vertices()).abs();
-                if area < 4.0 * f.spacing * f.spacing {
-                    return Err(err(
-                        format!("containers[{i}].outline"),
-                        "is smaller than a few particles",
-                    ));
-                }
-            }
+            c.validate(&format!("containers[{i}]"), f.spacing)?;
         }
         // The neighbour grid covers the containers with cells one kernel
         // support wide; refuse a world whose grid would not fit in memory.
-        let (lo, hi) = self.containers.iter().flat_map(|c| c.outline.iter()).fold(
-            ([Real::MAX; 2], [Real::MIN; 2]),
-            |(lo, hi), p| {
-                (
-                    [lo[0].min(p[0]), lo[1].min(p[1])],
-                    [hi[0].max(p[0]), hi[1].max(p[1])],
-                )
-            },
-        );
-        let support = f.support_ratio * f.spacing;
-        let cells =
-            ((hi[0] - lo[0]) / support + 5.0) as f64 * ((hi[1] - lo[1]) / support + 5.0) as f64;
-        if cells > MAX_GRID_CELLS as f64 {
-            return Err(err(
-                "containers",
-                format!(
-                    "span {:.3} m × {:.3} m, {:.0} grid cells at spacing {} m (at most {MAX_GRID_CELLS}): use a coarser spacing or smaller containers",
-                    hi[0] - lo[0],
-                    hi[1] - lo[1],
-                    cells,
-                    f.spacing
-                ),
-            ));
-        }
+        let (lo, hi) = self.containers_bounds();
+        check_grid_size("containers", lo, hi, f.support_ratio * f.spacing, f.spacing)?;
         for (i, b) in self.blocks.iter().enumerate() {
             for a in 0..2 {
                 check_range(&format!("blocks[{i}].min[{a}]"), b.min[a], -1e4, 1e4, "m")?;
@@ -531,6 +859,17 @@ impl SceneDef {
             }
         }
         Ok(())
+    }
+
+    /// Bounding box of the containers at their starting poses, m.
+    pub fn containers_bounds(&self) -> (Vec2, Vec2) {
+        self.containers.iter().flat_map(|c| c.vertices()).fold(
+            (
+                Vec2::new(Real::MAX, Real::MAX),
+                Vec2::new(Real::MIN, Real::MIN),
+            ),
+            |(lo, hi), p| (lo.min(p), hi.max(p)),
+        )
     }
 
     pub fn inside_some_container(&self, p: Vec2) -> bool {

@@ -5,7 +5,7 @@
 //! wall line, or outside every closed container): an overlapping pair would
 //! get a huge pressure and explode.
 
-use crate::def::{EmitterDef, SceneDef};
+use crate::def::EmitterDef;
 use crate::math::{Real, Vec2};
 use crate::sim::Sim;
 
@@ -32,7 +32,7 @@ impl Emitter {
     }
 
     /// Advances by `dt` and adds the rows that are due. Returns particles added.
-    pub fn advance(&mut self, sim: &mut Sim, scene: &SceneDef, dt: Real) -> usize {
+    pub fn advance(&mut self, sim: &mut Sim, dt: Real) -> usize {
         let dx = sim.params.spacing;
         let e = &self.def;
         if e.rate <= 0.0 {
@@ -67,7 +67,7 @@ impl Emitter {
             // Their spacing width/n is at least dx since n ≤ slots.
             let offset = ((k as Real + 0.5) / n as Real - 0.5) * e.width;
             let p = centre + across * offset;
-            if place_ok(sim, scene, p) && sim.fluid.push(p, v, sim.params.rest_density) {
+            if place_ok(sim, p) && sim.fluid.push(p, v, sim.params.rest_density) {
                 added += 1;
             }
         }
@@ -79,17 +79,12 @@ impl Emitter {
 }
 
 /// Can a new particle go at `p`?
-pub fn place_ok(sim: &Sim, scene: &SceneDef, p: Vec2) -> bool {
+pub fn place_ok(sim: &Sim, p: Vec2) -> bool {
     let dx = sim.params.spacing;
-    if !p.is_finite() || !scene.inside_some_container(p) {
+    if !p.is_finite() || !sim.containers.iter().any(|c| c.contains(p)) {
         return false;
     }
-    if sim
-        .guard
-        .segments()
-        .iter()
-        .any(|s| (p - s.closest_point(p)).length() < 0.5 * dx)
-    {
+    if sim.containers.iter().any(|c| c.wall_distance(p) < 0.5 * dx) {
         return false;
     }
     let gap2 = (MIN_GAP * dx) * (MIN_GAP * dx);
@@ -114,7 +109,7 @@ pub fn place_ok(sim: &Sim, scene: &SceneDef, p: Vec2) -> bool {
 }
 
 /// Adds particles on a lattice of the spacing in a disc; returns how many.
-pub fn burst(sim: &mut Sim, scene: &SceneDef, centre: Vec2, radius: Real) -> usize {
+pub fn burst(sim: &mut Sim, centre: Vec2, radius: Real) -> usize {
     let dx = sim.params.spacing;
     let n = (radius / dx).ceil() as i32;
     let mut added = 0;
@@ -125,7 +120,7 @@ pub fn burst(sim: &mut Sim, scene: &SceneDef, centre: Vec2, radius: Real) -> usi
                 continue;
             }
             let p = centre + off;
-            if place_ok(sim, scene, p) {
+            if place_ok(sim, p) {
                 if !sim.fluid.push(p, Vec2::ZERO, sim.params.rest_density) {
                     return added;
                 }

@@ -20,6 +20,8 @@ pub struct Fluid {
     pub id: Vec<u32>,
     /// Mass of every particle, kg (per metre of depth).
     pub mass: Real,
+    /// Most particles allowed (max particles).
+    limit: usize,
     next_id: u32,
     scratch_v: Vec<Vec2>,
     scratch_r: Vec<Real>,
@@ -35,6 +37,7 @@ impl Fluid {
             p: Vec::with_capacity(capacity),
             id: Vec::with_capacity(capacity),
             mass,
+            limit: capacity,
             next_id: 0,
             scratch_v: Vec::with_capacity(capacity),
             scratch_r: Vec::with_capacity(capacity),
@@ -51,10 +54,35 @@ impl Fluid {
     pub fn capacity(&self) -> usize {
         self.x.capacity()
     }
+    /// Most particles allowed.
+    pub fn limit(&self) -> usize {
+        self.limit
+    }
 
-    /// Adds a particle; returns false (adding nothing) at capacity.
+    /// Sets the most particles allowed (not below the count); the arrays
+    /// grow once, here, if it exceeds their capacity.
+    pub fn set_limit(&mut self, limit: usize) {
+        let limit = limit.max(self.len());
+        if limit > self.capacity() {
+            let more = limit - self.len();
+            self.x.reserve_exact(more);
+            self.v.reserve_exact(more);
+            self.rho.reserve_exact(more);
+            self.p.reserve_exact(more);
+            self.id.reserve_exact(more);
+            self.scratch_v
+                .reserve_exact(limit.saturating_sub(self.scratch_v.len()));
+            self.scratch_r
+                .reserve_exact(limit.saturating_sub(self.scratch_r.len()));
+            self.scratch_u
+                .reserve_exact(limit.saturating_sub(self.scratch_u.len()));
+        }
+        self.limit = limit;
+    }
+
+    /// Adds a particle; returns false (adding nothing) at the limit.
     pub fn push(&mut self, x: Vec2, v: Vec2, rest_density: Real) -> bool {
-        if self.len() == self.capacity() {
+        if self.len() >= self.limit {
             return false;
         }
         self.x.push(x);

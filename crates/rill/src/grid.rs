@@ -9,6 +9,8 @@ use crate::math::{Real, Vec2};
 #[derive(Clone, Debug)]
 pub struct Grid {
     origin: Vec2,
+    /// Upper corner of the box the grid was made for.
+    max: Vec2,
     inv_cell: Real,
     cell: Real,
     nx: usize,
@@ -27,6 +29,7 @@ impl Grid {
         let ny = (((max.y - min.y) / cell).ceil() as usize).max(1) + 1;
         Grid {
             origin: min,
+            max,
             inv_cell: 1.0 / cell,
             cell,
             nx,
@@ -35,6 +38,17 @@ impl Grid {
             order: Vec::new(),
             cell_of: Vec::new(),
         }
+    }
+
+    /// The box the grid was made for, (min, max), m.
+    pub fn bounds(&self) -> (Vec2, Vec2) {
+        (self.origin, self.max)
+    }
+
+    /// Is `p` inside the grid's box (NaN is not)?
+    #[inline]
+    pub fn contains(&self, p: Vec2) -> bool {
+        p.x >= self.origin.x && p.x <= self.max.x && p.y >= self.origin.y && p.y <= self.max.y
     }
 
     pub fn cell_size(&self) -> Real {
@@ -65,21 +79,42 @@ impl Grid {
     /// Counting sort of `positions` by cell (stable, so deterministic).
     /// Fills `order` and `cell_start`; the caller permutes its arrays.
     pub fn sort(&mut self, positions: &[Vec2]) {
+        self.sort_impl(positions, false);
+    }
+
+    /// Like [`Grid::sort`], but leaves the points outside the grid's box out
+    /// of `order` (so permuting by it drops them). Returns how many were left
+    /// out.
+    pub fn sort_inside(&mut self, positions: &[Vec2]) -> usize {
+        self.sort_impl(positions, true)
+    }
+
+    fn sort_impl(&mut self, positions: &[Vec2], drop_outside: bool) -> usize {
+        const OUT: u32 = u32::MAX;
         let n = positions.len();
         self.cell_of.resize(n, 0);
-        self.order.resize(n, 0);
         self.cell_start.iter_mut().for_each(|c| *c = 0);
+        let mut dropped = 0;
         for (i, p) in positions.iter().enumerate() {
+            if drop_outside && !self.contains(*p) {
+                self.cell_of[i] = OUT;
+                dropped += 1;
+                continue;
+            }
             let c = self.cell_index(*p);
             self.cell_of[i] = c as u32;
             self.cell_start[c + 1] += 1;
         }
+        self.order.resize(n - dropped, 0);
         for c in 0..self.nx * self.ny {
             self.cell_start[c + 1] += self.cell_start[c];
         }
         // Scatter with a running cursor per cell; the cursor array is
         // `cell_start` shifted, restored afterwards.
         for i in 0..n {
+            if self.cell_of[i] == OUT {
+                continue;
+            }
             let c = self.cell_of[i] as usize;
             let slot = self.cell_start[c];
             self.order[slot as usize] = i as u32;
@@ -89,6 +124,7 @@ impl Grid {
             self.cell_start[c] = self.cell_start[c - 1];
         }
         self.cell_start[0] = 0;
+        dropped
     }
 
     /// Calls `f(range)` for the three contiguous slot ranges (one per row)
@@ -112,9 +148,10 @@ impl Grid {
 }
 
 /// Gathers `v` into the order of `order` using `scratch`, without allocating
-/// once both have reached capacity.
+/// once both have reached capacity. An `order` shorter than `v` drops the
+/// entries it does not name.
 pub fn permute<T: Copy>(v: &mut Vec<T>, scratch: &mut Vec<T>, order: &[u32]) {
-    debug_assert_eq!(v.len(), order.len());
+    debug_assert!(order.len() <= v.len());
     scratch.clear();
     scratch.extend(order.iter().map(|&o| v[o as usize]));
     core::mem::swap(v, scratch);
@@ -177,6 +214,23 @@ mod tests {
             }
         }
         check_against_brute_force(&pts, Vec2::new(0.0, 0.0), Vec2::new(2.0, 2.0), h);
+    }
+
+    #[test]
+    fn sort_inside_drops_points_outside_the_box() {
+        let pts = vec![
+            Vec2::new(0.9, 0.9),
+            Vec2::new(-0.1, 0.5),
+            Vec2::new(0.2, 0.1),
+            Vec2::new(0.5, Real::NAN),
+            Vec2::new(0.5, 1.2),
+        ];
+        let mut g = Grid::new(Vec2::ZERO, Vec2::new(1.0, 1.0), 0.5);
+        assert_eq!(g.sort_inside(&pts), 3);
+        assert_eq!(g.order, vec![2, 0]);
+        let mut v = vec![10, 11, 12, 13, 14];
+        permute(&mut v, &mut Vec::new(), &g.order);
+        assert_eq!(v, vec![12, 10]);
     }
 
     #[test]

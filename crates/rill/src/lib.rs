@@ -8,6 +8,7 @@
 //! `rill-scene` crate into [`SceneDef`].
 
 pub mod boundary;
+pub mod container;
 pub mod def;
 pub mod emit;
 pub mod fluid;
@@ -25,8 +26,8 @@ pub mod viscosity;
 pub mod world;
 
 pub use def::{
-    BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, FluidDef, SceneDef, SolverDef,
-    SolverMethod,
+    BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, FluidDef, OutletDef, SceneDef,
+    ShapeDef, SolverDef, SolverMethod,
 };
 pub use kernel::KernelKind;
 pub use math::{Real, Vec2};

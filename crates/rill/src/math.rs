@@ -18,6 +18,7 @@ pub struct Vec2 {
 
 impl Vec2 {
     pub const ZERO: Vec2 = Vec2 { x: 0.0, y: 0.0 };
+    pub const ONE: Vec2 = Vec2 { x: 1.0, y: 1.0 };
 
     #[inline(always)]
     pub const fn new(x: Real, y: Real) -> Self {

@@ -164,25 +164,106 @@ pub fn median_neighbour_count(w: &World, radius: Real) -> f64 {
     }
 }
 
-/// Particles outside every closed container (should always be zero).
+/// Particles outside every closed container at its current pose. Zero
+/// while no outlet is open: the walls must never leak. (Liquid that left
+/// through an open outlet and has not yet fallen out of the domain counts.)
 pub fn particles_outside(w: &World) -> usize {
-    let closed: Vec<Vec<Vec2>> = w
-        .def()
-        .containers
-        .iter()
-        .filter(|c| c.closed)
-        .map(|c| c.vertices())
-        .collect();
+    let closed: Vec<_> = w.containers().iter().filter(|c| c.closed).collect();
     if closed.is_empty() {
         return 0;
     }
     w.fluid()
         .x
         .iter()
-        .filter(|&&p| {
-            !closed
-                .iter()
-                .any(|c| crate::geometry::point_in_polygon(p, c))
-        })
+        .filter(|&&p| !closed.iter().any(|c| c.contains(p)))
         .count()
+}
+
+/// Liquid in closed container `index`: the particles inside times the
+/// volume of one (dx²), m² per metre of depth (m³ per metre). Zero for an
+/// open outline or an index past the end.
+pub fn liquid_volume(w: &World, index: usize) -> Real {
+    let Some(c) = w.containers().get(index) else {
+        return 0.0;
+    };
+    let dx = w.params().spacing;
+    let n = w.fluid().x.iter().filter(|&&p| c.contains(p)).count();
+    n as Real * dx * dx
+}
+
+/// "Up" for the fill level: against gravity, or the container's own up when
+/// there is almost none.
+fn up_direction(w: &World, index: usize) -> Vec2 {
+    let g = w.gravity_now();
+    if g.length() > 1e-3 {
+        -g.normalized_or_zero()
+    } else {
+        let c = &w.containers()[index];
+        c.pose
+            .apply_vector(Vec2::new(0.0, 1.0))
+            .normalized_or_zero()
+    }
+}
+
+/// Width of the columns the fill level is read in, in particle spacings.
+pub const FILL_COLUMN_SPACINGS: Real = 2.0;
+
+/// Fill level of closed container `index`, m: the height of the free
+/// surface above the container's lowest point, measured along "up"
+/// (against gravity).
+///
+/// The container is cut into vertical columns two spacings wide; in each,
+/// the surface is the top of the highest particle of the main body of
+/// liquid (half a spacing above its centre). The level is the median over
+/// the columns that hold liquid: droplets are not part of the main body,
+/// and a splash or the falling jet raises a few columns, not the median.
+/// `None` when the container holds no liquid.
+pub fn fill_level(w: &World, index: usize, body: &[bool]) -> Option<Real> {
+    let c = w.containers().get(index)?;
+    if !c.closed {
+        return None;
+    }
+    let dx = w.params().spacing;
+    let up = up_direction(w, index);
+    let across = up.perp();
+    let outline = c.world_outline();
+    let floor = outline.iter().map(|p| p.dot(up)).fold(Real::MAX, Real::min);
+    let (u0, u1) = outline.iter().fold((Real::MAX, Real::MIN), |(a, b), p| {
+        (a.min(p.dot(across)), b.max(p.dot(across)))
+    });
+    let col = FILL_COLUMN_SPACINGS * dx;
+    let n = (((u1 - u0) / col).ceil() as usize).max(1);
+    let mut top = vec![Real::MIN; n];
+    let f = w.fluid();
+    for i in 0..f.len() {
+        let p = f.x[i];
+        if !body.get(i).copied().unwrap_or(false) || !c.contains(p) {
+            continue;
+        }
+        let k = (((p.dot(across) - u0) / col) as usize).min(n - 1);
+        top[k] = top[k].max(p.dot(up));
+    }
+    let mut heights: Vec<Real> = top.into_iter().filter(|&t| t > Real::MIN).collect();
+    if heights.is_empty() {
+        return None;
+    }
+    heights.sort_by(|a, b| a.total_cmp(b));
+    let m = heights.len();
+    let median = if m % 2 == 1 {
+        heights[m / 2]
+    } else {
+        0.5 * (heights[m / 2 - 1] + heights[m / 2])
+    };
+    Some(median + 0.5 * dx - floor)
+}
+
+/// Pressure at each probe of container `index` (at its current pose), Pa.
+pub fn probe_pressures(w: &World, index: usize) -> Vec<Option<Real>> {
+    let Some(c) = w.containers().get(index) else {
+        return Vec::new();
+    };
+    c.probes
+        .iter()
+        .map(|&p| pressure_at(w, c.pose.apply(p)))
+        .collect()
 }

@@ -5,7 +5,8 @@
 //! non-pressure accelerations, choose the time step, advect with the wall
 //! guard.
 
-use crate::boundary::{Boundary, WallGuard};
+use crate::boundary::Boundary;
+use crate::container::{Container, Pose, RESAMPLE_DRIFT};
 use crate::def::{EquationOfState, SceneDef, SolverMethod};
 use crate::fluid::Fluid;
 use crate::force::NonPressureForce;
@@ -65,7 +66,7 @@ impl Params {
         let floor = def
             .containers
             .iter()
-            .flat_map(|c| c.outline.iter().map(|p| p[1]))
+            .flat_map(|c| c.vertices().into_iter().map(|p| p.y))
             .fold(Real::MAX, Real::min);
         let v_pour = def
             .emitters
@@ -118,37 +119,141 @@ pub struct Sim {
     pub fluid: Fluid,
     pub boundary: Boundary,
     pub nb: Neighbourhood,
-    pub guard: WallGuard,
+    /// The containers: their walls, poses and wall guards.
+    pub containers: Vec<Container>,
+    /// Where the wall lattice is anchored (it continues the fluid blocks'
+    /// lattice), m.
+    pub lattice_origin: Vec2,
     pub forces: Vec<Box<dyn NonPressureForce>>,
     /// Non-pressure accelerations of the current substep, m/s².
     pub acc: Vec<Vec2>,
     /// Are `nb` and `fluid.rho` valid for the current positions?
     pub neighbours_valid: bool,
     guard_corrections: AtomicU32,
+    /// Particles that left the domain (the grid's box) and were removed,
+    /// since the start.
+    pub removed: u64,
     scratch: Vec<Real>,
+    poses: Vec<Pose>,
+    moved: Vec<bool>,
 }
 
 impl Sim {
     pub fn new(
         params: Params,
         fluid: Fluid,
-        boundary: Boundary,
+        mut containers: Vec<Container>,
+        lattice_origin: Vec2,
         grid: Grid,
-        guard: WallGuard,
     ) -> Sim {
         let cap = fluid.capacity();
+        let boundary = Boundary::sample(
+            &mut containers,
+            lattice_origin,
+            params.spacing,
+            params.rest_density,
+            params.kernel,
+            params.support,
+            grid.clone(),
+        );
+        let n = containers.len();
         Sim {
             params,
             fluid,
             boundary,
             nb: Neighbourhood::new(grid),
-            guard,
+            containers,
+            lattice_origin,
             forces: Vec::new(),
             acc: Vec::with_capacity(cap),
             neighbours_valid: false,
             guard_corrections: AtomicU32::new(0),
+            removed: 0,
             scratch: Vec::with_capacity(cap),
+            poses: Vec::with_capacity(n),
+            moved: vec![false; n],
         }
+    }
+
+    /// The domain for containers at their poses: their bounding box, and
+    /// for one that is turning or growing the disc it sweeps at its larger
+    /// scale, plus two kernel supports, m.
+    fn domain_needed(&self) -> (Vec2, Vec2) {
+        let mut lo = Vec2::new(Real::MAX, Real::MAX);
+        let mut hi = Vec2::new(Real::MIN, Real::MIN);
+        for c in &self.containers {
+            if c.is_moving() || c.pose != c.target {
+                let r = c.radius() * c.pose.scale.max(c.target.scale);
+                lo = lo.min(c.pose.position - Vec2::new(r, r));
+                hi = hi.max(c.pose.position + Vec2::new(r, r));
+            } else {
+                for p in c.world_outline() {
+                    lo = lo.min(p);
+                    hi = hi.max(p);
+                }
+            }
+        }
+        let m = Vec2::new(2.0 * self.params.support, 2.0 * self.params.support);
+        (lo - m, hi + m)
+    }
+
+    /// Grows the neighbour grid (and with it the domain) if a container's
+    /// motion would take it outside; returns true if it did.
+    fn cover_containers(&mut self) -> bool {
+        let (lo, hi) = self.domain_needed();
+        let (glo, ghi) = self.nb.grid.bounds();
+        if lo.x >= glo.x && lo.y >= glo.y && hi.x <= ghi.x && hi.y <= ghi.y {
+            return false;
+        }
+        let grid = Grid::new(glo.min(lo), ghi.max(hi), self.params.support);
+        self.nb.grid = grid.clone();
+        self.boundary.set_grid(grid);
+        self.neighbours_valid = false;
+        true
+    }
+
+    /// Stage: the walls' motion for the coming substep (each container
+    /// turns and scales towards its target at its rates); gives the wall
+    /// particles the new velocities.
+    pub fn plan_wall_motion(&mut self) {
+        let mut changed = false;
+        for (c, m) in self.containers.iter_mut().zip(self.moved.iter_mut()) {
+            let old = c.rate;
+            c.plan_motion();
+            *m = c.rate != old;
+            changed |= *m;
+        }
+        if changed {
+            self.cover_containers();
+            let moved = core::mem::take(&mut self.moved);
+            self.boundary.follow(&self.containers, &moved);
+            self.moved = moved;
+        }
+    }
+
+    /// Largest speed of the walls, m/s.
+    pub fn max_wall_speed(&self) -> Real {
+        if self.containers.iter().any(|c| c.is_moving()) {
+            self.boundary.max_speed()
+        } else {
+            0.0
+        }
+    }
+
+    /// Samples the wall particles anew (after an outlet opened or closed,
+    /// or the scale drifted from the sampled one).
+    pub fn resample_walls(&mut self) {
+        let grid = self.boundary.grid.clone();
+        self.boundary = Boundary::sample(
+            &mut self.containers,
+            self.lattice_origin,
+            self.params.spacing,
+            self.params.rest_density,
+            self.params.kernel,
+            self.params.support,
+            grid,
+        );
+        self.neighbours_valid = false;
     }
 
     pub fn len(&self) -> usize {
@@ -160,8 +265,12 @@ impl Sim {
 
     /// Stage: sort particles into cell order (also reordering the solver's
     /// own per-particle arrays `extra`), build neighbour lists, sum densities.
+    ///
+    /// Particles outside the domain (the grid's box: the containers plus two
+    /// supports) are dropped here, and counted in `removed`: liquid that
+    /// left through an outlet or over a rim and fell away.
     pub fn find_neighbours(&mut self, extra: &mut [&mut Vec<Real>]) {
-        self.nb.grid.sort(&self.fluid.x);
+        self.removed += self.nb.grid.sort_inside(&self.fluid.x) as u64;
         let order = &self.nb.grid.order;
         self.fluid.permute(order);
         for a in extra.iter_mut() {
@@ -194,9 +303,10 @@ impl Sim {
         self.acc = acc;
     }
 
-    /// Largest particle speed, m/s.
+    /// Largest speed of a particle or a moving wall, m/s: what the CFL
+    /// condition limits.
     pub fn max_speed(&self) -> Real {
-        self.fluid.max_speed()
+        self.fluid.max_speed().max(self.max_wall_speed())
     }
 
     /// Stage: the substep length from the stability limits (validation.md,
@@ -228,18 +338,45 @@ impl Sim {
         dt
     }
 
-    /// Stage: x += dt·v, with the wall guard on every move.
+    /// Stage: x += dt·v, walls move on by their planned motion, and the
+    /// wall guard checks every move against the walls (in each container's
+    /// frame, so moving walls are checked as they move).
     pub fn advect(&mut self, dt: Real) {
-        let guard = &self.guard;
+        self.poses.clear();
+        let mut any_moved = false;
+        for (c, m) in self.containers.iter_mut().zip(self.moved.iter_mut()) {
+            self.poses.push(c.pose);
+            *m = c.is_moving();
+            if *m {
+                c.pose = c.advanced(dt);
+                any_moved = true;
+            }
+        }
+        let (containers, poses) = (&self.containers, &self.poses);
         let count = &self.guard_corrections;
         par::update2(&mut self.fluid.x, &mut self.fluid.v, |_, x, v| {
             let p0 = *x;
             let mut p1 = p0 + *v * dt;
-            if guard.correct(p0, &mut p1, v) {
-                count.fetch_add(1, Ordering::Relaxed);
+            for (c, from) in containers.iter().zip(poses) {
+                if c.guard(from, p0, &mut p1, v) {
+                    count.fetch_add(1, Ordering::Relaxed);
+                }
             }
             *x = p1;
         });
+        if any_moved {
+            let drift = self
+                .containers
+                .iter()
+                .any(|c| (c.pose.scale / c.sampled_scale - 1.0).abs() > RESAMPLE_DRIFT);
+            if drift {
+                self.resample_walls();
+            } else {
+                let moved = core::mem::take(&mut self.moved);
+                self.boundary.follow(&self.containers, &moved);
+                self.moved = moved;
+            }
+        }
         self.neighbours_valid = false;
     }
 

@@ -1,10 +1,11 @@
 //! The public entry point: build a world from a scene, step it by frames.
 
-use crate::boundary::{Boundary, Outline, WallGuard};
-use crate::def::{DefError, SceneDef, SolverMethod};
+use crate::boundary::Boundary;
+use crate::container::Container;
+use crate::def::{DefError, EmitterDef, SceneDef, SolverMethod};
 use crate::emit::{self, Emitter};
 use crate::fluid::Fluid;
-use crate::geometry::{outline_segments, Segment};
+use crate::geometry::Segment;
 use crate::grid::Grid;
 use crate::math::{Real, Vec2};
 use crate::sim::{Params, Sim};
@@ -41,6 +42,27 @@ fn check_radius(field: &str, radius: Real) -> Result<(), DefError> {
     }
 }
 
+/// Liquid in and out, counted since the start and as rates over the last
+/// [`FLOW_WINDOW`] seconds.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Flow {
+    /// Particles added by nozzles and bursts since the start.
+    pub added: u64,
+    /// Particles that left the domain (through an outlet or over a rim)
+    /// and were removed, since the start.
+    pub removed: u64,
+    /// Particles/s added, over the last window.
+    pub inflow: Real,
+    /// Particles/s removed, over the last window.
+    pub outflow: Real,
+    /// Volume of one particle, m² per metre of depth (dx²): rates times
+    /// this are volume rates, m²/s (m³/s per metre of depth).
+    pub particle_volume: Real,
+}
+
+/// The window of the flow rates, s.
+pub const FLOW_WINDOW: f64 = 0.5;
+
 /// A fluid simulation.
 pub struct World {
     sim: Sim,
@@ -50,6 +72,9 @@ pub struct World {
     time: f64,
     frames: u64,
     last: FrameStats,
+    added: u64,
+    /// (time, added, removed) at the end of recent frames, oldest first.
+    flow_log: std::collections::VecDeque<(f64, u64, u64)>,
 }
 
 impl World {
@@ -58,30 +83,16 @@ impl World {
         def.validate()?;
         let params = Params::from_def(def);
         let dx = params.spacing;
-        let mut segments: Vec<Segment> = Vec::new();
-        let mut outlines = Vec::new();
-        let (mut lo, mut hi) = (
-            Vec2::new(Real::MAX, Real::MAX),
-            Vec2::new(Real::MIN, Real::MIN),
-        );
-        for c in &def.containers {
-            let v = c.vertices();
-            // Validated above; the error cannot occur here.
-            let segs = outline_segments(&v, c.closed).map_err(|e| DefError {
-                field: "containers".into(),
-                message: e.to_string(),
+        let mut containers = Vec::with_capacity(def.containers.len());
+        for (i, c) in def.containers.iter().enumerate() {
+            // Validated above; an error here names the container anyway.
+            let c = Container::new(c, dx, params.support).map_err(|e| DefError {
+                field: format!("containers[{i}]"),
+                message: e.message,
             })?;
-            for p in &v {
-                lo = lo.min(*p);
-                hi = hi.max(*p);
-            }
-            segments.extend_from_slice(&segs);
-            outlines.push(Outline {
-                vertices: v,
-                closed: c.closed,
-                segments: segs,
-            });
+            containers.push(c);
         }
+        let (lo, hi) = def.containers_bounds();
         let margin = Vec2::new(2.0 * params.support, 2.0 * params.support);
         let grid = Grid::new(lo - margin, hi + margin, params.support);
         // The wall lattice continues the fluid blocks' lattice when blocks
@@ -91,16 +102,6 @@ impl World {
             .first()
             .map(|b| Vec2::new(b.min[0], b.min[1]))
             .unwrap_or(lo);
-        let boundary = Boundary::sample(
-            &outlines,
-            origin,
-            dx,
-            params.rest_density,
-            params.kernel,
-            params.support,
-            grid.clone(),
-        );
-        let guard = WallGuard::new(segments, grid.clone(), dx);
         let n0 = def.initial_particles() as usize;
         let capacity = def.max_particles.map(|m| m as usize).unwrap_or(n0).max(n0);
         let mut fluid = Fluid::with_capacity(capacity, params.mass);
@@ -113,7 +114,7 @@ impl World {
             SolverMethod::Dfsph => Box::new(Dfsph::default()),
             SolverMethod::Wcsph => Box::new(Wcsph),
         };
-        let mut sim = Sim::new(params, fluid, boundary, grid, guard);
+        let mut sim = Sim::new(params, fluid, containers, origin, grid);
         sim.forces.push(Box::new(Morris1997));
         sim.forces.push(Box::new(Monaghan1992));
         sim.find_neighbours(&mut []);
@@ -125,6 +126,8 @@ impl World {
             time: 0.0,
             frames: 0,
             last: FrameStats::default(),
+            added: 0,
+            flow_log: std::collections::VecDeque::with_capacity(64),
         })
     }
 
@@ -143,6 +146,7 @@ impl World {
         let mut remaining = frame_dt;
         while remaining > 0.0 {
             self.sim.params.gravity = self.gravity_now();
+            self.sim.plan_wall_motion();
             let s = self.solver.substep(&mut self.sim, remaining);
             stats.substeps += 1;
             stats.dt_min = stats.dt_min.min(s.dt);
@@ -151,7 +155,7 @@ impl World {
             stats.divergence_iterations += s.divergence_iterations;
             self.time += s.dt as f64;
             for e in &mut self.emitters {
-                e.advance(&mut self.sim, &self.def, s.dt);
+                self.added += e.advance(&mut self.sim, s.dt) as u64;
             }
             // `substep_length` returns exactly `remaining` for the last one.
             remaining = if s.dt >= remaining {
@@ -161,6 +165,15 @@ impl World {
             };
         }
         stats.guard_corrections = self.sim.take_guard_corrections();
+        self.flow_log
+            .push_back((self.time, self.added, self.sim.removed));
+        while self
+            .flow_log
+            .front()
+            .is_some_and(|&(t, _, _)| t < self.time - FLOW_WINDOW - 1e-9)
+        {
+            self.flow_log.pop_front();
+        }
         self.frames += 1;
         self.last = stats;
         Ok(stats)
@@ -238,7 +251,9 @@ impl World {
             });
         }
         check_radius("burst.radius", radius)?;
-        Ok(emit::burst(&mut self.sim, &self.def, centre, radius))
+        let n = emit::burst(&mut self.sim, centre, radius);
+        self.added += n as u64;
+        Ok(n)
     }
 
     /// User force: adds `delta_v` (m/s) to the particles within `radius` m
@@ -277,9 +292,185 @@ impl World {
         self.solver.stable_dt(&self.sim)
     }
 
+    /// Liquid in and out.
+    pub fn flow(&self) -> Flow {
+        let (mut inflow, mut outflow) = (0.0, 0.0);
+        if let (Some(a), Some(b)) = (self.flow_log.front(), self.flow_log.back()) {
+            let dt = b.0 - a.0;
+            if dt > 0.0 {
+                inflow = ((b.1 - a.1) as f64 / dt) as Real;
+                outflow = ((b.2 - a.2) as f64 / dt) as Real;
+            }
+        }
+        Flow {
+            added: self.added,
+            removed: self.sim.removed,
+            inflow,
+            outflow,
+            particle_volume: self.sim.params.spacing * self.sim.params.spacing,
+        }
+    }
+
+    /// The containers, with their current poses.
+    pub fn containers(&self) -> &[Container] {
+        &self.sim.containers
+    }
+
+    fn container_field(&self, index: usize) -> Result<String, DefError> {
+        if index < self.sim.containers.len() {
+            Ok(format!("containers[{index}]"))
+        } else {
+            Err(DefError {
+                field: format!("containers[{index}]"),
+                message: format!("there are only {} containers", self.sim.containers.len()),
+            })
+        }
+    }
+
+    /// Turns and scales container `index` towards `tilt_deg` (degrees,
+    /// [−180, 180]) and `scale` ([0.5, 2]) at its tilt rate and
+    /// [`crate::container::SCALE_RATE`]; the walls move kinematically while
+    /// the simulation runs. Refused, changing nothing, if the liquid in a
+    /// closed container would not fit at the new scale.
+    pub fn set_container_pose(
+        &mut self,
+        index: usize,
+        tilt_deg: Real,
+        scale: Real,
+    ) -> Result<(), DefError> {
+        let field = self.container_field(index)?;
+        let mut d = self.def.containers[index].clone();
+        d.tilt_deg = tilt_deg;
+        d.scale = scale;
+        d.validate(&field, self.sim.params.spacing)?;
+        let c = &self.sim.containers[index];
+        if c.closed {
+            let volume = crate::measure::liquid_volume(self, index);
+            let area = c.area() / (c.pose.scale * c.pose.scale) * scale * scale;
+            // The liquid needs its area plus a margin for the wall layer and
+            // compression.
+            if volume > 0.9 * area {
+                return Err(DefError {
+                    field: format!("{field}.scale"),
+                    message: format!(
+                        "the {volume:.4} m² of liquid inside would not fit: at scale {scale} the container holds {area:.4} m²"
+                    ),
+                });
+            }
+        }
+        let r = c.radius() * scale.max(c.pose.scale);
+        let p = c.pose.position;
+        let m = Vec2::new(r, r);
+        crate::def::check_grid_size(
+            &format!("{field}.scale"),
+            p - m,
+            p + m,
+            self.sim.params.support,
+            self.sim.params.spacing,
+        )?;
+        let c = &mut self.sim.containers[index];
+        c.target.angle = tilt_deg.to_radians();
+        c.target.scale = scale;
+        self.def.containers[index].tilt_deg = tilt_deg;
+        self.def.containers[index].scale = scale;
+        Ok(())
+    }
+
+    /// Opens or closes outlet `outlet` of container `index` and sets its
+    /// width (m, local, [spacing, half the outline]); the walls are sampled
+    /// anew. Outlets are counted after the preset's own (the cone's opening
+    /// is outlet 0 of a cone with an opening).
+    pub fn set_outlet(
+        &mut self,
+        index: usize,
+        outlet: usize,
+        open: bool,
+        width: Real,
+    ) -> Result<(), DefError> {
+        let field = self.container_field(index)?;
+        let n = self.sim.containers[index].outlets.len();
+        if outlet >= n {
+            return Err(DefError {
+                field: format!("{field}.outlets[{outlet}]"),
+                message: format!("the container has {n} outlets"),
+            });
+        }
+        let mut d = self.def.containers[index].clone();
+        let preset = d.all_outlets().len() - d.outlets.len();
+        if outlet < preset {
+            // The cone's own opening: its width is the shape's `opening`.
+            if let Some(crate::def::ShapeDef::Cone { opening, .. }) = d.shape.as_mut() {
+                *opening = if open { width } else { 0.0 };
+            }
+        } else {
+            d.outlets[outlet - preset].open = open;
+            d.outlets[outlet - preset].width = width;
+        }
+        d.validate(&field, self.sim.params.spacing)?;
+        if !width.is_finite() || width < self.sim.params.spacing {
+            return Err(DefError {
+                field: format!("{field}.outlets[{outlet}].width"),
+                message: format!(
+                    "{width} m is narrower than one particle spacing ({} m)",
+                    self.sim.params.spacing
+                ),
+            });
+        }
+        self.def.containers[index] = d;
+        let c = &mut self.sim.containers[index];
+        c.outlets[outlet].open = open;
+        c.outlets[outlet].width = width;
+        c.cut();
+        self.sim.resample_walls();
+        Ok(())
+    }
+
+    /// Replaces nozzle `index` (position, direction, width, speed, rate);
+    /// checked like a scene's emitter.
+    pub fn set_emitter(&mut self, index: usize, def: EmitterDef) -> Result<(), DefError> {
+        let field = format!("emitters[{index}]");
+        let Some(e) = self.emitters.get_mut(index) else {
+            return Err(DefError {
+                field,
+                message: format!("there are only {} emitters", self.def.emitters.len()),
+            });
+        };
+        def.validate(&field, self.sim.params.spacing)?;
+        let p = Vec2::new(def.position[0], def.position[1]);
+        if !self.sim.containers.iter().any(|c| c.contains(p)) {
+            return Err(DefError {
+                field: format!("{field}.position"),
+                message: "is outside every closed container".into(),
+            });
+        }
+        e.def = def.clone();
+        self.def.emitters[index] = def;
+        Ok(())
+    }
+
+    /// Most particles the world may hold: at least the particles there are,
+    /// at most [`crate::def::MAX_PARTICLES`]. Raising it past the capacity
+    /// allocates once, here.
+    pub fn set_max_particles(&mut self, max: u32) -> Result<(), DefError> {
+        let n = self.sim.fluid.len();
+        if !(1..=crate::def::MAX_PARTICLES).contains(&max) || (max as usize) < n {
+            return Err(DefError {
+                field: "max_particles".into(),
+                message: format!(
+                    "{max} is out of range [{}, {}] (there are {n} particles)",
+                    n.max(1),
+                    crate::def::MAX_PARTICLES
+                ),
+            });
+        }
+        self.sim.fluid.set_limit(max as usize);
+        self.def.max_particles = Some(max);
+        Ok(())
+    }
+
     /// Particle capacity (max particles).
     pub fn capacity(&self) -> usize {
-        self.sim.fluid.capacity()
+        self.sim.fluid.limit()
     }
 
     /// Simulated time, s.
@@ -308,8 +499,19 @@ impl World {
     pub fn boundary(&self) -> &Boundary {
         &self.sim.boundary
     }
-    pub fn wall_segments(&self) -> &[Segment] {
-        self.sim.guard.segments()
+    /// The walls of every container at their current poses, m (outlets
+    /// left out).
+    pub fn wall_segments(&self) -> Vec<Segment> {
+        self.sim
+            .containers
+            .iter()
+            .flat_map(|c| {
+                c.walls.iter().map(|s| Segment {
+                    a: c.pose.apply(s.a),
+                    b: c.pose.apply(s.b),
+                })
+            })
+            .collect()
     }
     /// Neighbour lists, valid for the current positions after every frame.
     pub fn neighbourhood(&self) -> &crate::neighbourhood::Neighbourhood {

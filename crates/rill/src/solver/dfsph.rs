@@ -85,6 +85,8 @@ impl Dfsph {
     fn find_neighbours_and_factors(&mut self, sim: &mut Sim) {
         self.resize(sim.len());
         sim.find_neighbours(&mut [&mut self.kappa, &mut self.kappa_v]);
+        // Particles that left the domain were dropped by the search.
+        self.resize(sim.len());
         let m = sim.fluid.mass;
         let floor = 0.25 * lattice_denominator(&sim.params, m);
         let psi = &sim.boundary.psi;
