@@ -32,7 +32,8 @@ pub struct RunArgs {
 /// The CSV header: one column per measured quantity, with units.
 pub const CSV_HEADER: &str =
     "time_s,substeps,density_iterations,divergence_iterations,kinetic_energy_j_per_m,\
-mean_density_error,max_density_error,surge_front_m,column_height_m,particles,guard_corrections";
+mean_density_error,max_density_error,surge_front_m,column_height_m,particles,guard_corrections,\
+fill_level_m,liquid_volume_m2,inflow_per_s,outflow_per_s,removed,probe_pressure_pa,tilt_deg";
 
 pub fn parse_solver(s: &str) -> Result<SolverMethod, CliError> {
     match s {
@@ -47,9 +48,9 @@ pub fn parse_solver(s: &str) -> Result<SolverMethod, CliError> {
 /// Reference geometry of the dam-break measurements: the first container's
 /// left wall and floor.
 pub fn wall_and_floor(def: &rill::SceneDef) -> (f32, f32) {
-    let c = &def.containers[0].outline;
-    let x = c.iter().map(|p| p[0]).fold(f32::MAX, f32::min);
-    let y = c.iter().map(|p| p[1]).fold(f32::MAX, f32::min);
+    let c = def.containers[0].vertices();
+    let x = c.iter().map(|p| p.x).fold(f32::MAX, f32::min);
+    let y = c.iter().map(|p| p.y).fold(f32::MAX, f32::min);
     (x, y)
 }
 
@@ -57,8 +58,15 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
     let (wall, floor) = wall_and_floor(w.def());
     let body = measure::main_body(w, 2.0 * w.params().spacing);
     let (mean_err, max_err) = measure::density_error(w);
+    let flow = w.flow();
+    let fill = measure::fill_level(w, 0, &body).unwrap_or(0.0);
+    let probe = measure::probe_pressures(w, 0)
+        .first()
+        .copied()
+        .flatten()
+        .map_or(String::new(), |p| format!("{p:.3}"));
     format!(
-        "{:.6},{},{},{},{:.6e},{:.6e},{:.6e},{:.6},{:.6},{},{}",
+        "{:.6},{},{},{},{:.6e},{:.6e},{:.6e},{:.6},{:.6},{},{},{:.6},{:.6e},{:.3},{:.3},{},{},{:.3}",
         w.time(),
         stats.substeps,
         stats.density_iterations,
@@ -69,7 +77,14 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
         measure::surge_front(w, &body) - wall,
         measure::column_height(w, &body, wall, floor),
         w.particle_count(),
-        stats.guard_corrections
+        stats.guard_corrections,
+        fill,
+        measure::liquid_volume(w, 0),
+        flow.inflow,
+        flow.outflow,
+        flow.removed,
+        probe,
+        w.containers()[0].pose.angle.to_degrees()
     )
 }
 

@@ -325,8 +325,9 @@ impl Container {
         self.openings = o;
     }
 
-    /// The guard works in the local frame: its cells are one support wide
-    /// at the sampled scale, its offset a twentieth of a spacing.
+    /// The guard works in the local frame (scale 1): its cells are one
+    /// support wide and its offset a twentieth of a spacing at the sampled
+    /// scale.
     pub fn rebuild_guard(&mut self, dx: Real, support: Real) {
         let s = self.sampled_scale;
         let (lo, hi) = self.local_bounds();
@@ -424,15 +425,14 @@ impl Container {
     #[inline]
     pub fn guard(&self, from: &Pose, p0: Vec2, p1: &mut Vec2, v: &mut Vec2) -> bool {
         let to = &self.pose;
-        let k = self.sampled_scale;
-        // The guard's frame is the local frame at the sampled scale.
-        let l0 = from.inverse(p0) * (from.scale / k);
-        let mut l1 = to.inverse(*p1) * (to.scale / k);
+        // The guard's segments are the walls in the local frame (scale 1).
+        let l0 = from.inverse(p0);
+        let mut l1 = to.inverse(*p1);
         let vw = self.rate.velocity_at(to, *p1);
-        let mut vl = to.inverse_vector(*v - vw) * (to.scale / k);
+        let mut vl = to.inverse_vector(*v - vw);
         if self.guard.correct(l0, &mut l1, &mut vl) {
-            *p1 = to.apply(l1 * (k / to.scale));
-            *v = to.apply_vector(vl * (k / to.scale)) + self.rate.velocity_at(to, *p1);
+            *p1 = to.apply(l1);
+            *v = to.apply_vector(vl) + self.rate.velocity_at(to, *p1);
             true
         } else {
             false

@@ -58,3 +58,28 @@ fn state_changes_when_the_simulation_runs() {
     // Guards against a hash that ignores the state.
     assert_ne!(hash_after(1, 1), hash_after(2, 1));
 }
+
+#[test]
+fn tilting_and_draining_are_bit_identical_for_any_thread_count() {
+    // Moving walls (re-sorted every substep), a scale change that samples
+    // the walls anew, and particles removed at an outlet.
+    let run = |threads: usize| {
+        let def = common::scene("drain.json");
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut w = World::new(&def).unwrap();
+            w.set_container_pose(0, 20.0, 1.1).unwrap();
+            for _ in 0..15 {
+                w.step_frame();
+            }
+            (w.state_hash(), w.flow().removed)
+        })
+    };
+    let one = run(1);
+    assert!(one.1 > 0, "the outlet drained nothing");
+    assert_eq!(one, run(2));
+    assert_eq!(one, run(3));
+}
