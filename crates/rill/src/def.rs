@@ -54,12 +54,12 @@ fn check_range(field: &str, v: Real, lo: Real, hi: Real, unit: &str) -> Result<(
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum SolverMethod {
-    /// Divergence-free SPH (Bender & Koschier 2015, 2017): 5–10× fewer
-    /// substeps than WCSPH. At rest it keeps a velocity noise of about
-    /// 0.05·√(gH) at the default tolerance (see README).
+    /// Divergence-free SPH (Bender & Koschier 2015, 2017), the default:
+    /// 5–10× fewer substeps than WCSPH. At rest it keeps a velocity noise of
+    /// about 0.016·√(gH) at the default tolerance (see README).
+    #[default]
     Dfsph,
     /// Weakly compressible SPH with an equation of state (Monaghan 1994).
-    #[default]
     Wcsph,
 }
 
@@ -123,7 +123,7 @@ impl Default for FluidDef {
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct SolverDef {
-    /// `wcsph` (default) or `dfsph`.
+    /// `dfsph` (default) or `wcsph`.
     pub method: SolverMethod,
     /// WCSPH equation of state: `linear` (default) or `tait`.
     pub eos: EquationOfState,
@@ -148,7 +148,7 @@ pub struct SolverDef {
 impl Default for SolverDef {
     fn default() -> Self {
         SolverDef {
-            method: SolverMethod::Wcsph,
+            method: SolverMethod::Dfsph,
             eos: EquationOfState::Linear,
             sound_speed: None,
             cfl: None,
@@ -567,6 +567,13 @@ pub struct EmitterDef {
     /// Particles per second; range [0, 100000]. Must fit through the nozzle:
     /// rate ≤ (width/dx)·(speed/dx).
     pub rate: Real,
+    /// Particles to pour in all, then stop (a measured pour: volume =
+    /// total·dx²). Default: no limit but `max_particles`.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub total: Option<u32>,
 }
 
 #[cfg(feature = "serde")]

@@ -20,6 +20,8 @@ pub struct Emitter {
     since_row: Real,
     /// Fractional particles carried to the next row.
     carry: Real,
+    /// Particles emitted so far.
+    pub emitted: u64,
 }
 
 impl Emitter {
@@ -28,6 +30,7 @@ impl Emitter {
             def,
             since_row: Real::INFINITY,
             carry: 0.0,
+            emitted: 0,
         }
     }
 
@@ -35,7 +38,10 @@ impl Emitter {
     pub fn advance(&mut self, sim: &mut Sim, dt: Real) -> usize {
         let dx = sim.params.spacing;
         let e = &self.def;
-        if e.rate <= 0.0 {
+        let left = e
+            .total
+            .map_or(u64::MAX, |t| (t as u64).saturating_sub(self.emitted));
+        if e.rate <= 0.0 || left == 0 {
             return 0;
         }
         let row_period = dx / e.speed;
@@ -54,7 +60,9 @@ impl Emitter {
         self.since_row = self.since_row.min(row_period);
         let slots = (e.width / dx).floor().max(1.0) as u32;
         let want = e.rate * row_period + self.carry;
-        let n = (want.floor() as u32).min(slots);
+        let n = (want.floor() as u32)
+            .min(slots)
+            .min(left.min(u32::MAX as u64) as u32);
         self.carry = (want - n as Real).min(slots as Real);
         let dir = Vec2::new(e.direction[0], e.direction[1]).normalized_or_zero();
         let across = dir.perp();
@@ -74,6 +82,7 @@ impl Emitter {
         if added > 0 {
             sim.neighbours_valid = false;
         }
+        self.emitted += added as u64;
         added
     }
 }

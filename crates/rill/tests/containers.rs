@@ -128,6 +128,7 @@ fn every_preset_holds_its_liquid() {
             width: 0.05,
             speed: 1.0,
             rate: 200.0,
+            total: None,
         });
         def.max_particles = Some(300);
         let mut w = World::new(&def).unwrap_or_else(|e| panic!("{shape:?}: {e}"));
@@ -175,7 +176,10 @@ fn scaling_while_running_keeps_the_liquid_in() {
     // 0.045 m² of liquid does not fit in 0.3·0.4·0.6² = 0.043 m².
     let e = w.set_container_pose(0, 0.0, 0.6).unwrap_err();
     assert_eq!(e.field, "containers[0].scale", "{e}");
-    assert!((w.containers()[0].target.scale - 0.8).abs() < 1e-6, "a refused pose changes nothing");
+    assert!(
+        (w.containers()[0].target.scale - 0.8).abs() < 1e-6,
+        "a refused pose changes nothing"
+    );
 }
 
 #[test]
@@ -199,7 +203,11 @@ fn an_outlet_drains_only_while_open() {
     }
     let out = w.flow();
     assert!(out.removed > 50 && out.outflow > 0.0, "{out:?}");
-    assert_eq!(w.particle_count() as u64 + out.removed, n as u64, "removed particles are counted");
+    assert_eq!(
+        w.particle_count() as u64 + out.removed,
+        n as u64,
+        "removed particles are counted"
+    );
     w.set_outlet(0, 0, false, 0.05).unwrap();
     for _ in 0..30 {
         w.step_frame();
@@ -208,7 +216,11 @@ fn an_outlet_drains_only_while_open() {
     for _ in 0..30 {
         w.step_frame();
     }
-    assert_eq!(w.flow().removed, after, "closing the outlet stops the outflow");
+    assert_eq!(
+        w.flow().removed,
+        after,
+        "closing the outlet stops the outflow"
+    );
 }
 
 #[test]
@@ -245,10 +257,15 @@ fn bad_containers_are_refused_with_the_field() {
     let refuse = |f: &dyn Fn(&mut SceneDef), field: &str| {
         let mut d = base.clone();
         f(&mut d);
-        let e = World::new(&d).err().unwrap_or_else(|| panic!("accepted: {field}"));
+        let e = World::new(&d)
+            .err()
+            .unwrap_or_else(|| panic!("accepted: {field}"));
         assert_eq!(e.field, field, "{e}");
     };
-    refuse(&|d| d.containers[0].tilt_deg = f32::NAN, "containers[0].tilt_deg");
+    refuse(
+        &|d| d.containers[0].tilt_deg = f32::NAN,
+        "containers[0].tilt_deg",
+    );
     refuse(&|d| d.containers[0].scale = 3.0, "containers[0].scale");
     refuse(
         &|d| {

@@ -16,6 +16,7 @@ fn pour_scene(rate: f32, max: u32) -> SceneDef {
             width: 0.03,
             speed: 1.0,
             rate,
+            total: None,
         }],
         max_particles: Some(max),
         duration: 1.0,
@@ -166,7 +167,23 @@ fn a_thin_pour_falls_as_a_straight_stream() {
     }
     let f = w.fluid();
     assert!(f.len() >= 20);
-    for p in &f.x {
+    // The stream reaches the floor after 11 frames; the particles still
+    // falling (over 5 cm up) are the stream.
+    let falling: Vec<_> = f.x.iter().filter(|p| p.y > 0.05).collect();
+    assert!(falling.len() >= 10);
+    for p in falling {
         assert!((p.x - 0.15).abs() < 1e-3, "stream particle at x = {}", p.x);
     }
+}
+
+#[test]
+fn a_measured_pour_stops_at_its_total() {
+    let mut def = pour_scene(200.0, 1000);
+    def.emitters[0].total = Some(123);
+    let mut w = World::new(&def).unwrap();
+    for _ in 0..90 {
+        w.step_frame();
+    }
+    assert_eq!(w.particle_count(), 123);
+    assert_eq!(w.flow().added, 123);
 }
