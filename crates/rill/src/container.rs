@@ -284,7 +284,7 @@ pub struct Container {
     pub tilt_rate: Real,
     /// Scale the boundary particles were sampled at.
     pub sampled_scale: Real,
-    /// The wall guard, in the local frame at the sampled scale.
+    /// The wall guard, in the local frame (scale 1).
     pub guard: WallGuard,
 }
 

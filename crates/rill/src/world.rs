@@ -396,7 +396,9 @@ impl World {
             });
         }
         let mut d = self.def.containers[index].clone();
-        let preset = d.all_outlets().len() - d.outlets.len();
+        // The container keeps every outlet, open or not: the preset's own
+        // first (a closed cone opening is `opening: 0` in the definition).
+        let preset = n - d.outlets.len();
         if outlet < preset {
             // The cone's own opening: its width is the shape's `opening`.
             if let Some(crate::def::ShapeDef::Cone { opening, .. }) = d.shape.as_mut() {

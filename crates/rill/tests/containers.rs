@@ -243,6 +243,13 @@ fn a_cone_with_an_opening_is_a_funnel() {
     });
     let mut w = World::new(&def).unwrap();
     let n = w.particle_count() as u64;
+    // Closed, the funnel holds its liquid; opened, it empties.
+    w.set_outlet(0, 0, false, 0.03).unwrap();
+    for _ in 0..30 {
+        w.step_frame();
+    }
+    assert_eq!(w.flow().removed, 0);
+    w.set_outlet(0, 0, true, 0.03).unwrap();
     for _ in 0..120 {
         w.step_frame();
     }
