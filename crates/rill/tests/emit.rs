@@ -187,3 +187,43 @@ fn a_measured_pour_stops_at_its_total() {
     assert_eq!(w.particle_count(), 123);
     assert_eq!(w.flow().added, 123);
 }
+
+#[test]
+fn nozzle_and_max_particles_change_while_running() {
+    let mut w = World::new(&pour_scene(200.0, 50)).unwrap();
+    for _ in 0..60 {
+        w.step_frame();
+    }
+    assert_eq!(w.particle_count(), 50, "stops at max particles");
+    // Raising the limit lets the pour go on; lowering it under the count is
+    // refused and changes nothing.
+    w.set_max_particles(120).unwrap();
+    assert_eq!(w.set_max_particles(10).unwrap_err().field, "max_particles");
+    assert_eq!(w.capacity(), 120);
+    // Move the nozzle to the left and make it pour sideways.
+    let mut e = w.def().emitters[0].clone();
+    e.position = [0.05, 0.3];
+    e.direction = [1.0, 0.0];
+    w.set_emitter(0, e.clone()).unwrap();
+    let before = w.particle_count();
+    for _ in 0..30 {
+        w.step_frame();
+    }
+    assert_eq!(w.particle_count(), 120);
+    let f = w.fluid();
+    let new_near_nozzle = (0..f.len())
+        .filter(|&i| f.id[i] as usize >= before && f.x[i].x < 0.15)
+        .count();
+    assert!(new_near_nozzle > 0, "the moved nozzle pours from its new place");
+    // Bad nozzles are refused with the field and change nothing.
+    let mut bad = e.clone();
+    bad.speed = f32::NAN;
+    assert_eq!(w.set_emitter(0, bad).unwrap_err().field, "emitters[0].speed");
+    let mut outside = e.clone();
+    outside.position = [0.5, 0.3];
+    assert_eq!(
+        w.set_emitter(0, outside).unwrap_err().field,
+        "emitters[0].position"
+    );
+    assert_eq!(w.def().emitters[0], e);
+}
