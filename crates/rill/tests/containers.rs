@@ -334,3 +334,27 @@ fn bad_containers_are_refused_with_the_field() {
         "containers[0].outlets[0]"
     );
 }
+
+#[test]
+fn fast_tilt_at_the_apps_particle_budget_leaks_nothing() {
+    // The app's setting at 25,000 max particles: dx = √(0.3·0.4/25,000),
+    // the tank 80 % full (20,000 particles), tilted to 60° and back at
+    // 360°/s while the liquid sloshes.
+    let dx = (0.3f32 * 0.4 / 25_000.0).sqrt();
+    let mut def = tank(dx, 0.32, SolverMethod::Dfsph);
+    def.containers[0].tilt_rate_deg = 360.0;
+    let mut w = World::new(&def).unwrap();
+    let n = w.particle_count();
+    assert!(n > 19_000, "{n} particles");
+    let mut worst = 0;
+    for (target, frames) in [(60.0, 20), (0.0, 25)] {
+        w.set_container_pose(0, target, 1.0).unwrap();
+        for _ in 0..frames {
+            w.step_frame();
+            assert!(all_finite(&w));
+            worst = worst.max(measure::particles_outside(&w));
+        }
+    }
+    assert_eq!(worst, 0, "particles escaped");
+    assert_eq!(w.particle_count(), n);
+}
