@@ -101,7 +101,11 @@ pub struct FluidDef {
     /// neighbours); range [1.8, 4].
     pub support_ratio: Real,
     /// Monaghan (1992) artificial viscosity α, dimensionless, for stability
-    /// of the pressure waves. Default 0.02; range [0, 1].
+    /// of the pressure waves. Default 0.02; range [0, 1]. (Larger values
+    /// trade one validation for another: at 0.1 a WCSPH tank at rest settles
+    /// and the dam-break front falls within 10 % of Martin & Moyce, but the
+    /// residual column drains too slowly, and the numerical viscosity
+    /// α c₀ h/8 swamps the physical one at app resolutions.)
     pub artificial_viscosity: Real,
 }
 
@@ -693,7 +697,8 @@ pub fn check_grid_size(
     support: Real,
     spacing: Real,
 ) -> Result<(), DefError> {
-    let cells = ((hi.x - lo.x) / support + 5.0) as f64 * ((hi.y - lo.y) / support + 5.0) as f64;
+    let cell = support / crate::world::GRID_SPLIT as Real;
+    let cells = ((hi.x - lo.x) / cell + 10.0) as f64 * ((hi.y - lo.y) / cell + 10.0) as f64;
     if cells > MAX_GRID_CELLS as f64 {
         return Err(err(
             field,

@@ -2,7 +2,7 @@
 //!
 //! Particles outside the grid's box are clamped into its border cells. The
 //! clamp is monotone and never moves two points further apart in cell units,
-//! so a neighbour within one support radius is still within one cell.
+//! so a neighbour within the search radius is still within `reach` cells.
 
 use crate::math::{Real, Vec2};
 
@@ -13,6 +13,9 @@ pub struct Grid {
     max: Vec2,
     inv_cell: Real,
     cell: Real,
+    /// Cells searched on each side of a point's own: the search radius is
+    /// at most `reach·cell`.
+    reach: usize,
     nx: usize,
     ny: usize,
     /// `cell_start[c]..cell_start[c+1]` are the sorted slots of cell c.
@@ -32,12 +35,24 @@ impl Grid {
             max,
             inv_cell: 1.0 / cell,
             cell,
+            reach: 1,
             nx,
             ny,
             cell_start: vec![0; nx * ny + 1],
             order: Vec::new(),
             cell_of: Vec::new(),
         }
+    }
+
+    /// A grid for neighbour searches within `radius`, with cells of
+    /// radius/`split` searched `split` cells to each side. Finer cells
+    /// visit fewer far-away candidates: (2·split+1)²/split² cells of
+    /// radius² against 9 for `split` = 1 (6.25 for 2).
+    pub fn for_radius(min: Vec2, max: Vec2, radius: Real, split: usize) -> Self {
+        let split = split.max(1);
+        let mut g = Grid::new(min, max, radius / split as Real);
+        g.reach = split;
+        g
     }
 
     /// The box the grid was made for, (min, max), m.
@@ -127,15 +142,16 @@ impl Grid {
         dropped
     }
 
-    /// Calls `f(range)` for the three contiguous slot ranges (one per row)
-    /// that cover the 3×3 cells around `p`.
+    /// Calls `f(range)` for the contiguous slot ranges (one per row) that
+    /// cover the cells within `reach` of `p`'s (3×3 for reach 1).
     #[inline(always)]
     pub fn for_each_neighbour_range(&self, p: Vec2, mut f: impl FnMut(core::ops::Range<usize>)) {
         let (cx, cy) = self.coords(p);
-        let x0 = cx.saturating_sub(1);
-        let x1 = (cx + 1).min(self.nx - 1);
-        let y0 = cy.saturating_sub(1);
-        let y1 = (cy + 1).min(self.ny - 1);
+        let r = self.reach;
+        let x0 = cx.saturating_sub(r);
+        let x1 = (cx + r).min(self.nx - 1);
+        let y0 = cy.saturating_sub(r);
+        let y1 = (cy + r).min(self.ny - 1);
         for y in y0..=y1 {
             let row = y * self.nx;
             let s = self.cell_start[row + x0] as usize;
@@ -170,7 +186,13 @@ mod tests {
     }
 
     fn check_against_brute_force(points: &[Vec2], grid_min: Vec2, grid_max: Vec2, radius: Real) {
-        let mut g = Grid::new(grid_min, grid_max, radius);
+        for split in [1, 2, 3] {
+            check_split(points, grid_min, grid_max, radius, split);
+        }
+    }
+
+    fn check_split(points: &[Vec2], grid_min: Vec2, grid_max: Vec2, radius: Real, split: usize) {
+        let mut g = Grid::for_radius(grid_min, grid_max, radius, split);
         g.sort(points);
         let sorted: Vec<Vec2> = g.order.iter().map(|&o| points[o as usize]).collect();
         for (k, &p) in sorted.iter().enumerate() {

@@ -205,7 +205,12 @@ impl Sim {
         if lo.x >= glo.x && lo.y >= glo.y && hi.x <= ghi.x && hi.y <= ghi.y {
             return false;
         }
-        let grid = Grid::new(glo.min(lo), ghi.max(hi), self.params.support);
+        let grid = Grid::for_radius(
+            glo.min(lo),
+            ghi.max(hi),
+            self.params.support,
+            crate::world::GRID_SPLIT,
+        );
         self.nb.grid = grid.clone();
         self.boundary.set_grid(grid);
         self.neighbours_valid = false;

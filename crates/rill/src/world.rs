@@ -60,6 +60,9 @@ pub struct Flow {
     pub particle_volume: Real,
 }
 
+/// Cells per kernel support in the neighbour grid (see `Grid::for_radius`).
+pub const GRID_SPLIT: usize = 2;
+
 /// The window of the flow rates, s.
 pub const FLOW_WINDOW: f64 = 0.5;
 
@@ -94,7 +97,7 @@ impl World {
         }
         let (lo, hi) = def.containers_bounds();
         let margin = Vec2::new(2.0 * params.support, 2.0 * params.support);
-        let grid = Grid::new(lo - margin, hi + margin, params.support);
+        let grid = Grid::for_radius(lo - margin, hi + margin, params.support, GRID_SPLIT);
         // The wall lattice continues the fluid blocks' lattice when blocks
         // start at a container corner (the usual case).
         let origin = def

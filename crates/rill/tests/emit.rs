@@ -214,11 +214,17 @@ fn nozzle_and_max_particles_change_while_running() {
     let new_near_nozzle = (0..f.len())
         .filter(|&i| f.id[i] as usize >= before && f.x[i].x < 0.15)
         .count();
-    assert!(new_near_nozzle > 0, "the moved nozzle pours from its new place");
+    assert!(
+        new_near_nozzle > 0,
+        "the moved nozzle pours from its new place"
+    );
     // Bad nozzles are refused with the field and change nothing.
     let mut bad = e.clone();
     bad.speed = f32::NAN;
-    assert_eq!(w.set_emitter(0, bad).unwrap_err().field, "emitters[0].speed");
+    assert_eq!(
+        w.set_emitter(0, bad).unwrap_err().field,
+        "emitters[0].speed"
+    );
     let mut outside = e.clone();
     outside.position = [0.5, 0.3];
     assert_eq!(
