@@ -133,12 +133,12 @@ fn dfsph_pressure_is_hydrostatic() {
     check_pressure(SolverMethod::Dfsph);
 }
 
-/// Not met once the lattice is displaced by 1 µm: WCSPH keeps 8.6e-3 m/s
-/// (α = 0.02). An α of 0.1 settles it (1.9e-3 m/s) but then the dam
+/// Not met once the lattice is displaced by 1 µm: WCSPH keeps 1.6e-2 m/s
+/// (α = 0.02; 8.6e-3 at α = 0.05). An α of 0.1 settles it (1.9e-3 m/s) but then the dam
 /// break's residual column drains too slowly (H* 0.575 against 0.50 at
 /// τ = 2), so α stays 0.02; see the issue 2 closing note.
 #[test]
-#[ignore = "not met: WCSPH at rest keeps ~4e-3·√(gH) once the initial lattice is displaced by 1 µm, see issue 2 closing note"]
+#[ignore = "not met: WCSPH at rest keeps ~7e-3·√(gH) once the initial lattice is displaced by 1 µm, see issue 2 closing note"]
 fn wcsph_tank_settles() {
     check_settles(SolverMethod::Wcsph);
 }
