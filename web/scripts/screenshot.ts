@@ -8,7 +8,7 @@ import { launch } from './lib/chromium';
 import { serveDist, WEB_ROOT } from './lib/server';
 
 const OUT = process.argv[2] ?? join(WEB_ROOT, '..', 'docs', 'screenshot.png');
-/** A view worth showing: half full, pouring, a little viscous. */
+/** A view worth showing: half full and pouring, with the readouts under it. */
 const QUERY = process.env.SHOT_QUERY ?? '?fill=40&pourRate=300&maxParticles=3000';
 const WAIT_S = Number(process.env.SHOT_SIM_S ?? '1.5');
 

@@ -2,17 +2,21 @@
 // The main thread only sends commands and draws the latest frame it has;
 // it never waits on the simulation.
 
-import { changed, effectiveGravity, PARAMS } from './params';
+import { capacity, changed, effectiveGravity, effectivePourRate, PARAMS } from './params';
 import type { ParamId, Params } from './params';
 import { fromQuery, toQuery } from './url';
-import { FRAME_DT, layout as makeLayout, sceneJson } from './scene';
+import { FRAME_DT, layout as makeLayout, sceneJson, viewBounds } from './scene';
 import type { Layout } from './scene';
-import type { FromWorker } from './protocol';
+import type { Domain, FromWorker, LiveKey, LiveSettings, NozzleMount, PoseMsg } from './protocol';
 import { SimClient } from './sim-client';
 import { fillReading } from './physics/fill';
 import type { FillReading } from './physics/fill';
-import { intervalsAt } from './geometry/polygon';
+import { DrainRun } from './physics/torricelli';
+import type { DrainPrediction } from './physics/torricelli';
+import { CONTAINER_DEPTH, freeFallSpeed, litres } from './physics/theory';
+import { bounds } from './geometry/polygon';
 import type { Point } from './geometry/polygon';
+import { applyPose, worldOutline } from './geometry/presets';
 import { LiquidRenderer } from './renderer/renderer';
 import { Overlay } from './renderer/overlay';
 import { cssToWorld, fitView, worldToCss } from './renderer/view';
@@ -24,7 +28,7 @@ import { TheoryPanel } from './ui/theory';
 import { attachKeyboard } from './ui/keyboard';
 import { attachPointer } from './ui/pointer';
 import * as fmt from './ui/format';
-import { freeFallSpeed } from './physics/theory';
+import { isWorkedExample, workedExample } from './worked-example';
 
 /** Radius of a click's burst, m (at least BURST_MIN_SPACINGS spacings). */
 export const BURST_RADIUS = 0.025;
@@ -39,6 +43,8 @@ const PUSH_RADIUS = 0.04;
 const PRESSURE_WINDOW = 1;
 /** Below this the UI says the simulation runs slower than real time. */
 const REAL_TIME = 0.95;
+/** Tilt within this of 0° counts as upright (for the draining law), °. */
+const UPRIGHT_DEG = 0.5;
 
 type Ready = Extract<FromWorker, { type: 'ready' }>;
 type FrameMsg = Extract<FromWorker, { type: 'frame' }>;
@@ -50,17 +56,33 @@ export interface RillDebug {
     ready: boolean;
     playing: boolean;
     count: number;
+    capacity: number;
     time: number;
+    /** Simulated time of the last measurements (stats). */
+    statsTime: number;
     simSpeed: number;
     spacing: number;
     frames: number;
     fill: FillReading | null;
+    /** The engine's fill level, m above the lowest point (null: empty). */
+    fillLevel: number | null;
+    flow: StatsMsg['flow'] | null;
+    /** The drain as the engine has it. */
+    outlet: StatsMsg['outlet'];
+    /** Container 0 now (from the last frame). */
+    pose: PoseMsg;
+    law: DrainPrediction | null;
     params: Params;
     renderFormat: string;
   };
   positions(): number[];
   velocities(): number[];
+  /** The walls the worker reported with the last frame: (ax, ay, bx, by). */
+  walls(): number[];
+  /** The container's outline now, world m (the app's preset at the pose). */
+  outline(): Point[];
   worldToClient(x: number, y: number): [number, number];
+  /** The layout of the running world as built. */
   layout(): Layout;
 }
 
@@ -76,8 +98,60 @@ function byId<T extends HTMLElement>(id: string, type: new () => T): T {
   return e;
 }
 
+function poseOf(l: Layout): PoseMsg {
+  const { x, y, tilt, scale } = l.pose;
+  return { x, y, tilt, scale, targetTilt: tilt, targetScale: scale, moving: false };
+}
+
+/** How the worker keeps the nozzle under the lid (see protocol.ts). */
+function nozzleMount(l: Layout, p: Params): NozzleMount {
+  return {
+    x: l.nozzle.local[0],
+    top: 0.5 * p.height,
+    depth: l.nozzle.depth,
+    width: l.nozzle.width,
+    speed: l.nozzle.speed,
+    rate: effectivePourRate(p),
+  };
+}
+
+/** The live settings that carry parameter `id` (one engine call each). */
+function liveSettings(p: Params, id: ParamId): LiveSettings {
+  switch (id) {
+    case 'gravity':
+    case 'zeroG':
+      return { gravity: effectiveGravity(p) };
+    case 'viscosity':
+      return { viscosity: p.viscosity };
+    case 'pour':
+    case 'pourRate':
+      return { pourRate: effectivePourRate(p) };
+    case 'tilt':
+    case 'size':
+      return { tilt: p.tilt, size: p.size, capacity: capacity(p) };
+    case 'drain':
+    case 'drainWidth':
+      return { drain: p.drain, drainWidth: p.drainWidth };
+    default:
+      return {};
+  }
+}
+
+/** Which control a refused live setting belongs to. */
+const KEY_PARAM: Record<LiveKey, ParamId> = {
+  gravity: 'gravity',
+  viscosity: 'viscosity',
+  pourRate: 'pourRate',
+  tilt: 'tilt',
+  size: 'size',
+  capacity: 'size',
+  drain: 'drain',
+  drainWidth: 'drainWidth',
+};
+
 export class App {
   private params: Params;
+  /** The running world's layout, as built. */
   private layout: Layout;
   private readonly client: SimClient;
   private readonly renderer: LiquidRenderer | null = null;
@@ -94,15 +168,20 @@ export class App {
   private world: Ready | null = null;
   private frame: FrameMsg | null = null;
   private stats: StatsMsg | null = null;
+  /** Container 0 now, its walls and the domain (from the worker). */
+  private pose: PoseMsg;
+  private walls: Float32Array = new Float32Array(0);
+  private domain: Domain | null = null;
   private frames = 0;
   private playing = false;
   private started = false;
   private nextRequest = 1;
   /** Rebuilds sent and not yet answered: request id → the parameters. */
   private readonly pending = new Map<number, { params: Params; id: ParamId | null }>();
-  private lastLive: ParamId | null = null;
   private fill: FillReading | null = null;
-  private pressureSamples: { time: number; value: number }[] = [];
+  private pressureSamples: { time: number; value: number; predicted: number }[] = [];
+  private readonly drainRun = new DrainRun();
+  private law: DrainPrediction | null = null;
   private view: View;
   private needsUpload = false;
   private needsDraw = true;
@@ -115,6 +194,7 @@ export class App {
     const { params, errors } = fromQuery(location.search);
     this.params = params;
     this.layout = makeLayout(params);
+    this.pose = poseOf(this.layout);
     this.status = byId('status', HTMLElement);
     this.playButton = byId('play', HTMLButtonElement);
     this.badge = byId('speed-badge', HTMLElement);
@@ -123,17 +203,34 @@ export class App {
     this.overlay = new Overlay(byId('overlay', HTMLCanvasElement));
     try {
       this.renderer = new LiquidRenderer(gl);
-      this.renderer.setContainer(this.layout.outline);
     } catch (e) {
       this.message(`Cannot draw the liquid: ${e instanceof Error ? e.message : String(e)}`, 'error');
     }
-    this.controls = new Controls(byId('controls', HTMLElement), params, (next, id) => {
-      this.onParams(next, id);
-    });
+    this.controls = new Controls(
+      byId('controls', HTMLElement),
+      params,
+      (next, id) => {
+        this.onParams(next, id);
+      },
+      [
+        {
+          id: 'worked-example',
+          group: 'Container',
+          label: 'Worked example: 2 L into 300 × 400 mm',
+          help:
+            "The seed's worked example: a rectangular 0.3 m × 0.4 m container (0.2 m deep), empty, 25,000 particles, " +
+            'water poured at 150 particles/s until 2 L are in (see the theory panel)',
+          apply: workedExample,
+        },
+      ],
+      (next) => {
+        this.applyPreset(next);
+      },
+    );
     this.readouts = new Readouts(byId('readouts', HTMLElement));
     this.plot = new FillPlot(byId('plot', HTMLElement));
     this.theory = new TheoryPanel(byId('theory', HTMLElement));
-    this.view = fitView(this.layout.bounds, 1, 1);
+    this.view = fitView(this.layout.viewBounds, 1, 1);
     for (const e of errors) this.message(e, 'warn');
 
     this.client = new SimClient((why) => {
@@ -203,15 +300,16 @@ export class App {
     return new URL('rill.wasm', document.baseURI).href;
   }
 
+  /** A new world from `next` (also Reset: a world starts at its scene's
+   * beginning, with the tilt, size and drain in force now). */
   private rebuild(next: Params, id: ParamId | null): void {
     const requestId = this.nextRequest++;
     this.pending.set(requestId, { params: next, id });
-    const l = makeLayout(next);
     this.client.send({
       type: 'init',
       requestId,
       scene: JSON.stringify(sceneJson(next)),
-      probe: [l.probe[0], l.probe[1]],
+      nozzle: nozzleMount(makeLayout(next), next),
       wasmUrl: this.wasmUrl(),
     });
   }
@@ -224,19 +322,34 @@ export class App {
     }
     this.params = next;
     this.syncUrl();
-    if (effect === 'live') {
-      this.lastLive = id;
-      if (id === 'gravity' || id === 'zeroG') this.client.send({ type: 'setParams', gravity: effectiveGravity(next) });
-      if (id === 'viscosity') this.client.send({ type: 'setParams', viscosity: next.viscosity });
-      if (id === 'pourRate') this.client.send({ type: 'setParams', pourRate: next.pourRate });
+    if (effect === 'live') this.client.send({ type: 'setParams', ...liveSettings(next, id) });
+    this.needsDraw = true;
+  }
+
+  /** Several settings at once (a preset button): one new world. The live
+   * ones are in force from now, so that the world, once built, keeps them
+   * (see onReady). */
+  private applyPreset(next: Params): void {
+    const live: Partial<Params> = {};
+    for (const id of changed(this.params, next)) {
+      if (PARAMS[id].effect !== 'rebuild') Object.assign(live, { [id]: next[id] });
     }
+    this.params = { ...this.params, ...live };
+    this.rebuild(next, null);
     this.needsDraw = true;
   }
 
   private onReady(m: Ready): void {
     this.world = m;
+    this.pose = m.pose;
+    this.walls = m.walls;
+    this.domain = m.domain;
+    this.renderer?.setWalls(m.walls, m.spacing);
     this.pressureSamples = [];
     this.plot.clear();
+    this.drainRun.clear();
+    this.law = null;
+    this.fill = null;
     const p = this.pending.get(m.requestId);
     if (p !== undefined) {
       // Answers to older requests are superseded by newer ones.
@@ -246,19 +359,13 @@ export class App {
       const merged: Params = { ...p.params };
       for (const id of liveChanged) Object.assign(merged, { [id]: this.params[id] });
       this.params = merged;
-      this.layout = makeLayout(merged);
-      this.renderer?.setContainer(this.layout.outline);
+      this.layout = makeLayout(p.params);
       if (p.id !== null) this.controls.showError(p.id, null);
       this.controls.set(merged);
       this.syncUrl();
-      if (liveChanged.length > 0) {
-        this.client.send({
-          type: 'setParams',
-          gravity: effectiveGravity(merged),
-          viscosity: merged.viscosity,
-          pourRate: merged.pourRate,
-        });
-      }
+      const live: LiveSettings = {};
+      for (const id of liveChanged) Object.assign(live, liveSettings(merged, id));
+      if (Object.keys(live).length > 0) this.client.send({ type: 'setParams', ...live });
     }
     if (!this.started) {
       this.started = true;
@@ -267,27 +374,27 @@ export class App {
     this.needsDraw = true;
   }
 
+  /** The container's outline now, world m. */
+  private outlineNow(): Point[] {
+    return worldOutline(this.layout.local, this.pose);
+  }
+
   private onFrame(m: FrameMsg): void {
     this.frame = m;
     this.frames++;
     this.playing = m.playing;
+    this.pose = m.pose;
+    if (m.walls !== null) {
+      this.walls = m.walls;
+      this.renderer?.setWalls(m.walls, this.layout.spacing);
+    }
+    if (m.domain !== null) this.domain = m.domain;
     this.needsUpload = true;
     this.needsDraw = true;
-    this.updateFill(m.count);
-    this.readouts.set('particles', `${fmt.count(m.count)} / ${fmt.count(this.world?.capacity ?? 0)}`);
+    const cap = this.stats?.capacity ?? this.world?.capacity ?? 0;
+    this.readouts.set('particles', `${fmt.count(m.count)} / ${fmt.count(cap)}`);
     this.readouts.set('simTime', fmt.seconds(m.time));
     this.playButton.textContent = m.playing ? 'Pause' : 'Play';
-  }
-
-  private updateFill(count: number): void {
-    const w = this.world;
-    if (w === null) return;
-    this.fill = fillReading(this.layout, count, w.particleVolume);
-    const f = this.fill;
-    this.readouts.set(
-      'fill',
-      `${f.percent.toFixed(1)} % · ${(f.height * 1000).toFixed(0)} mm · ${f.litres.toFixed(2)} L`,
-    );
   }
 
   private onStats(m: StatsMsg): void {
@@ -295,42 +402,113 @@ export class App {
     this.stats = m;
     this.playing = m.playing;
     const w = this.world;
-    const f = this.fill;
-    // Mean of the probe pressure over the last PRESSURE_WINDOW s of
-    // simulated time (SPH pressure is noisy from step to step).
-    if (m.probePressure === null || (this.pressureSamples.at(-1)?.time ?? -1) > m.time) this.pressureSamples = [];
-    if (m.probePressure !== null) this.pressureSamples.push({ time: m.time, value: m.probePressure });
-    while ((this.pressureSamples[0]?.time ?? m.time) < m.time - PRESSURE_WINDOW) this.pressureSamples.shift();
-    const meanPressure =
-      this.pressureSamples.length === 0
-        ? null
-        : this.pressureSamples.reduce((a, p) => a + p.value, 0) / this.pressureSamples.length;
-    if (w !== null && f !== null) {
-      const g = effectiveGravity(this.params);
-      const depth = f.level - this.layout.probe[1];
-      const predicted = w.restDensity * g * Math.max(0, depth);
-      const measured = meanPressure;
-      this.readouts.set(
-        'pressure',
-        measured === null
-          ? `– (probe dry) vs ρgh ${fmt.pressure(predicted)}`
-          : `${fmt.pressure(measured)} vs ρgh ${fmt.pressure(predicted)}`,
-      );
-      if (prev?.time !== m.time) this.plot.add(m.time, f.height * 1000, m.count);
-      const spans = intervalsAt(this.layout.outline, f.level);
-      const surface = spans.reduce((s, [a, b]) => s + (b - a), 0);
-      this.theory.update({
-        rho: w.restDensity,
-        g,
-        probeDepth: Math.max(0, depth),
-        height: f.height,
-        measuredPressure: measured,
-        surfaceWidth: surface,
-        nozzleSpeed: this.layout.nozzle.speed,
-        drop: Math.max(0, this.layout.nozzle.position[1] - f.level),
-        maxSpeed: m.maxSpeed,
+    if (w === null) return;
+    const outline = this.outlineNow();
+    const f = fillReading(outline, m.fillLevel, m.liquidVolume);
+    this.fill = f;
+    const extent = bounds(outline);
+    this.readouts.set(
+      'fill',
+      m.fillLevel === null
+        ? 'empty'
+        : `${(f.height * 1000).toFixed(0)} mm (${f.height.toFixed(3)} m) · ${f.percent.toFixed(1)} % of ${(
+            (extent.maxY - extent.minY) *
+            1000
+          ).toFixed(0)} mm`,
+    );
+    this.readouts.set(
+      'volume',
+      `${m.liquidVolume.toFixed(4)} m² per m of depth · ${f.litres.toFixed(2)} L at ${CONTAINER_DEPTH.toFixed(2)} m depth`,
+    );
+    this.readouts.set('inflow', fmt.flow(m.flow.inflow, w.particleVolume, CONTAINER_DEPTH));
+    this.readouts.set('outflow', fmt.flow(m.flow.outflow, w.particleVolume, CONTAINER_DEPTH));
+    const total = this.layout.pourTotal;
+    this.readouts.set(
+      'poured',
+      `${fmt.count(m.flow.added)} particles · ${litres(m.flow.added * w.particleVolume).toFixed(2)} L` +
+        (total === null
+          ? ''
+          : `; the nozzle stops at ${fmt.count(total)} (${litres(total * w.particleVolume).toFixed(2)} L)`),
+    );
+    this.readouts.set('particles', `${fmt.count(m.count)} / ${fmt.count(m.capacity)}`);
+
+    // Means of the probe pressure and of ρgh over the same samples of the
+    // last PRESSURE_WINDOW s of simulated time (SPH pressure is noisy from
+    // step to step; the same window for both keeps a falling level fair).
+    const g = effectiveGravity(this.params);
+    const probe = applyPose(this.pose, this.layout.probeLocal);
+    const depth = m.fillLevel === null ? 0 : Math.max(0, f.level - probe[1]);
+    const rhoGh = w.restDensity * g * depth;
+    const samples = this.pressureSamples;
+    if (m.probePressure === null || (samples.at(-1)?.time ?? -1) > m.time) samples.length = 0;
+    if (m.probePressure !== null) samples.push({ time: m.time, value: m.probePressure, predicted: rhoGh });
+    while ((samples[0]?.time ?? m.time) < m.time - PRESSURE_WINDOW) samples.shift();
+    const mean = (k: 'value' | 'predicted'): number => samples.reduce((a, p) => a + p[k], 0) / samples.length;
+    const measured = samples.length === 0 ? null : mean('value');
+    const predicted = samples.length === 0 ? rhoGh : mean('predicted');
+    this.readouts.set(
+      'pressure',
+      measured === null
+        ? `– (probe dry) vs ρgh ${fmt.pressure(predicted)}`
+        : `${fmt.pressure(measured)} vs ρgh ${fmt.pressure(predicted)} (h = ${(depth * 1000).toFixed(0)} mm over the probe; means over ${PRESSURE_WINDOW} s)`,
+    );
+
+    // Torricelli: the drain width and the tank's width at the size now.
+    const scale = this.pose.scale;
+    const slot = (m.outlet?.width ?? this.params.drainWidth) * scale;
+    const open = m.outlet?.open ?? false;
+    const upright = Math.abs(this.pose.tilt) < UPRIGHT_DEG && !this.pose.moving;
+    this.law = this.drainRun.update({
+      time: m.time,
+      open,
+      applies: this.params.container === 'rect' && upright,
+      level: m.fillLevel,
+      slot,
+      tank: this.layout.floorWidth * scale,
+      g,
+    });
+    const law = this.law;
+    const dx2 = w.particleVolume;
+    if (prev?.time !== m.time) {
+      this.plot.add({
+        time: m.time,
+        levelMm: f.height * 1000,
+        lawLevelMm: law === null ? null : law.level * 1000,
+        inflow: litres(m.flow.inflow * dx2),
+        outflow: litres(m.flow.outflow * dx2),
+        lawOutflow: law === null ? null : litres(law.outflow),
       });
     }
+    const nozzle = this.nozzleNow();
+    this.theory.update({
+      rho: w.restDensity,
+      g,
+      probeDepth: depth,
+      predictedPressure: predicted,
+      height: m.fillLevel,
+      measuredPressure: measured,
+      nozzleSpeed: this.layout.nozzle.speed,
+      drop: Math.max(0, nozzle[1] - f.level),
+      maxSpeed: m.maxSpeed,
+      drainOpen: open,
+      slot,
+      inflow: m.flow.inflow * dx2,
+      outflow: m.flow.outflow * dx2,
+      time: m.time,
+      container: this.params.container,
+      upright,
+      law,
+      tankWidth: this.layout.floorWidth * scale,
+      liquidVolume: m.liquidVolume,
+      particleArea: dx2,
+      pourTotal: total,
+      added: m.flow.added,
+      pourRate: effectivePourRate(this.params),
+      workedExample: isWorkedExample(this.params),
+      viscosity: this.params.viscosity,
+      nozzleBelowLid: this.layout.nozzle.depth,
+    });
+
     const slow = m.playing && m.simSpeed < REAL_TIME;
     const speedText = m.playing
       ? `${fmt.speed(m.simSpeed)}${slow ? ' (slower than real time)' : ''}`
@@ -341,9 +519,16 @@ export class App {
     this.readouts.set(
       'engine',
       `${this.params.solver}, ${m.substepsPerFrame.toFixed(0)} substeps per ${(FRAME_DT * 1000).toFixed(1)} ms frame, ` +
-        `last step ${m.stepMs.toFixed(1)} ms, busy ${(m.busyMsPerS / 10).toFixed(0)} %, dx ${((w?.spacing ?? 0) * 1000).toFixed(1)} mm`,
+        `last step ${m.stepMs.toFixed(1)} ms, busy ${(m.busyMsPerS / 10).toFixed(0)} %, dx ${(w.spacing * 1000).toFixed(1)} mm`,
     );
     this.playButton.textContent = m.playing ? 'Pause' : 'Play';
+    this.needsDraw = true;
+  }
+
+  /** The nozzle exit now, world m (it rides with the container). */
+  private nozzleNow(): Point {
+    const n = this.layout.nozzle;
+    return applyPose(this.pose, [n.local[0], 0.5 * this.params.height - n.depth / this.pose.scale]);
   }
 
   private onError(m: Extract<FromWorker, { type: 'error' }>): void {
@@ -356,8 +541,18 @@ export class App {
       this.message(`Not applied: ${m.message}`, 'error');
       return;
     }
-    if (m.context === 'setParams' && this.lastLive !== null) {
-      this.controls.showError(this.lastLive, `Refused by the engine: ${m.message}`);
+    if (m.context === 'setParams' && m.key !== undefined) {
+      const id = KEY_PARAM[m.key];
+      // The world keeps what it had: show that.
+      const inForce: Partial<Params> = {};
+      if (id === 'tilt') inForce.tilt = Math.round(this.pose.targetTilt);
+      if (id === 'size') inForce.size = Number(this.pose.targetScale.toFixed(2));
+      if (id === 'drain' && this.stats?.outlet) inForce.drain = this.stats.outlet.open;
+      if (id === 'drainWidth' && this.stats?.outlet) inForce.drainWidth = Number(this.stats.outlet.width.toFixed(3));
+      this.params = { ...this.params, ...inForce };
+      this.controls.set(this.params);
+      this.controls.showError(id, `Refused by the engine: ${m.message}`);
+      this.syncUrl();
     }
     this.message(m.fatal ? `${m.message}. Press Reset to start again.` : m.message, 'error');
   }
@@ -369,9 +564,10 @@ export class App {
   }
 
   private reset(): void {
-    this.client.send({ type: 'reset' });
+    this.rebuild(this.params, null);
     this.plot.clear();
     this.pressureSamples = [];
+    this.drainRun.clear();
   }
 
   private syncUrl(): void {
@@ -405,8 +601,17 @@ export class App {
     const w = this.wrap.clientWidth;
     const h = this.wrap.clientHeight;
     const dpr = window.devicePixelRatio || 1;
-    const view = fitView(this.layout.bounds, w, h);
-    if (view.scale !== this.view.scale || view.width !== this.view.width || view.height !== this.view.height) {
+    // The disc the container sweeps at its target size: the view holds
+    // still while it turns.
+    const vb = viewBounds(this.layout.local, [this.pose.x, this.pose.y], this.pose.targetScale, this.layout.spacing);
+    const view = fitView(vb, w, h);
+    if (
+      view.scale !== this.view.scale ||
+      view.width !== this.view.width ||
+      view.height !== this.view.height ||
+      view.originX !== this.view.originX ||
+      view.originY !== this.view.originY
+    ) {
       this.needsDraw = true;
     }
     this.view = view;
@@ -429,6 +634,8 @@ export class App {
     const r = this.renderer;
     const world = this.world;
     const fill = this.fill;
+    const outline = this.outlineNow();
+    const b = bounds(outline);
     if (r !== null) {
       r.resize(w, h, dpr);
       if (this.needsUpload && this.frame !== null) {
@@ -440,17 +647,19 @@ export class App {
         view: this.params.view,
         colour: this.params.colour,
         spacing: world?.spacing ?? this.layout.spacing,
-        level: fill?.level ?? this.layout.bounds.minY,
-        depthRef: this.layout.bounds.maxY - this.layout.bounds.minY,
-        speedRef: freeFallSpeed(this.layout.nozzle.speed, g, this.layout.bounds.maxY - this.layout.bounds.minY),
+        level: fill?.level ?? b.minY,
+        depthRef: b.maxY - b.minY,
+        speedRef: freeFallSpeed(this.layout.nozzle.speed, g, b.maxY - b.minY),
       });
     }
     this.overlay.resize(w, h, dpr);
     this.overlay.draw(this.view, {
-      walls: world?.walls ?? new Float32Array(0),
-      nozzle: this.layout.nozzle,
-      probe: this.layout.probe,
-      level: fill !== null && fill.liquidArea > 0 ? fill.level : null,
+      walls: this.walls,
+      outline,
+      domain: this.domain,
+      nozzle: { position: this.nozzleNow(), width: this.layout.nozzle.width },
+      probe: applyPose(this.pose, this.layout.probeLocal),
+      level: fill !== null && this.stats !== null && this.stats.fillLevel !== null ? fill.level : null,
       levelLabel: fill === null ? '' : `${(fill.height * 1000).toFixed(0)} mm`,
       drag: this.drag,
     });
@@ -462,16 +671,25 @@ export class App {
         ready: this.world !== null,
         playing: this.playing,
         count: this.frame?.count ?? 0,
+        capacity: this.stats?.capacity ?? this.world?.capacity ?? 0,
         time: this.frame?.time ?? 0,
+        statsTime: this.stats?.time ?? 0,
         simSpeed: this.stats?.simSpeed ?? 0,
         spacing: this.world?.spacing ?? 0,
         frames: this.frames,
         fill: this.fill,
+        fillLevel: this.stats?.fillLevel ?? null,
+        flow: this.stats?.flow ?? null,
+        outlet: this.stats?.outlet ?? null,
+        pose: { ...this.pose },
+        law: this.law,
         params: { ...this.params },
         renderFormat: this.renderer?.format.name ?? 'none',
       }),
       positions: () => Array.from(this.frame?.positions ?? []),
       velocities: () => Array.from(this.frame?.velocities ?? []),
+      walls: () => Array.from(this.walls),
+      outline: () => this.outlineNow(),
       worldToClient: (x, y) => {
         const r = this.wrap.getBoundingClientRect();
         const [px, py] = worldToCss(this.view, [x, y]);

@@ -11,12 +11,19 @@ export interface Params {
   container: ContainerKind;
   width: number;
   height: number;
+  rampLength: number;
+  rampAngle: number;
   tilt: number;
+  size: number;
   fill: number;
+  drain: boolean;
+  drainWidth: number;
   gravity: number;
   zeroG: boolean;
   viscosity: number;
+  pour: boolean;
   pourRate: number;
+  pourVolume: number;
   maxParticles: number;
   solver: SolverKind;
   view: ViewKind;
@@ -37,6 +44,8 @@ interface SpecBase {
   effect: Effect;
   /** One line for the control's tooltip. */
   help: string;
+  /** Shown only where it applies (e.g. the ramp's length for the ramp). */
+  appliesTo?: (p: Params) => boolean;
 }
 
 export interface NumberSpec extends SpecBase {
@@ -123,19 +132,63 @@ export const PARAMS: ParamSpecs = {
     effect: 'rebuild',
     help: 'Inner height of the container (the lid is at this height)',
   },
+  rampLength: {
+    id: 'rampLength',
+    kind: 'number',
+    label: 'Ramp length',
+    unit: 'm',
+    min: 0.05,
+    max: 1,
+    default: 0.25,
+    scale: 'lin',
+    digits: 2,
+    integer: false,
+    effect: 'rebuild',
+    help: 'Length of the inclined ramp, running down from the left wall (it must fit in the basin)',
+    appliesTo: (p) => p.container === 'ramp',
+  },
+  rampAngle: {
+    id: 'rampAngle',
+    kind: 'number',
+    label: 'Ramp angle',
+    unit: '°',
+    min: 5,
+    max: 80,
+    default: 40,
+    scale: 'lin',
+    digits: 0,
+    integer: false,
+    effect: 'rebuild',
+    help: 'Angle of the ramp above the floor',
+    appliesTo: (p) => p.container === 'ramp',
+  },
   tilt: {
     id: 'tilt',
     kind: 'number',
     label: 'Tilt',
     unit: '°',
-    min: -30,
-    max: 30,
+    min: -90,
+    max: 90,
     default: 0,
     scale: 'lin',
     digits: 0,
     integer: false,
-    effect: 'rebuild',
-    help: 'Rotation of the container about its bottom centre, counter-clockwise',
+    effect: 'live',
+    help: 'Rotation of the container about its middle, counter-clockwise; it turns at 90°/s while the liquid moves',
+  },
+  size: {
+    id: 'size',
+    kind: 'number',
+    label: 'Size',
+    unit: '×',
+    min: 0.5,
+    max: 2,
+    default: 1,
+    scale: 'lin',
+    digits: 2,
+    integer: false,
+    effect: 'live',
+    help: 'Scale of the container about its middle (0.5/s while running); refused if the liquid would not fit',
   },
   fill: {
     id: 'fill',
@@ -150,6 +203,31 @@ export const PARAMS: ParamSpecs = {
     integer: false,
     effect: 'rebuild',
     help: 'Liquid at rest in the container at the start, % of its area',
+  },
+  drain: {
+    id: 'drain',
+    kind: 'toggle',
+    label: 'Drain open',
+    effect: 'live',
+    help: 'A slot in the floor (the funnel\'s bottom opening); liquid that falls out leaves the domain and is counted as outflow',
+    default: false,
+  },
+  drainWidth: {
+    id: 'drainWidth',
+    kind: 'number',
+    label: 'Drain width',
+    unit: 'm',
+    // At least the coarsest particle spacing the app makes (a 1 m × 1 m
+    // box at 1000 particles: 0.032 m): the engine needs an outlet at least
+    // one spacing wide.
+    min: 0.035,
+    max: 0.15,
+    default: 0.04,
+    scale: 'lin',
+    digits: 3,
+    integer: false,
+    effect: 'live',
+    help: 'Width of the drain slot at size 1 (it grows with the container)',
   },
   gravity: {
     id: 'gravity',
@@ -200,6 +278,14 @@ export const PARAMS: ParamSpecs = {
       { label: 'glycerin-like', value: 0.1 },
     ],
   },
+  pour: {
+    id: 'pour',
+    kind: 'toggle',
+    label: 'Nozzle on',
+    effect: 'live',
+    help: 'Pour from the nozzle at the pour rate (off: no inflow, e.g. to watch the tank drain)',
+    default: true,
+  },
   pourRate: {
     id: 'pourRate',
     kind: 'number',
@@ -213,6 +299,22 @@ export const PARAMS: ParamSpecs = {
     integer: true,
     effect: 'live',
     help: 'Particles the nozzle adds per second of simulated time',
+  },
+  pourVolume: {
+    id: 'pourVolume',
+    kind: 'number',
+    label: 'Pour volume',
+    unit: 'L',
+    // Litres of the 3D container CONTAINER_DEPTH (0.2 m) deep; the nozzle
+    // pours round(V / depth / dx²) particles (the engine's emitter total).
+    min: 0,
+    max: 20,
+    default: 0,
+    scale: 'lin',
+    digits: 2,
+    integer: false,
+    effect: 'rebuild',
+    help: 'Litres to pour (for a 0.2 m deep container), then the nozzle stops; 0: no limit. Changing it starts the pour again',
   },
   maxParticles: {
     id: 'maxParticles',
@@ -228,7 +330,7 @@ export const PARAMS: ParamSpecs = {
     digits: 2,
     integer: true,
     effect: 'rebuild',
-    help: 'Capacity; also sets the resolution: this many particles fill the container',
+    help: 'Resolution: this many particles fill the container at size 1 (the capacity grows with the size²)',
   },
   solver: {
     id: 'solver',
@@ -275,14 +377,21 @@ export const PARAM_IDS: readonly ParamId[] = [
   'container',
   'width',
   'height',
+  'rampLength',
+  'rampAngle',
   'tilt',
+  'size',
   'fill',
+  'drain',
+  'drainWidth',
   'maxParticles',
   'solver',
   'gravity',
   'zeroG',
   'viscosity',
+  'pour',
   'pourRate',
+  'pourVolume',
   'view',
   'colour',
 ];
@@ -292,12 +401,19 @@ export function defaults(): Params {
     container: PARAMS.container.default,
     width: PARAMS.width.default,
     height: PARAMS.height.default,
+    rampLength: PARAMS.rampLength.default,
+    rampAngle: PARAMS.rampAngle.default,
     tilt: PARAMS.tilt.default,
+    size: PARAMS.size.default,
     fill: PARAMS.fill.default,
+    drain: PARAMS.drain.default,
+    drainWidth: PARAMS.drainWidth.default,
     gravity: PARAMS.gravity.default,
     zeroG: PARAMS.zeroG.default,
     viscosity: PARAMS.viscosity.default,
+    pour: PARAMS.pour.default,
     pourRate: PARAMS.pourRate.default,
+    pourVolume: PARAMS.pourVolume.default,
     maxParticles: PARAMS.maxParticles.default,
     solver: PARAMS.solver.default,
     view: PARAMS.view.default,
@@ -308,6 +424,23 @@ export function defaults(): Params {
 /** Gravity the world gets, m/s² (downward). */
 export function effectiveGravity(p: Params): number {
   return p.zeroG ? ZERO_G : p.gravity;
+}
+
+/** Pour rate the nozzle gets, particles/s (0 with the nozzle off). */
+export function effectivePourRate(p: Params): number {
+  return p.pour ? p.pourRate : 0;
+}
+
+/** Particle capacity: maxParticles fill the container at size 1, so a
+ * container of size s holds maxParticles·s² when full. */
+export function capacity(p: Params): number {
+  return Math.round(p.maxParticles * p.size * p.size);
+}
+
+/** Does parameter `id` apply to the settings `p` (else it is hidden)? */
+export function applies(p: Params, id: ParamId): boolean {
+  const spec: AnySpec = PARAMS[id];
+  return spec.appliesTo?.(p) ?? true;
 }
 
 export type Parsed<T> = { ok: true; value: T } | { ok: false; message: string };

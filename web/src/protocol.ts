@@ -3,38 +3,99 @@
 // latest `frame` it got. Both sides check what they receive with the guards
 // below, since a structured-clone message is untyped at run time.
 
+/**
+ * How the nozzle (emitter 0) rides with container 0: its exit is at local
+ * (x, top − depth/scale), i.e. `depth` m (world) under the lid whatever the
+ * size, and it keeps pouring straight down at `speed` m/s across `width` m.
+ */
+export interface NozzleMount {
+  x: number;
+  top: number;
+  depth: number;
+  width: number;
+  speed: number;
+  /** particles/s as built (live changes follow in setParams). */
+  rate: number;
+}
+
+/** Live settings of the running world; each one is optional. */
+export interface LiveSettings {
+  /** m/s², downward. */
+  gravity?: number;
+  /** Pa·s. */
+  viscosity?: number;
+  /** particles/s (0: the nozzle is off). */
+  pourRate?: number;
+  /** Container 0's target tilt, degrees, and size (scale). Sent together. */
+  tilt?: number;
+  size?: number;
+  /** Particle capacity (it follows the size). */
+  capacity?: number;
+  /** The drain (outlet 0 of container 0): open, and its width, m. */
+  drain?: boolean;
+  drainWidth?: number;
+}
+
+export type LiveKey = keyof LiveSettings;
+export const LIVE_KEYS: readonly LiveKey[] = [
+  'gravity',
+  'viscosity',
+  'pourRate',
+  'tilt',
+  'size',
+  'capacity',
+  'drain',
+  'drainWidth',
+];
+
 /** Main thread → worker. */
 export type ToWorker =
-  /** Build a world from scene JSON. On success the worker answers `ready`,
-   * on failure `error` and the previous world keeps running. `wasmUrl` is
+  /** Build a world from scene JSON (which starts it from its beginning:
+   * Reset is a new init). On success the worker answers `ready`, on
+   * failure `error` and the previous world keeps running. `wasmUrl` is
    * absolute: the worker's own URL says nothing about where the page's
    * static files are. */
-  | { type: 'init'; requestId: number; scene: string; probe: [number, number]; wasmUrl: string }
-  /** Live settings of the running world; each one is optional. */
-  | { type: 'setParams'; gravity?: number; viscosity?: number; pourRate?: number }
+  | { type: 'init'; requestId: number; scene: string; nozzle: NozzleMount; wasmUrl: string }
+  | ({ type: 'setParams' } & LiveSettings)
   | { type: 'play' }
   | { type: 'pause' }
   /** One frame (1/60 s of simulated time), when paused. */
   | { type: 'step' }
-  /** Back to the last scene's start (empty, or the initial fill). */
-  | { type: 'reset' }
   /** A disc of liquid at (x, y), m. */
   | { type: 'burst'; x: number; y: number; radius: number }
   /** User force: a velocity change (dvx, dvy) m/s near (x, y). */
   | { type: 'force'; x: number; y: number; radius: number; dvx: number; dvy: number };
+
+/** Container 0 where it is now and where it is going. */
+export interface PoseMsg {
+  /** Centre, m. */
+  x: number;
+  y: number;
+  /** Degrees, counter-clockwise. */
+  tilt: number;
+  scale: number;
+  targetTilt: number;
+  targetScale: number;
+  moving: boolean;
+}
+
+/** [min x, min y, max x, max y], m: liquid leaving it is removed. */
+export type Domain = [number, number, number, number];
 
 /** Worker → main thread. */
 export type FromWorker =
   | {
       type: 'ready';
       requestId: number;
-      /** Wall segments (ax, ay, bx, by), m. */
+      /** Wall segments (ax, ay, bx, by), m, fluid on their left. */
       walls: Float32Array;
       spacing: number;
       capacity: number;
       /** m/ρ₀, m² per metre of depth. */
       particleVolume: number;
       restDensity: number;
+      pose: PoseMsg;
+      domain: Domain;
     }
   | {
       type: 'frame';
@@ -46,6 +107,13 @@ export type FromWorker =
       /** Interleaved vx, vy, m/s: a copy, transferred. */
       velocities: Float32Array;
       playing: boolean;
+      /** At the time of the positions. */
+      pose: PoseMsg;
+      /** The walls at `pose` when they changed since the last frame (the
+       * container moved, the drain opened or closed), else null. */
+      walls: Float32Array | null;
+      /** The domain when it changed, else null. */
+      domain: Domain | null;
     }
   | {
       type: 'stats';
@@ -60,6 +128,18 @@ export type FromWorker =
       substepsPerFrame: number;
       /** SPH pressure at the probe, Pa; null where no liquid is there. */
       probePressure: number | null;
+      capacity: number;
+      /** The engine's fill level of container 0: the free surface above
+       * the container's lowest point, m; null when it holds no liquid. */
+      fillLevel: number | null;
+      /** Liquid inside container 0, m² per metre of depth. */
+      liquidVolume: number;
+      /** Particles added and removed since the start; inflow and outflow,
+       * particles/s over the last 0.5 s. */
+      flow: { added: number; removed: number; inflow: number; outflow: number };
+      /** The drain (outlet 0 of container 0) as the engine has it: open,
+       * and its width, m (local, at size 1); null if there is none. */
+      outlet: { open: boolean; width: number } | null;
       maxSpeed: number;
       maxDensityError: number;
       guardCorrections: number;
@@ -73,6 +153,8 @@ export type FromWorker =
       /** The engine stopped (a panic): nothing runs until the next reset. */
       fatal: boolean;
       requestId?: number;
+      /** The live setting that was refused (context setParams). */
+      key?: LiveKey;
     };
 
 export type ToWorkerType = ToWorker['type'];
@@ -89,8 +171,45 @@ function optionalNum(x: unknown): boolean {
   return x === undefined || isNum(x);
 }
 
-function isPair(x: unknown): x is [number, number] {
-  return Array.isArray(x) && x.length === 2 && isNum(x[0]) && isNum(x[1]);
+function optionalBool(x: unknown): boolean {
+  return x === undefined || typeof x === 'boolean';
+}
+
+function isNozzle(x: unknown): x is NozzleMount {
+  return (
+    isRecord(x) &&
+    isNum(x.x) &&
+    isNum(x.top) &&
+    isNum(x.depth) &&
+    isNum(x.width) &&
+    isNum(x.speed) &&
+    isNum(x.rate)
+  );
+}
+
+function isPose(x: unknown): x is PoseMsg {
+  return (
+    isRecord(x) &&
+    isNum(x.x) &&
+    isNum(x.y) &&
+    isNum(x.tilt) &&
+    isNum(x.scale) &&
+    isNum(x.targetTilt) &&
+    isNum(x.targetScale) &&
+    typeof x.moving === 'boolean'
+  );
+}
+
+function isDomain(x: unknown): x is Domain {
+  return Array.isArray(x) && x.length === 4 && x.every(isNum);
+}
+
+function isWalls(x: unknown): x is Float32Array {
+  return x instanceof Float32Array && x.length % 4 === 0;
+}
+
+function isLiveKey(x: unknown): x is LiveKey {
+  return typeof x === 'string' && (LIVE_KEYS as readonly string[]).includes(x);
 }
 
 export function isToWorker(x: unknown): x is ToWorker {
@@ -98,14 +217,22 @@ export function isToWorker(x: unknown): x is ToWorker {
   switch (x.type) {
     case 'init':
       return (
-        isNum(x.requestId) && typeof x.scene === 'string' && isPair(x.probe) && typeof x.wasmUrl === 'string'
+        isNum(x.requestId) && typeof x.scene === 'string' && isNozzle(x.nozzle) && typeof x.wasmUrl === 'string'
       );
     case 'setParams':
-      return optionalNum(x.gravity) && optionalNum(x.viscosity) && optionalNum(x.pourRate);
+      return (
+        optionalNum(x.gravity) &&
+        optionalNum(x.viscosity) &&
+        optionalNum(x.pourRate) &&
+        optionalNum(x.tilt) &&
+        optionalNum(x.size) &&
+        optionalNum(x.capacity) &&
+        optionalBool(x.drain) &&
+        optionalNum(x.drainWidth)
+      );
     case 'play':
     case 'pause':
     case 'step':
-    case 'reset':
       return true;
     case 'burst':
       return isNum(x.x) && isNum(x.y) && isNum(x.radius);
@@ -124,11 +251,13 @@ export function isFromWorker(x: unknown): x is FromWorker {
     case 'ready':
       return (
         isNum(x.requestId) &&
-        x.walls instanceof Float32Array &&
+        isWalls(x.walls) &&
         isNum(x.spacing) &&
         isNum(x.capacity) &&
         isNum(x.particleVolume) &&
-        isNum(x.restDensity)
+        isNum(x.restDensity) &&
+        isPose(x.pose) &&
+        isDomain(x.domain)
       );
     case 'frame':
       return (
@@ -138,7 +267,10 @@ export function isFromWorker(x: unknown): x is FromWorker {
         x.velocities instanceof Float32Array &&
         x.positions.length === 2 * x.count &&
         x.velocities.length === 2 * x.count &&
-        typeof x.playing === 'boolean'
+        typeof x.playing === 'boolean' &&
+        isPose(x.pose) &&
+        (x.walls === null || isWalls(x.walls)) &&
+        (x.domain === null || isDomain(x.domain))
       );
     case 'stats':
       return (
@@ -149,6 +281,15 @@ export function isFromWorker(x: unknown): x is FromWorker {
         isNum(x.stepMs) &&
         isNum(x.substepsPerFrame) &&
         (x.probePressure === null || isNum(x.probePressure)) &&
+        isNum(x.capacity) &&
+        (x.fillLevel === null || isNum(x.fillLevel)) &&
+        isNum(x.liquidVolume) &&
+        isRecord(x.flow) &&
+        isNum(x.flow.added) &&
+        isNum(x.flow.removed) &&
+        isNum(x.flow.inflow) &&
+        isNum(x.flow.outflow) &&
+        (x.outlet === null || (isRecord(x.outlet) && typeof x.outlet.open === 'boolean' && isNum(x.outlet.width))) &&
         isNum(x.maxSpeed) &&
         isNum(x.maxDensityError) &&
         isNum(x.guardCorrections) &&
@@ -160,7 +301,8 @@ export function isFromWorker(x: unknown): x is FromWorker {
         ERROR_CONTEXTS.includes(x.context) &&
         typeof x.message === 'string' &&
         typeof x.fatal === 'boolean' &&
-        optionalNum(x.requestId)
+        optionalNum(x.requestId) &&
+        (x.key === undefined || isLiveKey(x.key))
       );
     default:
       return false;

@@ -1,7 +1,10 @@
 // Scene JSON for the engine, made from the parameters: the same format as
-// scenes/*.json and the native runner (see crates/rill/src/def.rs).
+// scenes/*.json and the native runner (see crates/rill/src/def.rs). The
+// container is a preset shape with a pose (position, tilt, scale), so tilt
+// and size can change while the world runs; the outline the app needs for
+// itself comes from the same preset (geometry/presets.ts).
 
-import { effectiveGravity, PARAMS } from './params';
+import { capacity, effectiveGravity, effectivePourRate, PARAMS } from './params';
 import type { Params } from './params';
 import {
   area,
@@ -11,11 +14,21 @@ import {
   intersectIntervals,
   intervalsAt,
   levelForArea,
-  rotate,
-  rotatePoint,
 } from './geometry/polygon';
 import type { Bounds, Point } from './geometry/polygon';
-import { nozzleLocalX, vesselOutline } from './geometry/presets';
+import {
+  applyPose,
+  drainAt,
+  floorWidth,
+  nozzleLocalX,
+  presetOutline,
+  radius,
+  shapeJson,
+  tidy,
+  worldOutline,
+} from './geometry/presets';
+import type { Pose, ShapeJson } from './geometry/presets';
+import { pourTotal } from './physics/theory';
 
 /** The fields of rill's SceneDef this app writes. */
 export interface SceneJson {
@@ -24,7 +37,14 @@ export interface SceneJson {
   solver: { method: string; sound_speed: number };
   gravity: [number, number];
   frame_dt: number;
-  containers: { outline: [number, number][] }[];
+  containers: {
+    shape: ShapeJson;
+    position: [number, number];
+    tilt_deg: number;
+    scale: number;
+    outlets: { at: [number, number]; width: number; open: boolean }[];
+    probes: [number, number][];
+  }[];
   blocks: { min: [number, number]; max: [number, number] }[];
   emitters: {
     position: [number, number];
@@ -32,6 +52,8 @@ export interface SceneJson {
     width: number;
     speed: number;
     rate: number;
+    /** Particles to pour, then stop (absent: no limit). */
+    total?: number;
   }[];
   max_particles: number;
 }
@@ -50,60 +72,127 @@ const RATE_HEADROOM = 1.2;
 export const PROBE_HEIGHT = 3;
 /** The frame the engine steps in; the worker may split it. */
 export const FRAME_DT = 1 / 60;
+/** The engine's kernel support, in spacings (FluidDef.support_ratio's
+ * default): the domain reaches two supports past the containers. */
+export const SUPPORT_RATIO = 2.4;
 
 /** Everything derived from the parameters that the app needs besides JSON. */
 export interface Layout {
-  /** The container, world frame, counter-clockwise, m. */
+  shape: ShapeJson;
+  /** The preset's outline in its local frame, at scale 1, m. */
+  local: Point[];
+  /** The pose the world is built with. */
+  pose: Pose;
+  /** The container at that pose, world frame, counter-clockwise, m. */
   outline: Point[];
   bounds: Bounds;
-  /** m² (per metre of depth). */
+  /** What the view shows: the container at any tilt at this size, and the
+   * domain margin below it where outflow falls. */
+  viewBounds: Bounds;
+  /** m² (per metre of depth), at the built size. */
   area: number;
-  /** Particle spacing, m: the container holds maxParticles when full. */
+  /** Particle spacing, m: the container holds maxParticles at size 1. */
   spacing: number;
-  nozzle: { position: Point; width: number; speed: number };
-  /** Where the bottom pressure is measured, m. */
+  /** Particle capacity (maxParticles·size²). */
+  capacity: number;
+  /** `position` is world (at the built pose); `local` rides with the
+   * container: the worker keeps the nozzle `depth` m (world) under the lid
+   * as it turns and grows. */
+  nozzle: { position: Point; local: Point; depth: number; width: number; speed: number };
+  /** Where the bottom pressure is measured: world (at the built pose) and
+   * local, m. */
   probe: Point;
+  probeLocal: Point;
+  /** The drain in the floor: centre (local), width (local, m). */
+  drain: { at: Point; width: number; open: boolean };
+  /** Width of the floor the drain is in, m (local). */
+  floorWidth: number;
   /** Numerical sound speed c₀, m/s. */
   soundSpeed: number;
-}
-
-/** Keeps JSON free of float noise (0.30000000000000004) at 1e-7 relative. */
-function tidy(v: number): number {
-  return Number(v.toPrecision(7));
+  /** Particles the nozzle pours in all (the pour volume), null: no limit. */
+  pourTotal: number | null;
 }
 
 function tidyPoint(p: Point): [number, number] {
   return [tidy(p[0]), tidy(p[1])];
 }
 
+/** Centre of the container: its bounding box's middle sits at half its
+ * height above y = 0, so an upright container stands on y = 0. */
+export function containerPosition(p: Params): [number, number] {
+  return [0, tidy(0.5 * p.height)];
+}
+
 export function layout(p: Params): Layout {
-  const local = vesselOutline(p.container, p.width, p.height);
-  const outline = rotate(local, p.tilt).map(tidyPoint);
+  const shape = shapeJson(p);
+  const local = presetOutline(shape);
+  const position = containerPosition(p);
+  const pose: Pose = { x: position[0], y: position[1], tilt: p.tilt, scale: p.size };
+  const outline = worldOutline(local, pose);
   const b = bounds(outline);
-  const a = area(outline);
-  const spacing = Number(Math.sqrt(a / p.maxParticles).toPrecision(4));
+  // The resolution is the container's at size 1, so that it does not
+  // change as the size does.
+  const spacing = Number(Math.sqrt(area(local) / p.maxParticles).toPrecision(4));
   const width = NOZZLE_SLOTS * spacing * 1.01; // 1 %: floor(width/dx) must be NOZZLE_SLOTS
   const rateMax = PARAMS.pourRate.max;
   // The engine needs rate ≤ (width/dx)·(speed/dx).
   const speed = tidy(Math.max(NOZZLE_MIN_SPEED, (RATE_HEADROOM * rateMax * spacing) / NOZZLE_SLOTS));
-  const nozzleLocal: Point = [nozzleLocalX(p.container, p.width), p.height - NOZZLE_DEPTH * spacing];
-  const nozzle = { position: tidyPoint(rotatePoint(nozzleLocal, p.tilt)), width: tidy(width), speed };
-  // c₀ = 10·√(2gH) keeps compression under about 1 % (the engine's own rule,
-  // with H the container's height since the blocks start empty); at least
-  // Earth gravity so that raising g later stays well resolved.
+  const depth = NOZZLE_DEPTH * spacing;
+  const nozzleLocal: Point = [nozzleLocalX(shape, (4 * spacing) / p.size), tidy(0.5 * p.height - depth / p.size)];
+  const r = radius(local) * p.size;
+  // c₀ = 10·√(2gH) keeps compression under about 1 % (the engine's own rule),
+  // with H the tallest the container can stand at this size (its diagonal,
+  // since it may turn); at least Earth gravity so that raising g later
+  // stays well resolved.
   const g = Math.max(effectiveGravity(p), 9.81);
-  const soundSpeed = Number((10 * Math.sqrt(2 * g * (b.maxY - b.minY))).toPrecision(3));
-  return { outline, bounds: b, area: a, spacing, nozzle, probe: probePoint(outline, b, spacing), soundSpeed };
+  const soundSpeed = Number((10 * Math.sqrt(2 * g * 2 * r)).toPrecision(3));
+  const probeLocal = probePoint(local, (PROBE_HEIGHT * spacing) / p.size);
+  return {
+    shape,
+    local,
+    pose,
+    outline,
+    bounds: b,
+    viewBounds: viewBounds(local, position, p.size, spacing),
+    area: area(outline),
+    spacing,
+    capacity: capacity(p),
+    nozzle: {
+      position: applyPose(pose, nozzleLocal),
+      local: nozzleLocal,
+      depth,
+      width: tidy(width),
+      speed,
+    },
+    probe: applyPose(pose, probeLocal),
+    probeLocal,
+    drain: { at: drainAt(shape), width: p.drainWidth, open: p.drain },
+    floorWidth: floorWidth(shape),
+    soundSpeed,
+    pourTotal: pourTotal(p.pourVolume, spacing),
+  };
 }
 
 /**
- * The pressure probe: the lowest point that is PROBE_HEIGHT spacings from
- * every wall (nearest the middle among equals), so it is deep in the liquid
- * but its kernel never reaches the wall layer. Found on a grid, then refined
- * down its column.
+ * What the view shows for a container of this outline (local, scale 1) at
+ * `position` and `scale`: the disc it sweeps as it turns, and the domain's
+ * margin of two kernel supports around it (where outflow falls until it is
+ * removed). It does not change with the tilt, so the view holds still
+ * while the container turns.
  */
-function probePoint(outline: Point[], b: Bounds, dx: number): Point {
-  const clear = PROBE_HEIGHT * dx;
+export function viewBounds(local: readonly Point[], position: Point, scale: number, spacing: number): Bounds {
+  const r = radius(local) * scale + 2 * SUPPORT_RATIO * spacing;
+  return { minX: position[0] - r, maxX: position[0] + r, minY: position[1] - r, maxY: position[1] + r };
+}
+
+/**
+ * The pressure probe (local frame): the lowest point that is `clear` m
+ * from every wall (nearest the middle among equals), so it is deep in the
+ * liquid but its kernel never reaches the wall layer. Found on a grid,
+ * then refined down its column.
+ */
+function probePoint(outline: Point[], clear: number): Point {
+  const b = bounds(outline);
   const n = 80;
   const w = b.maxX - b.minX;
   const h = b.maxY - b.minY;
@@ -176,12 +265,21 @@ export function sceneJson(p: Params): SceneJson {
   const l = layout(p);
   const g = effectiveGravity(p);
   return {
-    name: `Liquid Pour Simulator: ${p.container} ${String(p.width)} m × ${String(p.height)} m, tilt ${String(p.tilt)}°`,
+    name: `Liquid Pour Simulator: ${p.container} ${String(p.width)} m × ${String(p.height)} m, tilt ${String(p.tilt)}°, size ${String(p.size)}`,
     fluid: { spacing: l.spacing, viscosity: p.viscosity },
     solver: { method: p.solver, sound_speed: l.soundSpeed },
     gravity: [0, -g],
     frame_dt: tidy(FRAME_DT),
-    containers: [{ outline: l.outline.map(tidyPoint) }],
+    containers: [
+      {
+        shape: l.shape,
+        position: tidyPoint([l.pose.x, l.pose.y]),
+        tilt_deg: p.tilt,
+        scale: p.size,
+        outlets: [{ at: tidyPoint(l.drain.at), width: l.drain.width, open: l.drain.open }],
+        probes: [tidyPoint(l.probeLocal)],
+      },
+    ],
     blocks: fillBlocks(l, p.fill),
     emitters: [
       {
@@ -189,10 +287,11 @@ export function sceneJson(p: Params): SceneJson {
         direction: [0, -1],
         width: l.nozzle.width,
         speed: l.nozzle.speed,
-        rate: p.pourRate,
+        rate: effectivePourRate(p),
+        ...(l.pourTotal === null ? {} : { total: l.pourTotal }),
       },
     ],
-    max_particles: p.maxParticles,
+    max_particles: l.capacity,
   };
 }
 

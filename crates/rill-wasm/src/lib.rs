@@ -19,11 +19,19 @@
 //!   next call that changes the world; the caller must re-take its views
 //!   after every call, since memory may have grown (which detaches old
 //!   `ArrayBuffer`s in JavaScript).
+//! - Readouts that give several numbers (a container's pose, the flow, the
+//!   fill level, …) return `1`/`0` like the setters and leave their values
+//!   as `f64` at [`rill_out`] ([`rill_out_len`] of them), valid until the
+//!   next readout. A failed readout leaves them as they were.
+//! - Container indices, outlet indices and emitter indices count from 0, in
+//!   the order of the scene's lists (a cone's own opening is outlet 0 of a
+//!   cone that has one).
 //!
 //! The same functions are ordinary Rust functions in native builds (the
 //! crate is also an rlib): the tests below and `examples/step_time.rs` call
 //! them exactly as JavaScript does.
 
+use rill::container::Pose;
 use rill::{measure, DefError, Vec2, World};
 use std::cell::RefCell;
 
@@ -42,11 +50,72 @@ fn fail(e: &DefError) -> i32 {
     0
 }
 
-/// A world and the data derived from it once, for the exports.
+/// A world and the data derived from it, for the exports.
 pub struct Handle {
     world: World,
-    /// Wall segments as `f32` quadruples `ax, ay, bx, by`, m.
+    /// Wall segments as `f32` quadruples `ax, ay, bx, by`, m, at the poses
+    /// in `wall_poses`.
     walls: Vec<f32>,
+    /// The containers' poses when `walls` was made.
+    wall_poses: Vec<Pose>,
+    /// Bumped whenever `walls` is made anew.
+    walls_version: u32,
+    /// Values of the last readout (see [`rill_out`]).
+    out: Vec<f64>,
+}
+
+impl Handle {
+    fn new(world: World) -> Handle {
+        let mut h = Handle {
+            world,
+            walls: Vec::new(),
+            wall_poses: Vec::new(),
+            walls_version: 0,
+            out: Vec::new(),
+        };
+        h.refresh_walls(true);
+        h
+    }
+
+    /// Makes `walls` anew if a container moved since it was made (or if
+    /// `force`, after an outlet changed). Comparing a few poses per step is
+    /// all it costs while nothing moves.
+    fn refresh_walls(&mut self, force: bool) {
+        let poses = self.world.containers().iter().map(|c| c.pose);
+        if !force && poses.clone().eq(self.wall_poses.iter().copied()) {
+            return;
+        }
+        self.wall_poses = poses.collect();
+        self.walls.clear();
+        self.walls.extend(
+            self.world
+                .wall_segments()
+                .iter()
+                .flat_map(|s| [s.a.x, s.a.y, s.b.x, s.b.y]),
+        );
+        self.walls_version = self.walls_version.wrapping_add(1);
+    }
+
+    /// `containers[index]`, or an error naming it.
+    fn container(&self, index: u32) -> Result<usize, DefError> {
+        let n = self.world.containers().len();
+        let i = index as usize;
+        if i < n {
+            Ok(i)
+        } else {
+            Err(DefError {
+                field: format!("containers[{index}]"),
+                message: format!("there are only {n} containers"),
+            })
+        }
+    }
+
+    /// Sets the readout values; returns 1.
+    fn put(&mut self, values: impl IntoIterator<Item = f64>) -> i32 {
+        self.out.clear();
+        self.out.extend(values);
+        1
+    }
 }
 
 /// Borrows the handle behind `h`, recording an error for null.
@@ -120,14 +189,7 @@ pub unsafe extern "C" fn rill_world_new(ptr: *const u8, len: usize) -> *mut Hand
     };
     let built = rill_scene::from_json(text).and_then(|def| World::new(&def));
     match built {
-        Ok(world) => {
-            let walls = world
-                .wall_segments()
-                .iter()
-                .flat_map(|s| [s.a.x, s.a.y, s.b.x, s.b.y])
-                .collect();
-            Box::into_raw(Box::new(Handle { world, walls }))
-        }
+        Ok(world) => Box::into_raw(Box::new(Handle::new(world))),
         Err(e) => {
             set_error(e.to_string());
             std::ptr::null_mut()
@@ -157,7 +219,10 @@ pub unsafe extern "C" fn rill_step(h: *mut Handle, dt: f32) -> i32 {
         return 0;
     };
     match h.world.step(dt) {
-        Ok(_) => 1,
+        Ok(_) => {
+            h.refresh_walls(false);
+            1
+        }
         Err(e) => fail(&e),
     }
 }
@@ -282,8 +347,10 @@ pub unsafe extern "C" fn rill_densities(h: *mut Handle) -> *const f32 {
     unsafe { handle(h) }.map_or(std::ptr::null(), |h| h.world.fluid().rho.as_ptr())
 }
 
-/// Wall segments as f32 quadruples (ax, ay, bx, by), m; fixed for the
-/// world's life.
+/// Wall segments as f32 quadruples (ax, ay, bx, by), m, at the containers'
+/// current poses, open outlets left out. They are made anew after every
+/// step in which a container moved and after an outlet changed:
+/// [`rill_walls_version`] tells when.
 ///
 /// # Safety
 /// As for [`rill_positions`].
@@ -299,6 +366,16 @@ pub unsafe extern "C" fn rill_walls(h: *mut Handle) -> *const f32 {
 #[no_mangle]
 pub unsafe extern "C" fn rill_walls_len(h: *mut Handle) -> u32 {
     unsafe { handle(h) }.map_or(0, |h| h.walls.len() as u32)
+}
+
+/// Changes whenever the walls at [`rill_walls`] are made anew (a container
+/// moved, an outlet opened, closed or changed width).
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_walls_version(h: *mut Handle) -> u32 {
+    unsafe { handle(h) }.map_or(0, |h| h.walls_version)
 }
 
 /// Sets gravity, m/s² (each component in [−100, 100]).
@@ -411,6 +488,329 @@ pub unsafe extern "C" fn rill_max_density_error(h: *mut Handle) -> f32 {
     unsafe { handle(h) }.map_or(0.0, |h| measure::density_error(&h.world).1)
 }
 
+/// Number of containers.
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_container_count(h: *mut Handle) -> u32 {
+    unsafe { handle(h) }.map_or(0, |h| h.world.containers().len() as u32)
+}
+
+/// Turns and scales container `index` towards `tilt_deg` (degrees
+/// counter-clockwise, [−180, 180]) and `scale` ([0.5, 2]): the walls move
+/// there while the world steps, at the container's tilt rate and 0.5/s in
+/// scale. Refused if the liquid inside would not fit at the new scale.
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_set_container_pose(
+    h: *mut Handle,
+    index: u32,
+    tilt_deg: f32,
+    scale: f32,
+) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    h.container(index)
+        .and_then(|i| h.world.set_container_pose(i, tilt_deg, scale))
+        .map_or_else(|e| fail(&e), |()| 1)
+}
+
+/// Readout: the pose of container `index`, 7 values: position x, y (m),
+/// tilt (degrees), scale, the target tilt (degrees) and scale it is moving
+/// towards, and 1 while it moves (else 0).
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_container_pose(h: *mut Handle, index: u32) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    let i = match h.container(index) {
+        Ok(i) => i,
+        Err(e) => return fail(&e),
+    };
+    let c = &h.world.containers()[i];
+    let (p, t) = (c.pose, c.target);
+    let moving = c.is_moving() || p != t;
+    h.put([
+        p.position.x as f64,
+        p.position.y as f64,
+        (p.angle as f64).to_degrees(),
+        p.scale as f64,
+        (t.angle as f64).to_degrees(),
+        t.scale as f64,
+        if moving { 1.0 } else { 0.0 },
+    ])
+}
+
+/// Readout: the outline of container `index` at its current pose, world
+/// m: x, y per vertex, in the order of its local outline (a closed
+/// preset's lid is its last edge, from the last vertex to the first).
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_container_outline(h: *mut Handle, index: u32) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    let i = match h.container(index) {
+        Ok(i) => i,
+        Err(e) => return fail(&e),
+    };
+    let v = h.world.containers()[i].world_outline();
+    h.put(v.iter().flat_map(|p| [p.x as f64, p.y as f64]))
+}
+
+/// Readout: the outlets of container `index`, 4 values each: the centre
+/// x, y in the container's local frame (m), the width (m, local) and 1 if
+/// open (else 0).
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_outlets(h: *mut Handle, index: u32) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    let i = match h.container(index) {
+        Ok(i) => i,
+        Err(e) => return fail(&e),
+    };
+    let o: Vec<f64> = h.world.containers()[i]
+        .outlets
+        .iter()
+        .flat_map(|o| {
+            [
+                o.at[0] as f64,
+                o.at[1] as f64,
+                o.width as f64,
+                if o.open { 1.0 } else { 0.0 },
+            ]
+        })
+        .collect();
+    h.put(o)
+}
+
+/// Opens (`open` ≠ 0) or closes outlet `outlet` of container `index` and
+/// sets its width, m (local, at least one particle spacing). The walls are
+/// made anew (see [`rill_walls_version`]).
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_set_outlet(
+    h: *mut Handle,
+    index: u32,
+    outlet: u32,
+    open: i32,
+    width: f32,
+) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    let i = match h.container(index) {
+        Ok(i) => i,
+        Err(e) => return fail(&e),
+    };
+    match h.world.set_outlet(i, outlet as usize, open != 0, width) {
+        Ok(()) => {
+            h.refresh_walls(true);
+            1
+        }
+        Err(e) => fail(&e),
+    }
+}
+
+/// Replaces nozzle `index`: exit centre (x, y) m, jet direction (dx, dy)
+/// (any length > 0), width m, exit speed m/s and rate particles/s, checked
+/// as a scene's emitter is (the centre inside a closed container, the rate
+/// no more than the nozzle can pass).
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn rill_set_emitter(
+    h: *mut Handle,
+    index: u32,
+    x: f32,
+    y: f32,
+    dx: f32,
+    dy: f32,
+    width: f32,
+    speed: f32,
+    rate: f32,
+) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    // The nozzle's other settings (such as a total to pour) stay as they are.
+    let Some(mut def) = h.world.def().emitters.get(index as usize).cloned() else {
+        return fail(&DefError {
+            field: format!("emitters[{index}]"),
+            message: format!("there are only {} emitters", h.world.def().emitters.len()),
+        });
+    };
+    def.position = [x, y];
+    def.direction = [dx, dy];
+    def.width = width;
+    def.speed = speed;
+    def.rate = rate;
+    h.world
+        .set_emitter(index as usize, def)
+        .map_or_else(|e| fail(&e), |()| 1)
+}
+
+/// Sets the particle capacity: at least the particles there are, at most
+/// 4,000,000. Raising it allocates once, here.
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_set_max_particles(h: *mut Handle, max: u32) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    h.world
+        .set_max_particles(max)
+        .map_or_else(|e| fail(&e), |()| 1)
+}
+
+/// Readout: liquid in and out, 5 values: particles added (by nozzles and
+/// bursts) and removed (left the domain) since the start, inflow and
+/// outflow in particles/s over the last 0.5 s, and the volume of one
+/// particle, m² per metre of depth.
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_flow(h: *mut Handle) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    let f = h.world.flow();
+    h.put([
+        f.added as f64,
+        f.removed as f64,
+        f.inflow as f64,
+        f.outflow as f64,
+        f.particle_volume as f64,
+    ])
+}
+
+/// Readout: the fill level of closed container `index`, 1 value: the
+/// height of the free surface of the main body of liquid above the
+/// container's lowest point, measured against gravity, m; NaN when the
+/// container holds no liquid.
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_fill_level(h: *mut Handle, index: u32) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    let i = match h.container(index) {
+        Ok(i) => i,
+        Err(e) => return fail(&e),
+    };
+    if !h.world.containers()[i].closed {
+        return fail(&DefError {
+            field: format!("containers[{i}]"),
+            message: "is an open outline: the fill level is measured in closed containers".into(),
+        });
+    }
+    let body = measure::main_body(&h.world, 2.0 * h.world.params().spacing);
+    let level = measure::fill_level(&h.world, i, &body);
+    h.put([level.map_or(f64::NAN, |l| l as f64)])
+}
+
+/// Readout: the liquid inside closed container `index`, 1 value: m² per
+/// metre of depth (particles inside × dx²).
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_liquid_volume(h: *mut Handle, index: u32) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    let i = match h.container(index) {
+        Ok(i) => i,
+        Err(e) => return fail(&e),
+    };
+    if !h.world.containers()[i].closed {
+        return fail(&DefError {
+            field: format!("containers[{i}]"),
+            message: "is an open outline: liquid volume is measured in closed containers".into(),
+        });
+    }
+    let v = measure::liquid_volume(&h.world, i);
+    h.put([v as f64])
+}
+
+/// Readout: the SPH pressure at each probe of container `index` (the
+/// scene's `probes`, at the current pose), Pa, one value per probe; NaN
+/// where no liquid is near a probe.
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_probe_pressures(h: *mut Handle, index: u32) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    let i = match h.container(index) {
+        Ok(i) => i,
+        Err(e) => return fail(&e),
+    };
+    let p: Vec<f64> = measure::probe_pressures(&h.world, i)
+        .into_iter()
+        .map(|p| p.map_or(f64::NAN, |v| v as f64))
+        .collect();
+    h.put(p)
+}
+
+/// Readout: the domain, 4 values: min x, min y, max x, max y, m. Liquid
+/// that leaves it (through an outlet, and falling) is removed and counted;
+/// it grows when a container turns or grows past it.
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_domain(h: *mut Handle) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    let (lo, hi) = h.world.neighbourhood().grid.bounds();
+    h.put([lo.x as f64, lo.y as f64, hi.x as f64, hi.y as f64])
+}
+
+/// Values of the last readout (`f64`), valid until the next readout or
+/// the world is freed.
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_out(h: *mut Handle) -> *const f64 {
+    unsafe { handle(h) }.map_or(std::ptr::null(), |h| h.out.as_ptr())
+}
+
+/// Number of values at [`rill_out`].
+///
+/// # Safety
+/// As for [`rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_out_len(h: *mut Handle) -> u32 {
+    unsafe { handle(h) }.map_or(0, |h| h.out.len() as u32)
+}
+
 /// Pointer to the last error's UTF-8 text.
 #[no_mangle]
 pub extern "C" fn rill_last_error_ptr() -> *const u8 {
@@ -453,6 +853,384 @@ mod tests {
         "emitters": [{"position": [0.15, 0.36], "width": 0.04, "speed": 1.0, "rate": 200}],
         "max_particles": 2000
     }"#;
+
+    /// The values of the last readout.
+    unsafe fn out(h: *mut Handle) -> Vec<f64> {
+        let n = unsafe { rill_out_len(h) } as usize;
+        // SAFETY: rill_out points at rill_out_len f64 of the handle.
+        unsafe { std::slice::from_raw_parts(rill_out(h), n) }.to_vec()
+    }
+
+    unsafe fn walls(h: *mut Handle) -> Vec<f32> {
+        let n = unsafe { rill_walls_len(h) } as usize;
+        // SAFETY: rill_walls points at rill_walls_len f32 of the handle.
+        unsafe { std::slice::from_raw_parts(rill_walls(h), n) }.to_vec()
+    }
+
+    /// A 0.3 m × 0.4 m box standing on y = 0, a quarter full (dx = 1 cm),
+    /// with a closed 4 cm drain in the middle of its floor, a probe 3 cm
+    /// above it, and a nozzle.
+    const TANK: &str = r#"{
+        "fluid": {"spacing": 0.01},
+        "solver": {"method": "dfsph"},
+        "containers": [{
+            "shape": {"rect": {"width": 0.3, "height": 0.4}},
+            "position": [0, 0.2],
+            "outlets": [{"at": [0, -0.2], "width": 0.04, "open": false}],
+            "probes": [[0, -0.17]]
+        }],
+        "blocks": [{"min": [-0.15, 0], "max": [0.15, 0.1]}],
+        "emitters": [{"position": [0, 0.36], "width": 0.04, "speed": 1.0, "rate": 0}],
+        "max_particles": 3000
+    }"#;
+
+    fn assert_refused(status: i32, field: &str) {
+        assert_eq!(status, 0, "accepted; expected an error on {field}");
+        let e = last_error();
+        assert!(e.starts_with(&format!("{field}:")), "{e}");
+    }
+
+    #[test]
+    fn tilting_turns_the_walls_and_keeps_the_liquid_inside() {
+        let h = world(TANK);
+        assert!(!h.is_null(), "{}", last_error());
+        unsafe {
+            assert_eq!(rill_container_count(h), 1);
+            let v0 = rill_walls_version(h);
+            let w0 = walls(h);
+            // Nothing moves: the walls stay as they are.
+            assert_eq!(rill_step(h, 1.0 / 60.0), 1);
+            assert_eq!(rill_walls_version(h), v0);
+            assert_eq!(
+                rill_set_container_pose(h, 0, 30.0, 1.0),
+                1,
+                "{}",
+                last_error()
+            );
+            assert_eq!(rill_container_pose(h, 0), 1);
+            let p = out(h);
+            assert_eq!(p.len(), 7);
+            assert!((p[4] - 30.0).abs() < 1e-4 && p[6] == 1.0, "{p:?}");
+            let mut versions = std::collections::BTreeSet::new();
+            for _ in 0..40 {
+                assert_eq!(rill_step(h, 1.0 / 60.0), 1, "{}", last_error());
+                versions.insert(rill_walls_version(h));
+                // Every particle is inside the outline at the pose now.
+                assert_eq!(rill_container_outline(h, 0), 1);
+                let o = out(h);
+                let poly: Vec<Vec2> = o
+                    .chunks(2)
+                    .map(|c| Vec2::new(c[0] as f32, c[1] as f32))
+                    .collect();
+                let n = rill_count(h) as usize;
+                let x = std::slice::from_raw_parts(rill_positions(h), 2 * n);
+                let outside = (0..n)
+                    .filter(|&i| {
+                        !rill::geometry::point_in_polygon(Vec2::new(x[2 * i], x[2 * i + 1]), &poly)
+                    })
+                    .count();
+                assert_eq!(outside, 0, "{outside} particles outside the tilted box");
+            }
+            // 30° at 90°/s takes 1/3 s: done within 40 frames, walls made
+            // anew on the way (not only once).
+            assert!(
+                versions.len() >= 10,
+                "walls refreshed {} times",
+                versions.len()
+            );
+            assert_eq!(rill_container_pose(h, 0), 1);
+            let p = out(h);
+            assert!((p[2] - 30.0).abs() < 1e-3 && p[6] == 0.0, "{p:?}");
+            // The walls are the first ones turned by 30° about the centre.
+            let w = walls(h);
+            assert_eq!(w.len(), w0.len());
+            let (c, s) = (30f32.to_radians().cos(), 30f32.to_radians().sin());
+            for k in 0..w.len() / 2 {
+                let (x, y) = (w0[2 * k], w0[2 * k + 1] - 0.2);
+                let (tx, ty) = (c * x - s * y, s * x + c * y + 0.2);
+                assert!(
+                    (w[2 * k] - tx).abs() < 1e-5 && (w[2 * k + 1] - ty).abs() < 1e-5,
+                    "wall point {k}: ({}, {}) vs ({tx}, {ty})",
+                    w[2 * k],
+                    w[2 * k + 1]
+                );
+            }
+            rill_world_free(h);
+        }
+    }
+
+    #[test]
+    fn pose_setter_refuses_bad_values_and_changes_nothing() {
+        let h = world(TANK);
+        unsafe {
+            assert_refused(
+                rill_set_container_pose(h, 0, f32::NAN, 1.0),
+                "containers[0].tilt_deg",
+            );
+            assert_refused(
+                rill_set_container_pose(h, 0, 200.0, 1.0),
+                "containers[0].tilt_deg",
+            );
+            assert_refused(
+                rill_set_container_pose(h, 0, 0.0, f32::INFINITY),
+                "containers[0].scale",
+            );
+            assert_refused(
+                rill_set_container_pose(h, 0, 0.0, 3.0),
+                "containers[0].scale",
+            );
+            assert_refused(rill_set_container_pose(h, 1, 10.0, 1.0), "containers[1]");
+            assert!(
+                last_error().contains("only 1 containers"),
+                "{}",
+                last_error()
+            );
+            // A quarter full: at half the size it would not fit.
+            assert_refused(
+                rill_set_container_pose(h, 0, 0.0, 0.5),
+                "containers[0].scale",
+            );
+            assert!(last_error().contains("would not fit"), "{}", last_error());
+            assert_refused(rill_container_pose(h, 4), "containers[4]");
+            assert_eq!(rill_container_pose(h, 0), 1);
+            assert_eq!(out(h), vec![0.0, 0.2f32 as f64, 0.0, 1.0, 0.0, 1.0, 0.0]);
+            // A bigger box is fine.
+            assert_eq!(
+                rill_set_container_pose(h, 0, 0.0, 1.5),
+                1,
+                "{}",
+                last_error()
+            );
+            rill_world_free(h);
+        }
+    }
+
+    #[test]
+    fn an_open_drain_lets_the_liquid_out_and_the_readouts_show_it() {
+        let h = world(TANK);
+        unsafe {
+            for _ in 0..30 {
+                assert_eq!(rill_step(h, 1.0 / 60.0), 1, "{}", last_error());
+            }
+            assert_eq!(rill_fill_level(h, 0), 1);
+            let h0 = out(h)[0];
+            assert!(
+                (h0 - 0.1).abs() < 0.015,
+                "fill level {h0} m of a 0.1 m pool"
+            );
+            assert_eq!(rill_liquid_volume(h, 0), 1);
+            let v0 = out(h)[0];
+            assert!((v0 - 0.03).abs() < 1e-3, "volume {v0} m² of 0.03 m²");
+            assert_eq!(rill_probe_pressures(h, 0), 1);
+            let p = out(h);
+            assert_eq!(p.len(), 1);
+            assert!(p[0] > 0.5 * 1000.0 * 9.81 * 0.07, "probe {p:?} Pa");
+            assert_eq!(rill_outlets(h, 0), 1);
+            assert_eq!(out(h), vec![0.0, -0.2f32 as f64, 0.04f32 as f64, 0.0]);
+            let (v, n) = (rill_walls_version(h), rill_walls_len(h));
+            assert_eq!(rill_set_outlet(h, 0, 0, 1, 0.04), 1, "{}", last_error());
+            // The floor is cut in two around the opening.
+            assert_ne!(rill_walls_version(h), v);
+            assert_eq!(rill_walls_len(h), n + 4);
+            let before = rill_count(h);
+            for _ in 0..30 {
+                assert_eq!(rill_step(h, 1.0 / 60.0), 1, "{}", last_error());
+            }
+            assert_eq!(rill_flow(h), 1);
+            let f = out(h);
+            assert_eq!(f.len(), 5);
+            let (added, removed, inflow, outflow) = (f[0], f[1], f[2], f[3]);
+            assert_eq!(added, 0.0);
+            assert_eq!(inflow, 0.0);
+            assert!(removed > 20.0, "{removed} removed");
+            assert!(outflow > 20.0, "outflow {outflow} particles/s");
+            assert!((f[4] - 1e-4).abs() < 1e-9, "particle volume {}", f[4]);
+            assert_eq!(before as f64 - removed, rill_count(h) as f64);
+            assert_eq!(rill_fill_level(h, 0), 1);
+            assert!(out(h)[0] < h0 - 0.01, "the level did not fall");
+            assert_eq!(rill_liquid_volume(h, 0), 1);
+            assert!(out(h)[0] < v0 - 20.0 * 1e-4);
+            // Closing it again makes the floor whole.
+            assert_eq!(rill_set_outlet(h, 0, 0, 0, 0.04), 1);
+            assert_eq!(rill_walls_len(h), n);
+            rill_world_free(h);
+        }
+    }
+
+    #[test]
+    fn outlet_setter_refuses_bad_values_and_changes_nothing() {
+        let h = world(TANK);
+        unsafe {
+            let (v, n) = (rill_walls_version(h), rill_walls_len(h));
+            assert_refused(
+                rill_set_outlet(h, 0, 0, 1, f32::NAN),
+                "containers[0].outlets[0].width",
+            );
+            assert_refused(
+                rill_set_outlet(h, 0, 0, 1, 0.001),
+                "containers[0].outlets[0].width",
+            );
+            assert_refused(
+                rill_set_outlet(h, 0, 3, 1, 0.04),
+                "containers[0].outlets[3]",
+            );
+            assert_refused(rill_set_outlet(h, 2, 0, 1, 0.04), "containers[2]");
+            assert_eq!(rill_walls_version(h), v);
+            assert_eq!(rill_walls_len(h), n);
+            assert_eq!(rill_outlets(h, 0), 1);
+            assert_eq!(out(h)[3], 0.0, "still closed");
+            // Readouts name the container too, and keep the last values.
+            assert_eq!(rill_flow(h), 1);
+            let f = out(h);
+            assert_refused(rill_fill_level(h, 1), "containers[1]");
+            assert_refused(rill_liquid_volume(h, 7), "containers[7]");
+            assert_refused(rill_probe_pressures(h, 1), "containers[1]");
+            assert_refused(rill_container_outline(h, 1), "containers[1]");
+            assert_refused(rill_outlets(h, 1), "containers[1]");
+            assert_eq!(out(h), f);
+            assert_eq!(rill_out(std::ptr::null_mut()), std::ptr::null());
+            assert_eq!(rill_fill_level(std::ptr::null_mut(), 0), 0);
+            rill_world_free(h);
+        }
+    }
+
+    #[test]
+    fn a_cones_own_opening_closes_and_opens_again() {
+        let h = world(
+            r#"{"fluid": {"spacing": 0.01},
+                "containers": [{"shape": {"cone": {"top_width": 0.3, "bottom_width": 0.1,
+                                                    "height": 0.4, "opening": 0.03}}}]}"#,
+        );
+        assert!(!h.is_null(), "{}", last_error());
+        unsafe {
+            assert_eq!(rill_outlets(h, 0), 1);
+            assert_eq!(out(h).len(), 4);
+            let n = rill_walls_len(h);
+            assert_eq!(rill_set_outlet(h, 0, 0, 0, 0.03), 1, "{}", last_error());
+            assert_eq!(rill_walls_len(h), n - 4, "closed: the floor is whole");
+            // Reopening it used to index past the scene's outlets in
+            // World::set_outlet and panic (a trap in the browser).
+            assert_eq!(rill_set_outlet(h, 0, 0, 1, 0.05), 1, "{}", last_error());
+            assert_eq!(rill_walls_len(h), n);
+            assert_eq!(rill_outlets(h, 0), 1);
+            assert_eq!(out(h)[2..], [0.05f32 as f64, 1.0]);
+            assert_refused(
+                rill_set_outlet(h, 0, 1, 1, 0.05),
+                "containers[0].outlets[1]",
+            );
+            assert_eq!(rill_step(h, 1.0 / 60.0), 1);
+            rill_world_free(h);
+        }
+    }
+
+    #[test]
+    fn the_nozzle_moves_and_bad_nozzles_are_refused() {
+        let h = world(POUR);
+        unsafe {
+            // Pour near the right wall from now on.
+            assert_eq!(
+                rill_set_emitter(h, 0, 0.25, 0.36, 0.0, -1.0, 0.03, 1.0, 300.0),
+                1,
+                "{}",
+                last_error()
+            );
+            for _ in 0..12 {
+                assert_eq!(rill_step(h, 1.0 / 60.0), 1);
+            }
+            let n = rill_count(h) as usize;
+            assert!(n > 30, "{n} poured");
+            let x = std::slice::from_raw_parts(rill_positions(h), 2 * n);
+            for i in 0..n {
+                assert!(
+                    (x[2 * i] - 0.25).abs() < 0.03,
+                    "particle at x = {}",
+                    x[2 * i]
+                );
+            }
+            // (x, y, dx, dy, width, speed, rate) and the field refused.
+            let nan = f32::NAN;
+            let bad = [
+                (
+                    [nan, 0.36, 0.0, -1.0, 0.03, 1.0, 10.0],
+                    "emitters[0].position[0]",
+                ),
+                (
+                    [0.15, 0.36, 0.0, 0.0, 0.03, 1.0, 10.0],
+                    "emitters[0].direction",
+                ),
+                (
+                    [0.15, 0.36, 0.0, -1.0, f32::INFINITY, 1.0, 10.0],
+                    "emitters[0].width",
+                ),
+                (
+                    [0.15, 0.36, 0.0, -1.0, 0.03, -1.0, 10.0],
+                    "emitters[0].speed",
+                ),
+                ([0.15, 0.36, 0.0, -1.0, 0.03, 1.0, nan], "emitters[0].rate"),
+                ([0.15, 0.36, 0.0, -1.0, 0.03, 1.0, 1e5], "emitters[0].rate"),
+                (
+                    [0.5, 0.36, 0.0, -1.0, 0.03, 1.0, 10.0],
+                    "emitters[0].position",
+                ),
+            ];
+            for ([x, y, dx, dy, w, v, r], field) in bad {
+                assert_refused(rill_set_emitter(h, 0, x, y, dx, dy, w, v, r), field);
+            }
+            assert_refused(
+                rill_set_emitter(h, 1, 0.15, 0.36, 0.0, -1.0, 0.03, 1.0, 10.0),
+                "emitters[1]",
+            );
+            // The nozzle kept its last good settings: still at x = 0.25.
+            let m = rill_count(h) as usize;
+            for _ in 0..6 {
+                assert_eq!(rill_step(h, 1.0 / 60.0), 1);
+            }
+            let k = rill_count(h) as usize;
+            assert!(k > m);
+            let x = std::slice::from_raw_parts(rill_positions(h), 2 * k);
+            // The jet (not what splashed on the floor) still falls there.
+            let jet: Vec<usize> = (0..k).filter(|&i| x[2 * i + 1] > 0.3).collect();
+            assert!(!jet.is_empty());
+            assert!(jet.iter().all(|&i| (x[2 * i] - 0.25).abs() < 0.03));
+            rill_world_free(h);
+        }
+    }
+
+    #[test]
+    fn max_particles_can_be_raised_not_set_below_the_count() {
+        let h = world(TANK);
+        unsafe {
+            let n = rill_count(h);
+            assert_eq!(n, 300);
+            assert_eq!(rill_set_max_particles(h, 5000), 1, "{}", last_error());
+            assert_eq!(rill_capacity(h), 5000);
+            assert_refused(rill_set_max_particles(h, 0), "max_particles");
+            assert_refused(rill_set_max_particles(h, n - 1), "max_particles");
+            assert_refused(rill_set_max_particles(h, 5_000_000), "max_particles");
+            assert_eq!(rill_capacity(h), 5000);
+            assert_eq!(rill_set_max_particles(h, n), 1);
+            assert_eq!(rill_capacity(h), n);
+            // Full: a burst adds nothing.
+            assert_eq!(rill_burst(h, 0.0, 0.3, 0.03), 0);
+            rill_world_free(h);
+        }
+    }
+
+    #[test]
+    fn the_domain_holds_the_container_with_a_margin() {
+        let h = world(TANK);
+        unsafe {
+            assert_eq!(rill_domain(h), 1);
+            let d = out(h);
+            assert_eq!(d.len(), 4);
+            // The box is [-0.15, 0.15] × [0, 0.4]; the margin is two
+            // supports (2 × 2.4 dx = 4.8 cm) plus the grid's rounding.
+            assert!(d[0] < -0.19 && d[0] > -0.3, "{d:?}");
+            assert!(d[1] < -0.04 && d[1] > -0.15, "{d:?}");
+            assert!(d[2] > 0.19 && d[3] > 0.44, "{d:?}");
+            rill_world_free(h);
+        }
+    }
 
     #[test]
     fn a_refused_scene_returns_null_and_names_the_field() {

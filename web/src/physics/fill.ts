@@ -1,19 +1,18 @@
-// The fill reading: the level the liquid in the container settles to,
-// from its volume (particle count × particle volume) and the outline. A
-// level read from the volume is steady while the surface sloshes; the jet
-// in flight counts too (a few dozen particles, well under 1 % once the pool
-// has formed).
+// The fill reading: the engine's measured fill level (the free surface of
+// the main body of liquid above the container's lowest point, the median
+// over columns two spacings wide, so a splash or the falling jet does not
+// raise it) and its measured liquid volume, put in world terms.
 
-import { levelForArea } from '../geometry/polygon';
-import type { Layout } from '../scene';
-import { CONTAINER_DEPTH } from './theory';
+import { bounds } from '../geometry/polygon';
+import type { Polygon } from '../geometry/polygon';
+import { litres } from './theory';
 
 export interface FillReading {
-  /** World height of the level, m. */
+  /** World height of the level, m (gravity points down −y). */
   level: number;
   /** Above the lowest point of the container, m. */
   height: number;
-  /** Of the container's vertical extent, %. */
+  /** Of the container's vertical extent now, %. */
   percent: number;
   /** For a container CONTAINER_DEPTH deep, L. */
   litres: number;
@@ -21,16 +20,16 @@ export interface FillReading {
   liquidArea: number;
 }
 
-export function fillReading(l: Layout, count: number, particleVolume: number): FillReading {
-  const liquidArea = count * particleVolume;
-  const level = levelForArea(l.outline, liquidArea);
-  const height = level - l.bounds.minY;
-  const extent = l.bounds.maxY - l.bounds.minY;
+/** From the engine's fill level (null: no liquid) and volume, for the
+ * container's outline at its current pose. */
+export function fillReading(outline: Polygon, fillLevel: number | null, liquidVolume: number): FillReading {
+  const b = bounds(outline);
+  const height = fillLevel ?? 0;
   return {
-    level,
+    level: b.minY + height,
     height,
-    percent: (100 * height) / extent,
-    litres: liquidArea * CONTAINER_DEPTH * 1000,
-    liquidArea,
+    percent: (100 * height) / (b.maxY - b.minY),
+    litres: litres(liquidVolume),
+    liquidArea: liquidVolume,
   };
 }

@@ -1,7 +1,10 @@
-// The 2D layer over the liquid: container walls (the engine's segments),
-// the nozzle, the fill level, the pressure probe and the drag arrow. A 2D
-// canvas gives crisp lines of any width, which WebGL's lines do not.
+// The 2D layer over the liquid: container walls (the engine's segments at
+// the current pose, the open drain left out), the domain edge where
+// outflow is removed, the nozzle, the fill level, the pressure probe and
+// the drag arrow. A 2D canvas gives crisp lines of any width, which
+// WebGL's lines do not.
 
+import { intervalsAt } from '../geometry/polygon';
 import type { Point } from '../geometry/polygon';
 import { fitCanvas, worldToCss } from './view';
 import type { View } from './view';
@@ -9,6 +12,10 @@ import type { View } from './view';
 export interface OverlayScene {
   /** (ax, ay, bx, by) per segment, m. */
   walls: Float32Array;
+  /** The container now, world m (for the level line). */
+  outline: readonly Point[];
+  /** [min x, min y, max x, max y], m, or null. */
+  domain: readonly [number, number, number, number] | null;
   nozzle: { position: Point; width: number };
   probe: Point;
   /** World height of the fill level, m, or null when empty. */
@@ -38,29 +45,45 @@ export class Overlay {
     c.clearRect(0, 0, view.width, view.height);
     const px = (p: Point): Point => worldToCss(view, p);
 
-    // Fill level: dashed, across the container.
+    // Domain edge: liquid that falls past it is removed (and counted).
+    if (s.domain !== null) {
+      const [ax, ay] = px([s.domain[0], s.domain[3]]);
+      const [bx, by] = px([s.domain[2], s.domain[1]]);
+      // Solid: a dashed rectangle this size costs a software-rendered page
+      // a sixth of its frame rate.
+      c.strokeStyle = 'rgba(139, 148, 158, 0.35)';
+      c.lineWidth = 1;
+      c.strokeRect(ax, ay, bx - ax, by - ay);
+      c.fillStyle = 'rgba(139, 148, 158, 0.8)';
+      c.font = '11px system-ui, sans-serif';
+      c.textBaseline = 'top';
+      c.fillText('domain edge: outflow is removed here', ax + 4, ay + 3);
+    }
+
+    // Fill level: dashed, across the container's inside at that height.
     if (s.level !== null) {
-      let minX = Infinity;
-      let maxX = -Infinity;
-      for (let i = 0; i < s.walls.length; i += 2) {
-        minX = Math.min(minX, s.walls[i] ?? Infinity);
-        maxX = Math.max(maxX, s.walls[i] ?? -Infinity);
-      }
-      const [x0, y] = px([minX, s.level]);
-      const [x1] = px([maxX, s.level]);
+      const spans = intervalsAt(s.outline, s.level);
       c.save();
       c.setLineDash([6, 5]);
       c.strokeStyle = 'rgba(255, 214, 102, 0.85)';
       c.lineWidth = 1.5;
       c.beginPath();
-      c.moveTo(x0, y);
-      c.lineTo(x1, y);
+      let right: Point | null = null;
+      for (const [xa, xb] of spans) {
+        const a = px([xa, s.level]);
+        const b = px([xb, s.level]);
+        c.moveTo(a[0], a[1]);
+        c.lineTo(b[0], b[1]);
+        right = b;
+      }
       c.stroke();
       c.restore();
-      c.fillStyle = 'rgba(255, 214, 102, 0.95)';
-      c.font = '12px system-ui, sans-serif';
-      c.textBaseline = 'bottom';
-      c.fillText(s.levelLabel, x1 + 6, y + 6);
+      if (right !== null) {
+        c.fillStyle = 'rgba(255, 214, 102, 0.95)';
+        c.font = '12px system-ui, sans-serif';
+        c.textBaseline = 'bottom';
+        c.fillText(s.levelLabel, right[0] + 6, right[1] + 6);
+      }
     }
 
     // Walls.

@@ -4,10 +4,12 @@
 // toggle, the raw particles. Walls and labels are drawn by overlay.ts on a
 // 2D canvas on top.
 //
-// The surface is clipped to the inside of the container with a stencil:
+// The surface is masked on the outer side of every wall with a stencil:
 // the field reaches about one spacing past the outermost particles, which
-// sit half a spacing from the wall, so unclipped the liquid would seem to
-// soak into the walls.
+// sit half a spacing from the wall, so unmasked the liquid would seem to
+// soak into the walls. Only a band along the outside of the walls is
+// masked, not everything outside the container: liquid that falls out
+// through the drain is drawn as it falls.
 
 import splatVert from '../shaders/splat.vert.glsl?raw';
 import splatFrag from '../shaders/splat.frag.glsl?raw';
@@ -17,7 +19,6 @@ import pointsVert from '../shaders/points.vert.glsl?raw';
 import pointsFrag from '../shaders/points.frag.glsl?raw';
 import outlineVert from '../shaders/outline.vert.glsl?raw';
 import outlineFrag from '../shaders/outline.frag.glsl?raw';
-import type { Point } from '../geometry/polygon';
 import type { ColourKind, ViewKind } from '../params';
 import { fitCanvas } from './view';
 import { createTarget, deleteTarget, fieldFormat, program } from './gl';
@@ -34,6 +35,49 @@ export const THRESHOLD = 0.6;
  * smooth, and the splat pass is the costly one. */
 export const FIELD_SCALE = 0.5;
 export const BACKGROUND: readonly [number, number, number] = [0.055, 0.067, 0.086];
+/** Width of the masked band along the outside of the walls, in spacings. */
+export const WALL_BAND = 2;
+
+/**
+ * Triangles (x, y per vertex, world m) covering a band `band` m wide on
+ * the outer side of each wall segment (fluid is on the left of a → b), with
+ * a wedge at each corner where one segment ends where another starts, so
+ * the band has no gaps at convex corners. The open drain is no segment,
+ * so nothing is masked there.
+ */
+export function wallBand(walls: Float32Array, band: number): Float32Array {
+  const out: number[] = [];
+  const n = Math.floor(walls.length / 4);
+  const seg = (k: number): [number, number, number, number] => [
+    walls[4 * k] ?? 0,
+    walls[4 * k + 1] ?? 0,
+    walls[4 * k + 2] ?? 0,
+    walls[4 * k + 3] ?? 0,
+  ];
+  /** Outward (right-hand) normal of segment k, times band. */
+  const normal = (k: number): [number, number] => {
+    const [ax, ay, bx, by] = seg(k);
+    const len = Math.hypot(bx - ax, by - ay) || 1;
+    return [((by - ay) / len) * band, (-(bx - ax) / len) * band];
+  };
+  for (let k = 0; k < n; k++) {
+    const [ax, ay, bx, by] = seg(k);
+    const [nx, ny] = normal(k);
+    out.push(ax, ay, bx, by, bx + nx, by + ny, ax, ay, bx + nx, by + ny, ax + nx, ay + ny);
+  }
+  const eps = 1e-6;
+  for (let i = 0; i < n; i++) {
+    const [, , bx, by] = seg(i);
+    for (let j = 0; j < n; j++) {
+      const [ax, ay] = seg(j);
+      if (i === j || Math.abs(ax - bx) > eps || Math.abs(ay - by) > eps) continue;
+      const [ix, iy] = normal(i);
+      const [jx, jy] = normal(j);
+      out.push(bx, by, bx + ix, by + iy, bx + jx, by + jy);
+    }
+  }
+  return new Float32Array(out);
+}
 
 export interface Frame {
   count: number;
@@ -61,9 +105,9 @@ export class LiquidRenderer {
   private readonly surface: Program;
   private readonly points: Program;
   private readonly outline: Program;
-  private readonly outlineVao: WebGLVertexArrayObject;
-  private readonly outlineBuffer: WebGLBuffer;
-  private outlineVertices = 0;
+  private readonly maskVao: WebGLVertexArrayObject;
+  private readonly maskBuffer: WebGLBuffer;
+  private maskVertices = 0;
   private readonly hasStencil: boolean;
   private readonly vao: WebGLVertexArrayObject;
   private readonly emptyVao: WebGLVertexArrayObject;
@@ -103,50 +147,46 @@ export class LiquidRenderer {
     gl.bindVertexArray(null);
     this.emptyVao = gl.createVertexArray();
 
-    this.outlineVao = gl.createVertexArray();
-    gl.bindVertexArray(this.outlineVao);
-    this.outlineBuffer = gl.createBuffer();
-    gl.bindBuffer(gl.ARRAY_BUFFER, this.outlineBuffer);
+    this.maskVao = gl.createVertexArray();
+    gl.bindVertexArray(this.maskVao);
+    this.maskBuffer = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.maskBuffer);
     gl.enableVertexAttribArray(0);
     gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
     gl.bindVertexArray(null);
   }
 
-  /** The container the surface is clipped to (world m, any simple polygon). */
-  setContainer(outline: readonly Point[]): void {
+  /** The walls the surface is masked along (world m, the engine's
+   * segments at the current pose), `spacing` m the particle spacing. */
+  setWalls(walls: Float32Array, spacing: number): void {
     const gl = this.gl;
-    gl.bindBuffer(gl.ARRAY_BUFFER, this.outlineBuffer);
-    gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(outline.flatMap((p) => [p[0], p[1]])), gl.STATIC_DRAW);
-    this.outlineVertices = outline.length;
+    const band = wallBand(walls, WALL_BAND * spacing);
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.maskBuffer);
+    gl.bufferData(gl.ARRAY_BUFFER, band, gl.DYNAMIC_DRAW);
+    this.maskVertices = band.length / 2;
   }
 
-  /**
-   * Stencil = inside the outline. A triangle fan from vertex 0 with INVERT
-   * covers every point inside a simple polygon an odd number of times and
-   * every point outside an even number, concave or not.
-   */
-  private stencilContainer(t: ReturnType<typeof clipTransform>): void {
+  /** Stencil = 1 on the band along the outside of the walls. */
+  private stencilWalls(t: ReturnType<typeof clipTransform>): void {
     const gl = this.gl;
-    if (!this.hasStencil) return; // unclipped, still correct inside
+    if (!this.hasStencil) return; // unmasked, still correct inside
     gl.enable(gl.STENCIL_TEST);
     gl.clearStencil(0);
     gl.clear(gl.STENCIL_BUFFER_BIT);
-    if (this.outlineVertices < 3) {
-      gl.disable(gl.STENCIL_TEST);
-      return;
+    if (this.maskVertices >= 3) {
+      gl.colorMask(false, false, false, false);
+      gl.stencilFunc(gl.ALWAYS, 1, 0xff);
+      gl.stencilOp(gl.KEEP, gl.KEEP, gl.REPLACE);
+      const o = this.outline;
+      gl.useProgram(o.program);
+      gl.uniform2f(o.uniform('u_scale'), t.scale[0], t.scale[1]);
+      gl.uniform2f(o.uniform('u_offset'), t.offset[0], t.offset[1]);
+      gl.bindVertexArray(this.maskVao);
+      gl.drawArrays(gl.TRIANGLES, 0, this.maskVertices);
+      gl.bindVertexArray(null);
+      gl.colorMask(true, true, true, true);
     }
-    gl.colorMask(false, false, false, false);
-    gl.stencilFunc(gl.ALWAYS, 0, 0xff);
-    gl.stencilOp(gl.KEEP, gl.KEEP, gl.INVERT);
-    const o = this.outline;
-    gl.useProgram(o.program);
-    gl.uniform2f(o.uniform('u_scale'), t.scale[0], t.scale[1]);
-    gl.uniform2f(o.uniform('u_offset'), t.offset[0], t.offset[1]);
-    gl.bindVertexArray(this.outlineVao);
-    gl.drawArrays(gl.TRIANGLE_FAN, 0, this.outlineVertices);
-    gl.bindVertexArray(null);
-    gl.colorMask(true, true, true, true);
-    gl.stencilFunc(gl.NOTEQUAL, 0, 0xff);
+    gl.stencilFunc(gl.EQUAL, 0, 0xff);
     gl.stencilOp(gl.KEEP, gl.KEEP, gl.KEEP);
   }
 
@@ -234,11 +274,11 @@ export class LiquidRenderer {
     gl.bindVertexArray(this.vao);
     gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, this.count);
     // Pass 2: threshold onto the screen, blended over the background,
-    // inside the container only.
+    // except on the outer side of the walls.
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, this.canvas.width, this.canvas.height);
     gl.disable(gl.BLEND);
-    this.stencilContainer(t);
+    this.stencilWalls(t);
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
     const q = this.surface;

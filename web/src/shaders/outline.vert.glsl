@@ -1,6 +1,6 @@
 #version 300 es
-// Container outline as a triangle fan, for the stencil that clips the
-// liquid surface to the inside of the walls.
+// The band along the outside of the walls, as triangles, for the stencil
+// that keeps the liquid surface from soaking into the walls.
 layout(location = 0) in vec2 a_position; // m
 
 uniform vec2 u_scale;

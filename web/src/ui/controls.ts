@@ -5,6 +5,7 @@
 // the control and changes nothing.
 
 import {
+  applies,
   formatNumber,
   fromSlider,
   PARAM_IDS,
@@ -17,6 +18,19 @@ import {
 import type { AnySpec, NumberSpec, ParamId, Params } from '../params';
 
 export type OnChange = (next: Params, id: ParamId) => void;
+
+/** A button that sets several parameters at once (e.g. the worked
+ * example), shown at the end of a group. */
+export interface Preset {
+  /** The button's id (without the `preset-` prefix). */
+  id: string;
+  group: string;
+  label: string;
+  help: string;
+  apply: (p: Params) => Params;
+}
+
+export type OnPreset = (next: Params) => void;
 
 interface Widgets {
   root: HTMLElement;
@@ -46,8 +60,9 @@ function rangeText(spec: NumberSpec): string {
 
 /** Groups of the panel, in order. */
 const GROUPS: readonly { title: string; ids: readonly ParamId[] }[] = [
-  { title: 'Container', ids: ['container', 'width', 'height', 'tilt', 'fill'] },
-  { title: 'Liquid', ids: ['gravity', 'zeroG', 'viscosity', 'pourRate'] },
+  { title: 'Container', ids: ['container', 'width', 'height', 'rampLength', 'rampAngle', 'tilt', 'size', 'fill'] },
+  { title: 'Drain', ids: ['drain', 'drainWidth'] },
+  { title: 'Liquid', ids: ['gravity', 'zeroG', 'viscosity', 'pour', 'pourRate', 'pourVolume'] },
   { title: 'Simulation', ids: ['maxParticles', 'solver'] },
   { title: 'Display', ids: ['view', 'colour'] },
 ];
@@ -60,6 +75,8 @@ export class Controls {
     root: HTMLElement,
     initial: Params,
     private readonly onChange: OnChange,
+    presets: readonly Preset[] = [],
+    onPreset: OnPreset = () => undefined,
   ) {
     this.params = initial;
     const covered = new Set(GROUPS.flatMap((g) => g.ids));
@@ -69,6 +86,16 @@ export class Controls {
       const fs = el('fieldset', { class: 'group' });
       fs.append(el('legend', {}, g.title));
       for (const id of g.ids) fs.append(this.build(PARAMS[id]));
+      for (const pr of presets.filter((x) => x.group === g.title)) {
+        const b = el('button', { type: 'button', id: `preset-${pr.id}`, class: 'preset', title: pr.help }, pr.label);
+        b.addEventListener('click', () => {
+          const next = pr.apply(this.params);
+          for (const id of PARAM_IDS) this.showError(id, null);
+          this.set(next);
+          onPreset(next);
+        });
+        fs.append(b);
+      }
       root.append(fs);
     }
     this.set(initial);
@@ -205,7 +232,8 @@ export class Controls {
     } else if (w.check !== undefined) {
       w.check.checked = v === true;
     }
-    if (id === 'gravity') this.widgets.get('gravity')?.root.classList.toggle('disabled', p.zeroG);
+    if (id === 'gravity' || id === 'zeroG') this.widgets.get('gravity')?.root.classList.toggle('disabled', p.zeroG);
+    if (id === 'pourRate' || id === 'pour') this.widgets.get('pourRate')?.root.classList.toggle('disabled', !p.pour);
   }
 
   /** Shows `p` in every control (after a refusal upstream, or the URL). */
@@ -213,5 +241,11 @@ export class Controls {
     this.params = p;
     for (const id of PARAM_IDS) this.reflect(id, p);
     this.widgets.get('gravity')?.root.classList.toggle('disabled', p.zeroG);
+    this.widgets.get('pourRate')?.root.classList.toggle('disabled', !p.pour);
+    // Settings of one preset only (the ramp's) are hidden for the others.
+    for (const id of PARAM_IDS) {
+      const w = this.widgets.get(id);
+      if (w !== undefined) w.root.hidden = !applies(p, id);
+    }
   }
 }

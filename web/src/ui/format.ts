@@ -22,3 +22,10 @@ export function seconds(s: number): string {
 export function speed(factor: number): string {
   return `${factor >= 0.995 ? factor.toFixed(1) : factor.toFixed(2)}×`;
 }
+
+/** A flow in particles/s and L/s (for the slice `depth` m deep): the
+ * particle rate times the particle volume (m² per metre of depth). */
+export function flow(particlesPerS: number, particleVolume: number, depth: number): string {
+  const ls = particlesPerS * particleVolume * depth * 1000;
+  return `${fixed(particlesPerS, 0)} particles/s · ${fixed(ls, 3)} L/s`;
+}

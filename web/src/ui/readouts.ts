@@ -4,6 +4,10 @@
 export const READOUTS = {
   particles: 'Particles',
   fill: 'Fill level',
+  volume: 'Liquid volume',
+  inflow: 'Inflow',
+  outflow: 'Outflow',
+  poured: 'Added (nozzle, clicks)',
   pressure: 'Bottom pressure',
   frame: 'Frame time',
   simTime: 'Simulated time',

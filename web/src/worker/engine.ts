@@ -38,6 +38,32 @@ interface RillExports {
   rill_pressure_at(h: number, x: number, y: number): number;
   rill_max_speed(h: number): number;
   rill_max_density_error(h: number): number;
+  rill_walls_version(h: number): number;
+  rill_container_count(h: number): number;
+  rill_set_container_pose(h: number, index: number, tiltDeg: number, scale: number): number;
+  rill_container_pose(h: number, index: number): number;
+  rill_container_outline(h: number, index: number): number;
+  rill_outlets(h: number, index: number): number;
+  rill_set_outlet(h: number, index: number, outlet: number, open: number, width: number): number;
+  rill_set_emitter(
+    h: number,
+    index: number,
+    x: number,
+    y: number,
+    dx: number,
+    dy: number,
+    width: number,
+    speed: number,
+    rate: number,
+  ): number;
+  rill_set_max_particles(h: number, max: number): number;
+  rill_flow(h: number): number;
+  rill_fill_level(h: number, index: number): number;
+  rill_liquid_volume(h: number, index: number): number;
+  rill_probe_pressures(h: number, index: number): number;
+  rill_domain(h: number): number;
+  rill_out(h: number): number;
+  rill_out_len(h: number): number;
   rill_last_error_ptr(): number;
   rill_last_error_len(): number;
 }
@@ -72,9 +98,65 @@ const FUNCTIONS = [
   'rill_pressure_at',
   'rill_max_speed',
   'rill_max_density_error',
+  'rill_walls_version',
+  'rill_container_count',
+  'rill_set_container_pose',
+  'rill_container_pose',
+  'rill_container_outline',
+  'rill_outlets',
+  'rill_set_outlet',
+  'rill_set_emitter',
+  'rill_set_max_particles',
+  'rill_flow',
+  'rill_fill_level',
+  'rill_liquid_volume',
+  'rill_probe_pressures',
+  'rill_domain',
+  'rill_out',
+  'rill_out_len',
   'rill_last_error_ptr',
   'rill_last_error_len',
 ] as const satisfies readonly (keyof RillExports)[];
+
+/** A container's pose: where it is and where it is turning or growing to. */
+export interface ContainerPose {
+  /** Centre, m. */
+  x: number;
+  y: number;
+  /** Degrees, counter-clockwise. */
+  tilt: number;
+  scale: number;
+  targetTilt: number;
+  targetScale: number;
+  moving: boolean;
+}
+
+export interface Outlet {
+  /** Centre, local frame, m. */
+  at: [number, number];
+  /** m, local (at scale 1). */
+  width: number;
+  open: boolean;
+}
+
+export interface Nozzle {
+  position: [number, number];
+  direction: [number, number];
+  width: number;
+  speed: number;
+  rate: number;
+}
+
+export interface Flow {
+  /** Particles added and removed since the start. */
+  added: number;
+  removed: number;
+  /** particles/s over the last 0.5 s. */
+  inflow: number;
+  outflow: number;
+  /** m² per metre of depth. */
+  particleVolume: number;
+}
 
 /** A refusal or failure reported by the engine, with its text
  * (`field: message`). */
@@ -244,6 +326,102 @@ export class World {
   walls(): Float32Array {
     const n = this.engine.call((x) => x.rill_walls_len(this.h));
     return this.view((x) => x.rill_walls(this.h), n).slice();
+  }
+
+  /** Changes whenever the walls are made anew (a container moved, an
+   * outlet changed). */
+  get wallsVersion(): number {
+    return this.engine.call((x) => x.rill_walls_version(this.h));
+  }
+  get containerCount(): number {
+    return this.engine.call((x) => x.rill_container_count(this.h));
+  }
+
+  /** Runs a readout export and copies the f64 values it left. */
+  private readout(f: (x: RillExports) => number): number[] {
+    return this.engine.call((x) => {
+      if (f(x) !== 1) throw new EngineError(this.engine.lastError(), false);
+      const n = x.rill_out_len(this.h);
+      if (n === 0) return [];
+      const ptr = x.rill_out(this.h) >>> 0;
+      return Array.from(new Float64Array(x.memory.buffer, ptr, n));
+    });
+  }
+
+  /** Turns and scales container `index` towards the target (degrees,
+   * scale); the walls move while the world steps. */
+  setContainerPose(index: number, tiltDeg: number, scale: number): void {
+    this.ok(this.engine.call((x) => x.rill_set_container_pose(this.h, index, tiltDeg, scale)));
+  }
+  containerPose(index: number): ContainerPose {
+    const [x = 0, y = 0, tilt = 0, scale = 1, targetTilt = 0, targetScale = 1, moving = 0] = this.readout((e) =>
+      e.rill_container_pose(this.h, index),
+    );
+    return { x, y, tilt, scale, targetTilt, targetScale, moving: moving !== 0 };
+  }
+  /** The outline at the current pose, world m. */
+  containerOutline(index: number): [number, number][] {
+    const v = this.readout((e) => e.rill_container_outline(this.h, index));
+    const out: [number, number][] = [];
+    for (let k = 0; k + 1 < v.length; k += 2) out.push([v[k] ?? 0, v[k + 1] ?? 0]);
+    return out;
+  }
+  outlets(index: number): Outlet[] {
+    const v = this.readout((e) => e.rill_outlets(this.h, index));
+    const out: Outlet[] = [];
+    for (let k = 0; k + 3 < v.length; k += 4) {
+      out.push({ at: [v[k] ?? 0, v[k + 1] ?? 0], width: v[k + 2] ?? 0, open: v[k + 3] === 1 });
+    }
+    return out;
+  }
+  setOutlet(index: number, outlet: number, open: boolean, width: number): void {
+    this.ok(this.engine.call((x) => x.rill_set_outlet(this.h, index, outlet, open ? 1 : 0, width)));
+  }
+  setEmitter(index: number, n: Nozzle): void {
+    this.ok(
+      this.engine.call((x) =>
+        x.rill_set_emitter(
+          this.h,
+          index,
+          n.position[0],
+          n.position[1],
+          n.direction[0],
+          n.direction[1],
+          n.width,
+          n.speed,
+          n.rate,
+        ),
+      ),
+    );
+  }
+  setMaxParticles(max: number): void {
+    this.ok(this.engine.call((x) => x.rill_set_max_particles(this.h, max)));
+  }
+  flow(): Flow {
+    const [added = 0, removed = 0, inflow = 0, outflow = 0, particleVolume = 0] = this.readout((e) =>
+      e.rill_flow(this.h),
+    );
+    return { added, removed, inflow, outflow, particleVolume };
+  }
+  /** The free surface above the container's lowest point, m; null when
+   * it holds no liquid. */
+  fillLevel(index: number): number | null {
+    const [v = Number.NaN] = this.readout((e) => e.rill_fill_level(this.h, index));
+    return Number.isNaN(v) ? null : v;
+  }
+  /** m² per metre of depth. */
+  liquidVolume(index: number): number {
+    const [v = 0] = this.readout((e) => e.rill_liquid_volume(this.h, index));
+    return v;
+  }
+  /** Pa at each probe, null where no liquid is near it. */
+  probePressures(index: number): (number | null)[] {
+    return this.readout((e) => e.rill_probe_pressures(this.h, index)).map((v) => (Number.isNaN(v) ? null : v));
+  }
+  /** [min x, min y, max x, max y], m. */
+  domain(): [number, number, number, number] {
+    const [a = 0, b = 0, c = 0, d = 0] = this.readout((e) => e.rill_domain(this.h));
+    return [a, b, c, d];
   }
 
   setGravity(gx: number, gy: number): void {

@@ -2,8 +2,9 @@
 // pacer.ts) and posts frames. The page never waits on it.
 
 import { isToWorker } from '../protocol';
-import type { FromWorker, ToWorker } from '../protocol';
+import type { Domain, FromWorker, LiveKey, NozzleMount, PoseMsg, ToWorker } from '../protocol';
 import { FRAME_DT } from '../scene';
+import { applyPose } from '../geometry/presets';
 import { Engine, EngineError } from './engine';
 import type { World } from './engine';
 import { Pacer, runTick, TICK_MS } from './pacer';
@@ -19,22 +20,18 @@ const scope = self as unknown as WorkerScope;
 /** How often measurements (pressure probe, max speed) are sent, ms. */
 const STATS_MS = 250;
 
-interface Live {
-  gravity?: number;
-  viscosity?: number;
-  pourRate?: number;
-}
-
 const state = {
   module: null as Promise<WebAssembly.Module> | null,
   moduleUrl: '',
   engine: null as Engine | null,
   world: null as World | null,
-  /** Scene of the running world, for reset. */
-  scene: '',
-  probe: [0, 0] as [number, number],
-  /** Setters applied since the scene was built: reset re-applies them. */
-  live: {} as Live,
+  /** How the nozzle rides with the container (its rate is the one in force). */
+  nozzle: null as NozzleMount | null,
+  /** The pose the nozzle was last placed for. */
+  nozzlePose: '',
+  /** What the last frame sent, to send walls and domain only when new. */
+  sentWalls: -1,
+  sentDomain: '',
   playing: false,
   timer: 0 as ReturnType<typeof setTimeout> | 0,
   /** A tick queued through `immediate` (not cancellable: it checks). */
@@ -53,7 +50,12 @@ function message(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
 }
 
-function report(context: Extract<FromWorker, { type: 'error' }>['context'], e: unknown, requestId?: number): void {
+function report(
+  context: Extract<FromWorker, { type: 'error' }>['context'],
+  e: unknown,
+  requestId?: number,
+  key?: LiveKey,
+): void {
   const fatal = e instanceof EngineError && e.fatal;
   if (fatal) {
     // The instance trapped: drop it whole; the next init or reset makes a
@@ -68,6 +70,7 @@ function report(context: Extract<FromWorker, { type: 'error' }>['context'], e: u
     message: message(e),
     fatal,
     ...(requestId === undefined ? {} : { requestId }),
+    ...(key === undefined ? {} : { key }),
   });
 }
 
@@ -83,10 +86,31 @@ async function engine(wasmUrl: string): Promise<Engine> {
   return state.engine;
 }
 
-function applyLive(w: World, live: Live): void {
-  if (live.gravity !== undefined) w.setGravity(0, -live.gravity);
-  if (live.viscosity !== undefined) w.setViscosity(live.viscosity);
-  if (live.pourRate !== undefined) w.setEmitterRate(0, live.pourRate);
+function poseOf(w: World): PoseMsg {
+  return w.containerPose(0);
+}
+
+/**
+ * Keeps the nozzle under the lid as the container turns and grows: it
+ * rides with container 0 (pouring straight down), so it never ends up
+ * outside or in a wall. Called after every step; cheap while nothing
+ * moves.
+ */
+function followNozzle(w: World): void {
+  const n = state.nozzle;
+  if (n === null) return;
+  const pose = poseOf(w);
+  const key = `${String(pose.tilt)} ${String(pose.scale)} ${String(n.rate)}`;
+  if (key === state.nozzlePose) return;
+  state.nozzlePose = key;
+  const position = applyPose(pose, [n.x, n.top - n.depth / pose.scale]);
+  w.setEmitter(0, {
+    position: [position[0], position[1]],
+    direction: [0, -1],
+    width: n.width,
+    speed: n.speed,
+    rate: n.rate,
+  });
 }
 
 function postFrame(): void {
@@ -98,16 +122,26 @@ function postFrame(): void {
   // over wasm memory and must not leave the worker.
   const positions = w.positionsView().slice();
   const velocities = w.velocitiesView().slice();
-  post({ type: 'frame', count, time, positions, velocities, playing: state.playing }, [
-    positions.buffer,
-    velocities.buffer,
-  ]);
+  const version = w.wallsVersion;
+  const walls = version === state.sentWalls ? null : w.walls();
+  state.sentWalls = version;
+  const d = w.domain();
+  const domain: Domain | null = d.join() === state.sentDomain ? null : d;
+  state.sentDomain = d.join();
+  const transfer: Transferable[] = [positions.buffer, velocities.buffer];
+  if (walls !== null) transfer.push(walls.buffer);
+  post(
+    { type: 'frame', count, time, positions, velocities, playing: state.playing, pose: poseOf(w), walls, domain },
+    transfer,
+  );
 }
 
 function postStats(): void {
   const w = state.world;
   if (w === null) return;
   state.lastStats = performance.now();
+  const flow = w.flow();
+  const outlet = w.outlets(0)[0];
   post({
     type: 'stats',
     time: w.time,
@@ -116,7 +150,12 @@ function postStats(): void {
     busyMsPerS: state.pacer.busyMsPerS(),
     stepMs: state.lastStepMs,
     substepsPerFrame: state.pacer.substepsPerFrame(),
-    probePressure: w.pressureAt(state.probe[0], state.probe[1]),
+    probePressure: w.probePressures(0)[0] ?? null,
+    capacity: w.capacity,
+    fillLevel: w.fillLevel(0),
+    liquidVolume: w.liquidVolume(0),
+    flow: { added: flow.added, removed: flow.removed, inflow: flow.inflow, outflow: flow.outflow },
+    outlet: outlet === undefined ? null : { open: outlet.open, width: outlet.width },
     maxSpeed: w.maxSpeed(),
     maxDensityError: w.maxDensityError(),
     guardCorrections: w.lastGuardCorrections,
@@ -128,6 +167,7 @@ function postStats(): void {
 function stepOnce(w: World, dt: number): number {
   const t0 = performance.now();
   w.step(dt);
+  followNozzle(w);
   state.lastStepMs = performance.now() - t0;
   return w.lastSubsteps;
 }
@@ -197,53 +237,77 @@ function stop(): void {
   state.pacer.reset();
 }
 
-/** Builds a world; the old one keeps running if this fails. */
-async function build(scene: string, live: Live): Promise<World> {
-  const e = await engine(state.moduleUrl);
-  const w = e.createWorld(scene);
-  try {
-    applyLive(w, live);
-  } catch (err) {
-    w.free();
-    throw err;
+/** Applies live settings one at a time: each is all-or-nothing in the
+ * engine, and a refused one must not block the others. */
+function applyLive(w: World, m: Extract<ToWorker, { type: 'setParams' }>): void {
+  const trySet = (key: LiveKey, f: () => void): boolean => {
+    try {
+      f();
+      return true;
+    } catch (e) {
+      // Tilt and size go to the engine in one call: its message names
+      // the field it refused.
+      const k = key === 'tilt' && e instanceof Error && e.message.includes('.scale') ? 'size' : key;
+      report('setParams', e, undefined, k);
+      return false;
+    }
+  };
+  const { gravity, viscosity, pourRate, tilt, size, capacity, drain, drainWidth } = m;
+  if (gravity !== undefined) trySet('gravity', () => { w.setGravity(0, -gravity); });
+  if (viscosity !== undefined) trySet('viscosity', () => { w.setViscosity(viscosity); });
+  if (pourRate !== undefined) {
+    trySet('pourRate', () => {
+      w.setEmitterRate(0, pourRate);
+      if (state.nozzle !== null) state.nozzle = { ...state.nozzle, rate: pourRate };
+    });
   }
-  return w;
+  let poseOk = true;
+  if (tilt !== undefined || size !== undefined) {
+    const now = w.containerPose(0);
+    poseOk = trySet(tilt !== undefined ? 'tilt' : 'size', () => {
+      w.setContainerPose(0, tilt ?? now.targetTilt, size ?? now.targetScale);
+    });
+  }
+  // The capacity follows the size: only once the size is taken.
+  if (capacity !== undefined && poseOk) trySet('capacity', () => { w.setMaxParticles(capacity); });
+  if (drain !== undefined || drainWidth !== undefined) {
+    const o = w.outlets(0)[0];
+    if (o !== undefined) {
+      trySet(drain !== undefined ? 'drain' : 'drainWidth', () => {
+        w.setOutlet(0, 0, drain ?? o.open, drainWidth ?? o.width);
+      });
+    }
+  }
 }
 
-function replaceWorld(w: World): void {
-  state.world?.free();
-  state.world = w;
+function ready(w: World, requestId: number): void {
   post({
     type: 'ready',
-    requestId: 0,
+    requestId,
     walls: w.walls(),
     spacing: w.spacing,
     capacity: w.capacity,
     particleVolume: w.particleVolume,
     restDensity: w.restDensity,
+    pose: poseOf(w),
+    domain: w.domain(),
   });
+  state.sentWalls = -1;
+  state.sentDomain = '';
 }
 
 async function handle(m: ToWorker): Promise<void> {
   switch (m.type) {
     case 'init': {
       try {
-        await engine(m.wasmUrl);
-        const w = await build(m.scene, {});
-        state.scene = m.scene;
-        state.probe = m.probe;
-        state.live = {};
+        const e = await engine(m.wasmUrl);
+        const w = e.createWorld(m.scene);
         state.world?.free();
         state.world = w;
-        post({
-          type: 'ready',
-          requestId: m.requestId,
-          walls: w.walls(),
-          spacing: w.spacing,
-          capacity: w.capacity,
-          particleVolume: w.particleVolume,
-          restDensity: w.restDensity,
-        });
+        state.nozzle = m.nozzle;
+        state.nozzlePose = '';
+        state.pacer.reset();
+        ready(w, m.requestId);
         postFrame();
         postStats();
       } catch (e) {
@@ -254,20 +318,11 @@ async function handle(m: ToWorker): Promise<void> {
     case 'setParams': {
       const w = state.world;
       if (w === null) return;
-      // One setter at a time: each is all-or-nothing in the engine, and a
-      // refused one must not block the others.
-      const { gravity, viscosity, pourRate } = m;
-      const trySet = (f: () => void, key: keyof Live, v: number): void => {
-        try {
-          f();
-          state.live[key] = v;
-        } catch (e) {
-          report('setParams', e);
-        }
-      };
-      if (gravity !== undefined) trySet(() => { w.setGravity(0, -gravity); }, 'gravity', gravity);
-      if (viscosity !== undefined) trySet(() => { w.setViscosity(viscosity); }, 'viscosity', viscosity);
-      if (pourRate !== undefined) trySet(() => { w.setEmitterRate(0, pourRate); }, 'pourRate', pourRate);
+      applyLive(w, m);
+      if (!state.playing) postFrame();
+      // The level and time at the moment the drain opens or closes (the
+      // draining law starts from them).
+      if (m.drain !== undefined || m.drainWidth !== undefined) postStats();
       return;
     }
     case 'play':
@@ -288,19 +343,6 @@ async function handle(m: ToWorker): Promise<void> {
         postStats();
       } catch (e) {
         report('step', e);
-      }
-      return;
-    }
-    case 'reset': {
-      const wasPlaying = state.playing;
-      stop();
-      try {
-        replaceWorld(await build(state.scene, state.live));
-        postFrame();
-        postStats();
-        if (wasPlaying) start();
-      } catch (e) {
-        report('init', e);
       }
       return;
     }

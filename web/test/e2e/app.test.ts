@@ -3,7 +3,7 @@
 // on two cores with software WebGL.
 
 import assert from 'node:assert/strict';
-import { after, before, describe, it } from 'node:test';
+import { after, afterEach, before, describe, it } from 'node:test';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { launch } from '../../scripts/lib/chromium';
@@ -29,6 +29,10 @@ after(async () => {
   await served.close();
 });
 
+/** Pages a test opened: a test that fails before its page.close() must not
+ * leave a simulation running that slows every test after it. */
+const openPages = new Set<Page>();
+
 interface Opened {
   page: Page;
   errors: string[];
@@ -36,6 +40,7 @@ interface Opened {
 
 async function open(query: string): Promise<Opened> {
   const page = await browser.context.newPage();
+  openPages.add(page);
   const errors: string[] = [];
   page.on('console', (m) => {
     if (m.type() === 'error') errors.push(m.text());
@@ -67,11 +72,84 @@ async function simUntil(page: Page, t: number): Promise<State> {
 }
 
 async function pause(page: Page): Promise<void> {
+  // Space in a focused checkbox or text box is that control's, not the
+  // shortcut's.
+  await page.evaluate(() => {
+    if (document.activeElement instanceof HTMLElement) document.activeElement.blur();
+  });
   await page.locator('#canvas-wrap').hover({ position: { x: 5, y: 5 } });
   await page.keyboard.press('Space');
   await page.waitForFunction(() => window.rill?.state().playing === false, null, { timeout: 30_000 });
   // Frames already in flight when the pause arrived.
   await page.waitForTimeout(200);
+}
+
+/** What the page has from one frame: the walls the worker reported, the
+ * particle positions and the container's pose. */
+interface Snapshot {
+  time: number;
+  walls: number[];
+  positions: number[];
+  pose: State['pose'];
+  count: number;
+}
+
+async function snapshot(page: Page): Promise<Snapshot> {
+  return page.evaluate(() => {
+    const r = window.rill;
+    if (r === undefined) throw new Error('no window.rill');
+    const s = r.state();
+    return { time: s.time, walls: r.walls(), positions: r.positions(), pose: s.pose, count: s.count };
+  });
+}
+
+/** The closed outline the walls make when no outlet is open: each wall
+ * starts where the one before ends. */
+function polygonOf(walls: number[]): [number, number][] {
+  const poly: [number, number][] = [];
+  for (let i = 0; i + 3 < walls.length; i += 4) poly.push([walls[i] ?? NaN, walls[i + 1] ?? NaN]);
+  return poly;
+}
+
+function inside(poly: [number, number][], x: number, y: number): boolean {
+  let c = false;
+  for (let i = 0, j = poly.length - 1; i < poly.length; j = i++) {
+    const [xi, yi] = poly[i] ?? [0, 0];
+    const [xj, yj] = poly[j] ?? [0, 0];
+    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) c = !c;
+  }
+  return c;
+}
+
+function outsideCount(poly: [number, number][], xs: number[]): number {
+  let n = 0;
+  for (let i = 0; i + 1 < xs.length; i += 2) if (!inside(poly, xs[i] ?? NaN, xs[i + 1] ?? NaN)) n++;
+  return n;
+}
+
+/** Clicks Step `n` times (paused: one frame, 1/60 s, each) and waits for
+ * the last. Deterministic in simulated time, however loaded the machine. */
+async function step(page: Page, n: number): Promise<State> {
+  const t0 = (await state(page)).time;
+  for (let k = 0; k < n; k++) await page.getByRole('button', { name: 'Step' }).click();
+  // The frame and the measurements sent after the last step.
+  await page.waitForFunction(
+    (t) => (window.rill?.state().time ?? 0) >= t && (window.rill?.state().statsTime ?? 0) >= t,
+    t0 + n / 60 - 1e-6,
+    { timeout: 120_000 },
+  );
+  return state(page);
+}
+
+/** Sets a parameter as a person does: types into its box and presses Enter. */
+async function type(page: Page, id: string, value: string): Promise<void> {
+  const box = page.locator(`#p-${id}`);
+  await box.fill(value);
+  await box.press('Enter');
+}
+
+async function readout(page: Page, id: string): Promise<string> {
+  return (await page.locator(`[data-readout="${id}"]`).textContent()) ?? '';
 }
 
 async function toClient(page: Page, x: number, y: number): Promise<[number, number]> {
@@ -80,6 +158,11 @@ async function toClient(page: Page, x: number, y: number): Promise<[number, numb
 
 // node:test's describe/it return promises the runner itself awaits.
 void describe('Liquid Pour Simulator', () => {
+  afterEach(async () => {
+    for (const p of openPages) if (!p.isClosed()) await p.close();
+    openPages.clear();
+  });
+
   void it('loads with no console errors and starts pouring', LONG, async () => {
     const { page, errors } = await open('');
     const s = await simUntil(page, 0.2);
@@ -330,6 +413,302 @@ void describe('Liquid Pour Simulator', () => {
       })`),
     );
     assert.ok(worstGap < 250, `main thread stalled for ${worstGap.toFixed(0)} ms`);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  void it('tilts and grows the container while it runs: the walls turn, the liquid stays inside', LONG, async () => {
+    const { page, errors } = await open('?fill=40&maxParticles=1000');
+    await simUntil(page, 0.3);
+    const first = await snapshot(page);
+    const poly0 = polygonOf(first.walls);
+    assert.equal(poly0.length, 4, 'a box has four walls');
+    await type(page, 'tilt', '40');
+    // Sample frames as the container turns: every one has all its liquid
+    // inside the walls reported with it, and the world is never rebuilt.
+    const samples: Snapshot[] = [];
+    const t0 = performance.now();
+    const frames0 = (await state(page)).frames;
+    for (;;) {
+      const s = await snapshot(page);
+      samples.push(s);
+      if (!s.pose.moving && Math.abs(s.pose.tilt - 40) < 1e-3) break;
+      assert.ok(performance.now() - t0 < 60_000, 'the container never reached 40°');
+      await page.waitForTimeout(60);
+    }
+    const wallS = (performance.now() - t0) / 1000;
+    const end = await state(page);
+    const frameReadout = await readout(page, 'frame');
+    // At least one frame mid-turn (on a loaded machine the page may sample
+    // only a few of the turn's 27 frames); the stepped turn below sees
+    // every one.
+    const turning = samples.filter((s) => s.pose.tilt > 1 && s.pose.tilt < 39);
+    assert.ok(turning.length >= 1, `no frame seen mid-turn in ${samples.length}`);
+    for (const s of samples) {
+      const poly = polygonOf(s.walls);
+      assert.equal(outsideCount(poly, s.positions), 0, `particles outside the walls at tilt ${s.pose.tilt.toFixed(1)}°`);
+      assert.ok(s.count >= first.count, 'particles were lost (a rebuild?)');
+    }
+    for (let k = 1; k < samples.length; k++) {
+      assert.ok((samples[k]?.time ?? 0) >= (samples[k - 1]?.time ?? 0), 'simulated time went back (a rebuild?)');
+    }
+    // Mid-turn walls are the first ones turned by the tilt they report.
+    const turn = ([x, y]: [number, number], deg: number): [number, number] => {
+      const t = (deg * Math.PI) / 180;
+      const dy = y - 0.2;
+      return [Math.cos(t) * x - Math.sin(t) * dy, 0.2 + Math.sin(t) * x + Math.cos(t) * dy];
+    };
+    for (const s of [...turning, samples[samples.length - 1]]) {
+      if (s === undefined) continue;
+      polygonOf(s.walls).forEach((p, k) => {
+        const want = turn(poly0[k] ?? [0, 0], s.pose.tilt);
+        assert.ok(Math.hypot(p[0] - want[0], p[1] - want[1]) < 1e-4, `wall corner ${k} at tilt ${s.pose.tilt}`);
+      });
+    }
+    // Frame by frame (paused, Step): turning back to 30° at 90°/s, 1.5° a
+    // frame, every frame's walls are turned by the tilt it reports and hold
+    // all the liquid.
+    await pause(page);
+    await type(page, 'tilt', '30');
+    for (let k = 1; k <= 4; k++) {
+      await step(page, 1);
+      const f = await snapshot(page);
+      assert.ok(Math.abs(f.pose.tilt - (40 - 1.5 * k)) < 0.01, `frame ${k}: tilt ${f.pose.tilt}°`);
+      polygonOf(f.walls).forEach((p, i) => {
+        const want = turn(poly0[i] ?? [0, 0], f.pose.tilt);
+        assert.ok(Math.hypot(p[0] - want[0], p[1] - want[1]) < 1e-4, `frame ${k}: wall corner ${i}`);
+      });
+      assert.equal(outsideCount(polygonOf(f.walls), f.positions), 0, `frame ${k}: particles outside`);
+    }
+    await page.locator('#play').click();
+    console.log(
+      `tilt 0→40°: ${wallS.toFixed(1)} s wall clock, ${(end.time - first.time).toFixed(2)} s simulated, ` +
+        `${end.frames - frames0} frames from the worker, sim speed ${end.simSpeed.toFixed(2)}×, page frame time ${frameReadout}`,
+    );
+    // Size: the walls grow about the middle and the capacity with them.
+    await type(page, 'size', '1.30');
+    await page.waitForFunction(() => {
+      const p = window.rill?.state().pose;
+      return p !== undefined && !p.moving && Math.abs(p.scale - 1.3) < 1e-4 && Math.abs(p.tilt - 30) < 1e-3;
+    }, null, { timeout: 60_000 });
+    const grown = await snapshot(page);
+    polygonOf(grown.walls).forEach((p, k) => {
+      const [x, y] = turn(poly0[k] ?? [0, 0], 30);
+      const want: [number, number] = [1.3 * x, 0.2 + 1.3 * (y - 0.2)];
+      assert.ok(Math.hypot(p[0] - want[0], p[1] - want[1]) < 1e-4, `grown wall corner ${k}`);
+    });
+    assert.equal(outsideCount(polygonOf(grown.walls), grown.positions), 0);
+    await page.waitForFunction(() => window.rill?.state().capacity === 1690, null, { timeout: 30_000 });
+    assert.match(await readout(page, 'particles'), /^[\d,]+ \/ 1,690$/);
+    assert.ok(page.url().includes('tilt=30') && page.url().includes('size=1.30'));
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  void it('drains through the open outlet: outflow, a falling level, liquid falling out below', LONG, async () => {
+    const { page, errors } = await open('?fill=60&pour=0&maxParticles=1000');
+    const before = await simUntil(page, 0.4);
+    // Paused and stepped from here: the drain runs for a known simulated
+    // time however slow the machine is.
+    await pause(page);
+    assert.equal(before.flow?.removed, 0);
+    assert.ok(before.fillLevel !== null && before.fillLevel > 0.2, `fill level ${String(before.fillLevel)}`);
+    const wallsClosed = (await snapshot(page)).walls.length;
+    const atRest = await state(page);
+    await page.locator('#p-drain').check();
+    await page.waitForFunction(() => window.rill?.state().outlet?.open === true, null, { timeout: 30_000 });
+    // The floor is cut in two around the opening.
+    await page.waitForFunction((n) => (window.rill?.walls().length ?? 0) === n + 4, wallsClosed, { timeout: 30_000 });
+    // The pool is at rest (the nozzle is off): its level is the level at
+    // the opening.
+    const h0 = atRest.fillLevel ?? 0;
+    assert.ok(Math.abs(h0 - before.fillLevel) < 0.01, 'the pool was not at rest');
+    const s = await step(page, 36);
+    const why = `flow ${JSON.stringify(s.flow)}, level ${String(s.fillLevel)} m at ${s.time} s; opened at ${atRest.time} s, level ${h0} m`;
+    assert.ok((s.flow?.outflow ?? 0) > 50, `outflow: ${why}`);
+    assert.ok((s.flow?.removed ?? 0) > 50, `removed: ${why}`);
+    assert.ok((s.fillLevel ?? 1) < h0 - 0.04, `level: ${why}`);
+    assert.match(await readout(page, 'outflow'), /^[1-9]\d* particles\/s · \d+\.\d{3} L\/s$/);
+    // Torricelli's law is running from the level and time of the opening.
+    assert.ok(s.law !== null, 'no draining run');
+    assert.ok(Math.abs(s.law.h0 - h0) < 0.005, `law from ${s.law.h0} m, level at opening ${h0} m`);
+    assert.ok(Math.abs(s.law.t0 - atRest.time) < 1e-6, `law from t0 = ${s.law.t0} s, opened at ${atRest.time} s`);
+    assert.ok(Math.abs((s.fillLevel ?? 0) - s.law.level) < 0.03, `measured ${String(s.fillLevel)} m, law ${s.law.level} m`);
+    assert.match((await page.locator('[data-theory="drain-predicted"]').textContent()) ?? '', /^h = \d+ mm, Q = /);
+    // Liquid outside the box is only the jet under the drain, falling.
+    const xs = await positions(page);
+    const vs = await page.evaluate(() => window.rill?.velocities() ?? []);
+    const dx = s.spacing;
+    let out = 0;
+    for (let i = 0; i + 1 < xs.length; i += 2) {
+      const x = xs[i] ?? 0;
+      const y = xs[i + 1] ?? 0;
+      if (x > -0.15 && x < 0.15 && y > 0 && y < 0.4) continue;
+      out++;
+      assert.ok(y < 0 && Math.abs(x) < 0.02 + 3 * dx, `particle outside at (${x}, ${y})`);
+      assert.ok((vs[i + 1] ?? 0) < 0, 'a particle under the drain is not falling');
+    }
+    assert.ok(out > 3, `only ${out} particles under the drain`);
+    // And it is drawn there: liquid colour under the drain, none beside.
+    const png = PNG.sync.read(await page.screenshot());
+    const isLiquid = async (x: number, y: number): Promise<boolean> => {
+      const [px, py] = await toClient(page, x, y);
+      const i = 4 * (Math.round(py) * png.width + Math.round(px));
+      const r = png.data[i] ?? 0;
+      const b = png.data[i + 2] ?? 0;
+      return b > 100 && b - r > 50;
+    };
+    let under = 0;
+    for (let k = 1; k <= 8; k++) if (await isLiquid(0, -k * 0.5 * dx)) under++;
+    assert.ok(under >= 3, `liquid drawn at ${under} of 8 points under the drain`);
+    for (const x of [-0.12, 0.12]) assert.equal(await isLiquid(x, -2 * dx), false, `liquid drawn outside the wall at x = ${x}`);
+    console.log(
+      `drain: level ${(h0 * 1000).toFixed(0)} → ${((s.fillLevel ?? 0) * 1000).toFixed(0)} mm in ${(s.time - atRest.time).toFixed(2)} s, ` +
+        `Torricelli ${(s.law.level * 1000).toFixed(0)} mm; outflow ${(s.flow?.outflow ?? 0).toFixed(0)} particles/s, ` +
+        `law ${(s.law.outflow / (dx * dx)).toFixed(0)} particles/s`,
+    );
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  void it("loads the seed's worked example: its settings, 2,083 particles to pour, a 33 mm column to expect", LONG, async () => {
+    // From settings far from the example's in everything it sets.
+    const { page, errors } = await open(
+      '?container=cone&width=0.50&height=0.60&tilt=20&fill=30&drain=1&gravity=3.71&viscosity=0.03&pourRate=20&maxParticles=1000&solver=wcsph',
+    );
+    await page.locator('#preset-worked-example').click();
+    await page.waitForFunction(() => window.rill?.state().capacity === 25000 && window.rill.layout().pourTotal !== null, null, {
+      timeout: 60_000,
+    });
+    await pause(page);
+    const s0 = await state(page);
+    const want = {
+      container: 'rect',
+      width: 0.3,
+      height: 0.4,
+      tilt: 0,
+      size: 1,
+      fill: 0,
+      drain: false,
+      gravity: 9.81,
+      zeroG: false,
+      viscosity: 0.001,
+      pour: true,
+      pourRate: 150,
+      pourVolume: 2,
+      maxParticles: 25000,
+      solver: 'dfsph',
+    };
+    for (const [k, v] of Object.entries(want)) assert.equal(s0.params[k as keyof State['params']], v, k);
+    // The controls show them.
+    const boxes: [string, string][] = [
+      ['width', '0.30'],
+      ['height', '0.40'],
+      ['tilt', '0'],
+      ['size', '1.00'],
+      ['fill', '0'],
+      ['gravity', '9.81'],
+      ['viscosity', '0.001'],
+      ['pourRate', '150'],
+      ['pourVolume', '2.00'],
+      ['maxParticles', '25000'],
+    ];
+    for (const [id, v] of boxes) assert.equal(await page.locator(`#p-${id}`).inputValue(), v, id);
+    assert.equal(await page.locator('#p-container').inputValue(), 'rect');
+    assert.equal(await page.locator('#p-solver').inputValue(), 'dfsph');
+    assert.equal(await page.locator('#p-drain').isChecked(), false);
+    assert.equal(await page.locator('#p-zeroG').isChecked(), false);
+    // The URL: what differs from the defaults, and nothing of the old settings.
+    const q = new URL(page.url()).searchParams;
+    assert.deepEqual([...q.keys()].sort(), ['maxParticles', 'pourRate', 'pourVolume']);
+    assert.deepEqual([q.get('maxParticles'), q.get('pourRate'), q.get('pourVolume')], ['25000', '150', '2.00']);
+    // The world: dx = √(0.12 m² / 25,000), 2 L = 0.01 m² = 2,083 particles to pour.
+    const l = await page.evaluate(() => window.rill?.layout());
+    assert.ok(l !== undefined);
+    assert.ok(Math.abs(s0.spacing - 0.002191) < 1e-6, `spacing ${s0.spacing}`);
+    assert.equal(l.pourTotal, 2083);
+    // Pouring at 150 particles/s: 0.5 s more, frame by frame.
+    const s = await step(page, 30);
+    const poured = s.flow?.added ?? 0;
+    assert.ok(s.count > s0.count, 'nothing poured');
+    const rate = (poured - (s0.flow?.added ?? 0)) / (s.time - s0.time);
+    assert.ok(Math.abs(rate - 150) < 30, `poured ${rate.toFixed(0)} particles/s for 150`);
+    assert.match(await readout(page, 'poured'), /^[\d,]+ particles · \d\.\d{2} L; the nozzle stops at 2,083 \(2\.00 L\)$/);
+    // The theory panel: volume ÷ footprint next to the measured level, the
+    // worked example recognised, and the recorded native run as a table.
+    const text = async (id: string): Promise<string> => (await page.locator(`[data-theory="${id}"]`).textContent()) ?? '';
+    const column = /^33\.3 mm for 2\.00 L over 300 × 200 mm; now (\d+\.\d) mm \(\d\.\d\d L inside\)$/.exec(await text('column-predicted'));
+    assert.ok(column !== null, await text('column-predicted'));
+    // "now" is the liquid inside over the width, from the same measurements.
+    const inside = s.fill?.liquidArea ?? NaN;
+    assert.ok(Math.abs(Number(column[1]) - (inside / 0.3) * 1000) <= 0.051, `${column[1]} mm for ${inside} m² inside`);
+    assert.match(await text('column-measured'), /^(h = \d+\.\d mm|empty)$/);
+    const status = await text('worked-status');
+    assert.match(status, /^These are its settings \(μ = 0\.001 Pa·s: the first rill column below\)\. Expected column 33\.3 mm/);
+    assert.match(status, /[\d,]+ of 2,083 particles poured; the pour takes 13\.9 s of simulated time\.$/);
+    const recorded = await text('worked-recorded');
+    assert.ok(recorded.includes('cargo run --release -p rill-cli --example worked_example'), recorded);
+    for (const v of ['32.6 mm', '32.5 mm', '122 mm', '87 mm', '13.9 s', '180 mm', '33.3 mm']) assert.ok(recorded.includes(v), v);
+    assert.match(await text('worked-seed'), /180 mm column over 300 × 200 mm would hold 10\.8 L/);
+    // The second run: viscosity 0.05 keeps it the worked example; another
+    // value does not.
+    await type(page, 'viscosity', '0.05');
+    await step(page, 1);
+    await page.waitForFunction(() => document.querySelector('[data-theory="worked-status"]')?.textContent.includes('the second rill') === true, null, { timeout: 30_000 });
+    await type(page, 'viscosity', '0.03');
+    await step(page, 1);
+    await page.waitForFunction(() => document.querySelector('[data-theory="worked-status"]')?.textContent.startsWith('Press') === true, null, { timeout: 30_000 });
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  void it('stops the nozzle once the pour volume is in', LONG, async () => {
+    // 0.5 L at dx = √(0.12/1000) m: 0.0025 m² / dx² = 21 particles, at
+    // 200/s poured in about 0.1 s.
+    const { page, errors } = await open('?pourVolume=0.50&pourRate=200&maxParticles=1000');
+    await pause(page);
+    const total = await page.evaluate(() => window.rill?.layout().pourTotal);
+    const dx = (await state(page)).spacing;
+    assert.equal(total, Math.round(0.0025 / (dx * dx)));
+    assert.equal(total, 21);
+    const s = await step(page, 30);
+    assert.equal(s.flow?.added, 21);
+    assert.equal(s.count, 21);
+    const later = await step(page, 12);
+    assert.equal(later.count, 21, 'the nozzle poured past its total');
+    assert.match(await readout(page, 'poured'), /^21 particles · 0\.50 L; the nozzle stops at 21 \(0\.50 L\)$/);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  void it('reads out the fill level, liquid volume, inflow and outflow', LONG, async () => {
+    const { page, errors } = await open('?fill=30&pourRate=200&maxParticles=1000');
+    await simUntil(page, 0.2);
+    await pause(page);
+    // 0.6 s more, frame by frame: the inflow window (0.5 s) is all pouring.
+    const s = await step(page, 36);
+    const dx = s.spacing;
+    const fill = /^(\d+) mm \((\d+\.\d{3}) m\) · ([\d.]+) % of 400 mm$/.exec(await readout(page, 'fill'));
+    assert.ok(fill !== null, await readout(page, 'fill'));
+    const level = s.fillLevel ?? NaN;
+    assert.equal(Number(fill[1]), Math.round(level * 1000));
+    assert.ok(Math.abs(Number(fill[3]) - (100 * level) / 0.4) < 0.06);
+    const volume = /^(\d+\.\d{4}) m² per m of depth · (\d+\.\d{2}) L at 0\.20 m depth$/.exec(await readout(page, 'volume'));
+    assert.ok(volume !== null, await readout(page, 'volume'));
+    // Everything is inside the box, jet included: volume = count·dx².
+    const v = Number(volume[1]);
+    assert.ok(Math.abs(v - s.count * dx * dx) < 1e-4 + 0.01 * v, `volume ${v} m² for ${s.count} particles`);
+    assert.ok(Math.abs(Number(volume[2]) - v * 200) < 0.02 + 0.001 * v * 200);
+    // The level of a box is about volume / width (within a spacing or two:
+    // the surface is the pool's, the jet and the ripples are not).
+    assert.ok(Math.abs(level - v / 0.3) < 2 * dx, `level ${level} m, volume / width ${v / 0.3} m`);
+    const inflow = /^(\d+) particles\/s · (\d+\.\d{3}) L\/s$/.exec(await readout(page, 'inflow'));
+    assert.ok(inflow !== null, await readout(page, 'inflow'));
+    assert.ok(Math.abs(Number(inflow[1]) - 200) <= 30, `inflow ${inflow[1]} particles/s for 200`);
+    const ls = Number(inflow[1]) * dx * dx * 0.2 * 1000;
+    assert.ok(Math.abs(Number(inflow[2]) - ls) < 0.01 * ls + 0.002, `inflow ${inflow[2]} L/s for ${ls}`);
+    assert.equal(await readout(page, 'outflow'), '0 particles/s · 0.000 L/s');
+    assert.match(await readout(page, 'pressure'), /^[\d.]+ k?Pa vs ρgh [\d.]+ k?Pa \(h = \d+ mm over the probe/);
     assert.deepEqual(errors, []);
     await page.close();
   });

@@ -5,9 +5,10 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Engine, EngineError } from '../../src/worker/engine';
 import { defaults, PARAMS } from '../../src/params';
+import { contains } from '../../src/geometry/polygon';
 import { layout, sceneJson } from '../../src/scene';
-import { fillReading } from '../../src/physics/fill';
-import { hydrostaticPressure } from '../../src/physics/theory';
+import { hydrostaticPressure, DRAIN_CD } from '../../src/physics/theory';
+import { DrainRun } from '../../src/physics/torricelli';
 
 let engine: Engine;
 
@@ -88,22 +89,121 @@ describe('engine (rill.wasm)', () => {
     const p = { ...defaults(), fill: 50, maxParticles: 1000, pourRate: 5, solver: PARAMS.solver.default };
     const l = layout(p);
     const w = engine.createWorld(JSON.stringify(sceneJson(p)));
-    // Settle for 1.5 s, then average over 1 s as the app does.
+    // Settle for 1.5 s, then average over 1 s as the app does (the probe
+    // and the fill level are the engine's, as in the app).
     let sum = 0;
+    let predicted = 0;
     let n = 0;
     for (let k = 0; k < 150; k++) {
       w.step(1 / 60);
-      const pr = k >= 90 ? w.pressureAt(l.probe[0], l.probe[1]) : null;
+      const pr = k >= 90 ? (w.probePressures(0)[0] ?? null) : null;
       if (pr !== null) {
+        const h = w.fillLevel(0) ?? 0;
         sum += pr;
+        // The box stands on y = 0: the level is h above it.
+        predicted += hydrostaticPressure(w.restDensity, 9.81, h - l.probe[1]);
         n++;
       }
     }
-    const f = fillReading(l, w.count, w.particleVolume);
-    const predicted = hydrostaticPressure(w.restDensity, 9.81, f.level - l.probe[1]);
     expect(n).toBe(60);
-    expect(predicted).toBeGreaterThan(1000);
-    expect(Math.abs(sum / n / predicted - 1)).toBeLessThan(0.05);
+    expect(predicted / n).toBeGreaterThan(1000);
+    expect(Math.abs(sum / predicted - 1)).toBeLessThan(0.05);
+    // The volume readout is the particles inside times dx².
+    expect(w.liquidVolume(0)).toBeCloseTo(w.count * w.spacing * w.spacing, 6);
+    w.free();
+  });
+
+  it('turns the walls while running and keeps the liquid inside', { timeout: 120_000 }, () => {
+    const p = { ...defaults(), fill: 40, pourRate: 100 };
+    const w = engine.createWorld(JSON.stringify(sceneJson(p)));
+    const v0 = w.wallsVersion;
+    const before = w.walls();
+    w.setContainerPose(0, 60, 1);
+    expect(w.containerPose(0)).toMatchObject({ tilt: 0, targetTilt: expect.closeTo(60, 4) as number, moving: true });
+    let steps = 0;
+    while (w.containerPose(0).moving && steps < 120) {
+      w.step(1 / 60);
+      steps++;
+      const poly = w.containerOutline(0);
+      const x = w.positionsView();
+      let outside = 0;
+      for (let i = 0; i < x.length; i += 2) if (!contains(poly, [x[i] ?? 0, x[i + 1] ?? 0])) outside++;
+      expect(outside).toBe(0);
+    }
+    // 60° at 90°/s: 2/3 s, 40 frames (and one to stop).
+    expect(steps).toBeGreaterThanOrEqual(40);
+    expect(steps).toBeLessThanOrEqual(42);
+    expect(w.wallsVersion).not.toBe(v0);
+    const after = w.walls();
+    // The bottom-left corner (first wall's start) turned 60° about the centre.
+    const [cx, cy] = [0, 0.2];
+    const t = Math.PI / 3;
+    const [x0, y0] = [(before[0] ?? 0) - cx, (before[1] ?? 0) - cy];
+    expect(after[0]).toBeCloseTo(cx + Math.cos(t) * x0 - Math.sin(t) * y0, 5);
+    expect(after[1]).toBeCloseTo(cy + Math.sin(t) * x0 + Math.cos(t) * y0, 5);
+    w.free();
+  });
+
+  it('drains through the open outlet, counted as outflow, at about the Torricelli rate', { timeout: 120_000 }, () => {
+    const p = { ...defaults(), fill: 60, pour: false };
+    const l = layout(p);
+    const w = engine.createWorld(JSON.stringify(sceneJson(p)));
+    for (let k = 0; k < 30; k++) w.step(1 / 60);
+    const h0 = w.fillLevel(0) ?? 0;
+    const n0 = w.count;
+    expect(h0).toBeGreaterThan(0.2);
+    w.setOutlet(0, 0, true, p.drainWidth);
+    const run = new DrainRun();
+    const sample = (): ReturnType<DrainRun['update']> =>
+      run.update({ time: w.time, open: true, applies: true, level: w.fillLevel(0), slot: p.drainWidth, tank: l.floorWidth, g: 9.81 });
+    expect(sample()?.h0).toBe(h0);
+    for (let k = 0; k < 45; k++) w.step(1 / 60);
+    const law = sample();
+    const h = w.fillLevel(0) ?? 0;
+    const f = w.flow();
+    expect(f.removed).toBeGreaterThan(100);
+    expect(f.outflow).toBeGreaterThan(100);
+    expect(w.count).toBe(n0 - f.removed);
+    // 0.75 s after opening the law says 0.22 m → about 0.10 m. Coarse SPH
+    // (the slot is under 4 spacings wide) is near it, not on it.
+    expect(law).not.toBeNull();
+    expect(h).toBeLessThan(h0 - 0.05);
+    expect(Math.abs(h - (law?.level ?? 0))).toBeLessThan(0.03);
+    expect(DRAIN_CD).toBe(0.61);
+    w.free();
+  });
+
+  it('refuses bad live settings with the field and changes nothing', () => {
+    const w = engine.createWorld(JSON.stringify(sceneJson(small)));
+    const v = w.wallsVersion;
+    expect(() => {
+      w.setContainerPose(0, Number.NaN, 1);
+    }).toThrow(/^containers\[0\]\.tilt_deg: must be a finite number/);
+    expect(() => {
+      w.setContainerPose(0, 0, 5);
+    }).toThrow(/^containers\[0\]\.scale: 5 +is out of range/);
+    expect(() => {
+      w.setContainerPose(1, 0, 1);
+    }).toThrow(/^containers\[1\]: there are only 1 containers/);
+    expect(() => {
+      w.setOutlet(0, 0, true, Number.NaN);
+    }).toThrow(/^containers\[0\]\.outlets\[0\]\.width/);
+    expect(() => {
+      w.setOutlet(0, 2, true, 0.04);
+    }).toThrow(/^containers\[0\]\.outlets\[2\]/);
+    expect(() => {
+      w.setEmitter(0, { position: [0, 0.5], direction: [0, -1], width: 0.07, speed: 1, rate: 10 });
+    }).toThrow(/^emitters\[0\]\.position: is outside every closed container/);
+    expect(() => {
+      w.setMaxParticles(0);
+    }).toThrow(/^max_particles/);
+    expect(() => w.fillLevel(3)).toThrow(/^containers\[3\]/);
+    expect(w.wallsVersion).toBe(v);
+    expect(w.containerPose(0)).toMatchObject({ tilt: 0, targetTilt: 0, targetScale: 1, moving: false });
+    expect(w.outlets(0)).toEqual([{ at: [0, expect.closeTo(-0.2, 6) as number], width: expect.closeTo(0.04, 6) as number, open: false }]);
+    expect(w.capacity).toBe(1000);
+    w.setMaxParticles(4000);
+    expect(w.capacity).toBe(4000);
     w.free();
   });
 });

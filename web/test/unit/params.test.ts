@@ -1,8 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import {
+  applies,
+  capacity,
+  changed,
   checkNumber,
   defaults,
   effectiveGravity,
+  effectivePourRate,
   fromSlider,
   PARAM_IDS,
   PARAMS,
@@ -35,6 +39,37 @@ describe('parameter description', () => {
     expect([PARAMS.pourRate.min, PARAMS.pourRate.max]).toEqual([5, 500]);
     expect([PARAMS.maxParticles.min, PARAMS.maxParticles.max]).toEqual([1000, 50000]);
     expect(PARAMS.container.options.map((o) => o.value)).toEqual(['rect', 'cylinder', 'cone', 'ramp']);
+  });
+
+  it('makes tilt, size, the drain and the nozzle live, the geometry a rebuild', () => {
+    const effect = (id: keyof typeof PARAMS): string => PARAMS[id].effect;
+    for (const id of ['tilt', 'size', 'drain', 'drainWidth', 'pour', 'pourRate', 'gravity', 'viscosity'] as const) {
+      expect(effect(id), id).toBe('live');
+    }
+    for (const id of ['container', 'width', 'height', 'rampLength', 'rampAngle', 'fill', 'maxParticles', 'solver'] as const) {
+      expect(effect(id), id).toBe('rebuild');
+    }
+    expect([PARAMS.tilt.min, PARAMS.tilt.max]).toEqual([-90, 90]);
+    expect([PARAMS.size.min, PARAMS.size.max, PARAMS.size.default]).toEqual([0.5, 2, 1]);
+    expect([PARAMS.rampAngle.min, PARAMS.rampAngle.max]).toEqual([5, 80]);
+    expect(defaults().drain).toBe(false);
+    expect(defaults().pour).toBe(true);
+  });
+
+  it('shows the ramp settings for the ramp only', () => {
+    const d = defaults();
+    expect(applies(d, 'rampLength')).toBe(false);
+    expect(applies(d, 'rampAngle')).toBe(false);
+    expect(applies({ ...d, container: 'ramp' }, 'rampLength')).toBe(true);
+    expect(applies(d, 'tilt')).toBe(true);
+  });
+
+  it('derives the capacity from the size and the pour rate from the nozzle toggle', () => {
+    expect(capacity({ ...defaults(), maxParticles: 1000, size: 2 })).toBe(4000);
+    expect(capacity({ ...defaults(), maxParticles: 1000, size: 0.5 })).toBe(250);
+    expect(effectivePourRate({ ...defaults(), pourRate: 42 })).toBe(42);
+    expect(effectivePourRate({ ...defaults(), pourRate: 42, pour: false })).toBe(0);
+    expect(changed(defaults(), { ...defaults(), tilt: 20, drain: true })).toEqual(['tilt', 'drain']);
   });
 
   it('keeps viscosity presets in range', () => {

@@ -1,16 +1,20 @@
 import { describe, expect, it } from 'vitest';
 import { isFromWorker, isToWorker } from '../../src/protocol';
-import type { FromWorker, ToWorker } from '../../src/protocol';
+import type { FromWorker, PoseMsg, ToWorker } from '../../src/protocol';
+
+const nozzle = { x: 0, top: 0.2, depth: 0.04, width: 0.066, speed: 1.1, rate: 100 };
 
 describe('messages to the worker', () => {
   const good: ToWorker[] = [
-    { type: 'init', requestId: 1, scene: '{}', probe: [0, 0.02], wasmUrl: 'http://x/rill.wasm' },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'http://x/rill.wasm' },
     { type: 'setParams', gravity: 3 },
     { type: 'setParams' },
+    { type: 'setParams', tilt: 30, size: 1.5, capacity: 2250 },
+    { type: 'setParams', drain: true, drainWidth: 0.05 },
+    { type: 'setParams', pourRate: 0 },
     { type: 'play' },
     { type: 'pause' },
     { type: 'step' },
-    { type: 'reset' },
     { type: 'burst', x: 0.1, y: 0.2, radius: 0.03 },
     { type: 'force', x: 0, y: 0, radius: 0.05, dvx: 1, dvy: -1 },
   ];
@@ -23,10 +27,15 @@ describe('messages to the worker', () => {
     null,
     42,
     { type: 'explode' },
-    { type: 'init', requestId: 1, scene: 5, probe: [0, 0], wasmUrl: '' },
-    { type: 'init', requestId: 1, scene: '{}', probe: [0], wasmUrl: '' },
+    { type: 'reset' },
+    { type: 'init', requestId: 1, scene: 5, nozzle, wasmUrl: '' },
+    { type: 'init', requestId: 1, scene: '{}', wasmUrl: '' },
+    { type: 'init', requestId: 1, scene: '{}', nozzle: { ...nozzle, depth: Number.NaN }, wasmUrl: '' },
     { type: 'setParams', gravity: 'high' },
     { type: 'setParams', viscosity: Number.NaN },
+    { type: 'setParams', tilt: Number.POSITIVE_INFINITY },
+    { type: 'setParams', drain: 1 },
+    { type: 'setParams', drainWidth: '0.04' },
     { type: 'burst', x: 0.1, y: 0.2 },
     { type: 'force', x: 0, y: 0, radius: 0.05, dvx: Number.POSITIVE_INFINITY, dvy: 0 },
   ])('refuses %j', (m) => {
@@ -35,6 +44,7 @@ describe('messages to the worker', () => {
 });
 
 describe('messages from the worker', () => {
+  const pose: PoseMsg = { x: 0, y: 0.2, tilt: 10, scale: 1, targetTilt: 30, targetScale: 1, moving: true };
   const frame: FromWorker = {
     type: 'frame',
     count: 2,
@@ -42,15 +52,22 @@ describe('messages from the worker', () => {
     positions: new Float32Array(4),
     velocities: new Float32Array(4),
     playing: true,
+    pose,
+    walls: null,
+    domain: null,
   };
 
-  it('accepts a frame whose arrays match its count', () => {
+  it('accepts a frame whose arrays match its count, with or without new walls', () => {
     expect(isFromWorker(frame)).toBe(true);
+    expect(isFromWorker({ ...frame, walls: new Float32Array(8), domain: [-1, -1, 1, 1] })).toBe(true);
+    expect(isFromWorker({ ...frame, walls: new Float32Array(6) })).toBe(false);
+    expect(isFromWorker({ ...frame, domain: [0, 0, 1] })).toBe(false);
+    expect(isFromWorker({ ...frame, pose: { ...pose, moving: 'yes' } })).toBe(false);
     expect(isFromWorker({ ...frame, positions: new Float32Array(3) })).toBe(false);
     expect(isFromWorker({ ...frame, positions: [0, 0, 0, 0] })).toBe(false);
   });
 
-  it('accepts stats with and without a probe reading', () => {
+  it('accepts stats with and without a probe reading and a fill level', () => {
     const stats: FromWorker = {
       type: 'stats',
       time: 1,
@@ -60,19 +77,28 @@ describe('messages from the worker', () => {
       stepMs: 12,
       substepsPerFrame: 100,
       probePressure: 1500,
+      capacity: 1000,
+      fillLevel: 0.1,
+      liquidVolume: 0.03,
+      flow: { added: 10, removed: 2, inflow: 100, outflow: 5 },
+      outlet: { open: true, width: 0.04 },
       maxSpeed: 2,
       maxDensityError: 0.01,
       guardCorrections: 0,
       playing: true,
     };
     expect(isFromWorker(stats)).toBe(true);
-    expect(isFromWorker({ ...stats, probePressure: null })).toBe(true);
+    expect(isFromWorker({ ...stats, probePressure: null, fillLevel: null, outlet: null })).toBe(true);
     expect(isFromWorker({ ...stats, simSpeed: 'fast' })).toBe(false);
+    expect(isFromWorker({ ...stats, flow: { added: 1, removed: 0, inflow: 1 } })).toBe(false);
+    expect(isFromWorker({ ...stats, outlet: { open: 1, width: 0.04 } })).toBe(false);
   });
 
-  it('accepts errors of known contexts only', () => {
+  it('accepts errors of known contexts and live keys only', () => {
     const e: FromWorker = { type: 'error', context: 'setParams', message: 'gravity[1]: …', fatal: false };
     expect(isFromWorker(e)).toBe(true);
+    expect(isFromWorker({ ...e, key: 'size' })).toBe(true);
+    expect(isFromWorker({ ...e, key: 'colour' })).toBe(false);
     expect(isFromWorker({ ...e, context: 'elsewhere' })).toBe(false);
     expect(isFromWorker({ ...e, requestId: 'x' })).toBe(false);
   });
@@ -86,8 +112,11 @@ describe('messages from the worker', () => {
       capacity: 1000,
       particleVolume: 1e-4,
       restDensity: 1000,
+      pose,
+      domain: [-0.3, -0.1, 0.3, 0.5],
     };
     expect(isFromWorker(r)).toBe(true);
     expect(isFromWorker({ ...r, walls: [] })).toBe(false);
+    expect(isFromWorker({ ...r, domain: null })).toBe(false);
   });
 });

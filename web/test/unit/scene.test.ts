@@ -1,41 +1,87 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { defaults, PARAMS } from '../../src/params';
+import { capacity, defaults, PARAMS } from '../../src/params';
 import type { ContainerKind } from '../../src/params';
 import { area, contains, distanceToEdges } from '../../src/geometry/polygon';
-import { blockParticles, layout, NOZZLE_SLOTS, PROBE_HEIGHT, sceneJson } from '../../src/scene';
+import { applyPose, worldOutline } from '../../src/geometry/presets';
+import { blockParticles, layout, NOZZLE_DEPTH, NOZZLE_SLOTS, PROBE_HEIGHT, sceneJson } from '../../src/scene';
 import { POUR_SCENES, pourSceneText } from '../../scripts/pour-scenes';
 
 const KINDS: ContainerKind[] = ['rect', 'cylinder', 'cone', 'ramp'];
 
 describe('scene JSON', () => {
-  it('derives the spacing so that max particles fill the container', () => {
+  it('derives the spacing so that max particles fill the container at size 1', () => {
     for (const maxParticles of [1000, 2000, 50000]) {
-      const p = { ...defaults(), maxParticles };
-      const l = layout(p);
-      // The spacing is kept to 4 significant digits.
-      expect(area(l.outline) / (l.spacing * l.spacing) / maxParticles).toBeCloseTo(1, 2);
-      expect(sceneJson(p).max_particles).toBe(maxParticles);
+      for (const size of [0.5, 1, 2]) {
+        const p = { ...defaults(), maxParticles, size };
+        const l = layout(p);
+        // The spacing is kept to 4 significant digits; it is the size-1
+        // container's, and the capacity grows with the size².
+        expect(area(l.local) / (l.spacing * l.spacing) / maxParticles).toBeCloseTo(1, 2);
+        expect(area(l.outline) / area(l.local)).toBeCloseTo(size * size, 9);
+        expect(sceneJson(p).max_particles).toBe(Math.round(maxParticles * size * size));
+        expect(capacity(p)).toBe(sceneJson(p).max_particles);
+      }
     }
   });
 
-  it.each(KINDS)('%s: nozzle and probe are inside, clear of the walls', (container) => {
-    for (const tilt of [-30, 0, 30]) {
-      const l = layout({ ...defaults(), container, tilt });
+  it('describes the container by its preset and pose, not by a turned outline', () => {
+    const p = { ...defaults(), container: 'ramp' as const, tilt: 25, size: 1.2, rampLength: 0.2, rampAngle: 35 };
+    const [c] = sceneJson(p).containers;
+    expect(c?.shape).toEqual({ ramp: { width: 0.3, height: 0.4, length: 0.2, angle_deg: 35 } });
+    expect(c?.position).toEqual([0, 0.2]);
+    expect(c?.tilt_deg).toBe(25);
+    expect(c?.scale).toBe(1.2);
+    expect(c).not.toHaveProperty('outline');
+    expect(sceneJson({ ...defaults(), container: 'cone' }).containers[0]?.shape).toEqual({
+      cone: { top_width: 0.3, bottom_width: 0.09, height: 0.4 },
+    });
+  });
+
+  it('cuts the drain in the middle of the floor, open or closed as set', () => {
+    const closed = sceneJson(defaults()).containers[0]?.outlets;
+    expect(closed).toEqual([{ at: [0, -0.2], width: PARAMS.drainWidth.default, open: false }]);
+    const open = sceneJson({ ...defaults(), drain: true, drainWidth: 0.06 }).containers[0]?.outlets;
+    expect(open).toEqual([{ at: [0, -0.2], width: 0.06, open: true }]);
+    // The ramp's: the middle of its flat floor, right of the ramp's foot.
+    const ramp = layout({ ...defaults(), container: 'ramp' });
+    const foot = -0.15 + 0.25 * Math.cos((40 * Math.PI) / 180);
+    expect(ramp.drain.at[0]).toBeCloseTo(0.5 * (foot + 0.15), 6);
+  });
+
+  it.each(KINDS)('%s: nozzle and probe are inside, clear of the walls, at every tilt and size', (container) => {
+    for (const [tilt, size] of [
+      [-90, 1],
+      [-30, 0.5],
+      [0, 1],
+      [45, 2],
+      [90, 1],
+    ] as const) {
+      const l = layout({ ...defaults(), container, tilt, size });
+      const dx = l.spacing;
       expect(contains(l.outline, l.nozzle.position)).toBe(true);
-      // The engine places particles across the nozzle at ≥ 0.5 dx from walls.
-      expect(distanceToEdges(l.outline, l.nozzle.position)).toBeGreaterThan(0.5 * l.nozzle.width + 0.5 * l.spacing);
+      // The nozzle rides NOZZLE_DEPTH spacings under the lid at any size.
+      const lid = worldOutline(l.local, l.pose).slice(-2);
+      expect(distanceToEdges(lid, l.nozzle.position)).toBeCloseTo(NOZZLE_DEPTH * dx, 6);
+      // The engine places particles across the nozzle at ≥ 0.5 dx from
+      // walls: upright, the whole row is clear.
+      if (tilt === 0) {
+        expect(distanceToEdges(l.outline, l.nozzle.position)).toBeGreaterThan(0.5 * l.nozzle.width + 0.5 * dx);
+      }
       expect(contains(l.outline, l.probe)).toBe(true);
-      expect(distanceToEdges(l.outline, l.probe)).toBeGreaterThan((PROBE_HEIGHT - 0.01) * l.spacing);
-      expect(distanceToEdges(l.outline, l.probe)).toBeLessThan((PROBE_HEIGHT + 0.5) * l.spacing);
+      expect(l.probe).toEqual(applyPose(l.pose, l.probeLocal));
+      expect(distanceToEdges(l.outline, l.probe)).toBeGreaterThan((PROBE_HEIGHT - 0.01) * dx);
+      expect(distanceToEdges(l.outline, l.probe)).toBeLessThan((PROBE_HEIGHT + 0.5) * dx);
     }
   });
 
-  it('puts the probe at the bottom centre of an upright box', () => {
+  it('puts the probe at the bottom centre of an upright box, in its local frame', () => {
     const l = layout(defaults());
     expect(l.probe[0]).toBeCloseTo(0, 2);
     expect(l.probe[1]).toBeCloseTo(PROBE_HEIGHT * l.spacing, 4);
+    expect(sceneJson(defaults()).containers[0]?.probes).toEqual([[l.probeLocal[0], l.probeLocal[1]]]);
+    expect(l.probeLocal[1]).toBeCloseTo(-0.2 + PROBE_HEIGHT * l.spacing, 4);
   });
 
   it('lets the nozzle deliver the top pour rate at every resolution', () => {
@@ -48,15 +94,38 @@ describe('scene JSON', () => {
     }
   });
 
+  it('keeps the drain at least a spacing wide at the coarsest resolution', () => {
+    const l = layout({ ...defaults(), width: PARAMS.width.max, height: PARAMS.height.max, maxParticles: PARAMS.maxParticles.min });
+    expect(PARAMS.drainWidth.min).toBeGreaterThanOrEqual(l.spacing);
+  });
+
+  it('holds the view still while the container turns: it covers every tilt', () => {
+    for (const container of KINDS) {
+      const l = layout({ ...defaults(), container, size: 1.4 });
+      for (let tilt = -90; tilt <= 90; tilt += 10) {
+        for (const [x, y] of worldOutline(l.local, { ...l.pose, tilt })) {
+          expect(x).toBeGreaterThan(l.viewBounds.minX);
+          expect(x).toBeLessThan(l.viewBounds.maxX);
+          expect(y).toBeGreaterThan(l.viewBounds.minY);
+          expect(y).toBeLessThan(l.viewBounds.maxY);
+        }
+      }
+    }
+  });
+
   it.each(KINDS)('%s: the initial fill is the requested share, every particle inside', (container) => {
-    for (const tilt of [0, 20]) {
-      const p = { ...defaults(), container, tilt, fill: 50 };
+    for (const [tilt, size] of [
+      [0, 1],
+      [20, 1],
+      [-60, 1.5],
+    ] as const) {
+      const p = { ...defaults(), container, tilt, size, fill: 50 };
       const s = sceneJson(p);
       const l = layout(p);
       const n = blockParticles(s);
       // A lattice keeps half a spacing off the walls: a little under 50 %.
-      expect(n / p.maxParticles).toBeGreaterThan(0.38);
-      expect(n / p.maxParticles).toBeLessThanOrEqual(0.5);
+      expect(n / s.max_particles).toBeGreaterThan(0.38);
+      expect(n / s.max_particles).toBeLessThanOrEqual(0.5);
       const dx = s.fluid.spacing;
       for (const b of s.blocks) {
         for (let x = b.min[0] + 0.5 * dx; x < b.max[0]; x += dx) {
@@ -76,6 +145,7 @@ describe('scene JSON', () => {
     expect(s.emitters[0]?.rate).toBe(42);
     expect(s.solver.method).toBe('dfsph');
     expect(sceneJson({ ...defaults(), zeroG: true }).gravity).toEqual([0, -0.1]);
+    expect(sceneJson({ ...defaults(), pour: false, pourRate: 42 }).emitters[0]?.rate).toBe(0);
   });
 
   it('matches the committed scenes/pour-*.json (npm run scenes)', () => {

@@ -14,7 +14,13 @@ describe('URL query string', () => {
       ...defaults(),
       container: 'ramp',
       width: 0.55,
+      rampLength: 0.3,
+      rampAngle: 25,
       tilt: -12,
+      size: 1.25,
+      drain: true,
+      drainWidth: 0.062,
+      pour: false,
       gravity: 3.71,
       zeroG: true,
       viscosity: 0.03,
@@ -26,6 +32,8 @@ describe('URL query string', () => {
     const q = toQuery(p);
     expect(q).toContain('container=ramp');
     expect(q).toContain('zeroG=1');
+    expect(q).toContain('drain=1');
+    expect(q).toContain('size=1.25');
     expect(q).not.toContain('height='); // defaults are left out
     expect(fromQuery(q)).toEqual({ params: p, errors: [] });
   });
