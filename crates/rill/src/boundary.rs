@@ -41,7 +41,8 @@ pub struct Boundary {
     pub local: Vec<Vec2>,
     /// Ψ_b at the scale the boundary was sampled at.
     pub psi0: Vec<Real>,
-    /// Index of the owning container.
+    /// Index of the owning container, or `BODY_OWNER | k` for body k
+    /// (see [`crate::bodies`]).
     pub owner: Vec<u16>,
     pub grid: Grid,
     scratch_v: Vec<Vec2>,
@@ -157,7 +158,7 @@ impl Boundary {
     }
 
     /// Sorts the particles into grid-cell order.
-    fn sort(&mut self) {
+    pub(crate) fn sort(&mut self) {
         self.grid.sort(&self.x);
         let order = &self.grid.order;
         permute(&mut self.x, &mut self.scratch_v, order);
@@ -174,7 +175,8 @@ impl Boundary {
     pub fn follow(&mut self, containers: &[Container], moved: &[bool]) {
         for b in 0..self.x.len() {
             let ci = self.owner[b] as usize;
-            if !moved[ci] {
+            // Bodies' particles (owner flag `BODY_OWNER`) follow their body.
+            if !moved.get(ci).copied().unwrap_or(false) {
                 continue;
             }
             let c = &containers[ci];
@@ -299,7 +301,7 @@ impl Boundary {
 /// Ψ_b = ρ₀ / Σ_k W_bk. Volume sums also count lattice points one further
 /// support out, on both sides, as if the lattice continued, so the wall
 /// particles' volumes are not inflated by the band's own edges.
-fn sample_outline(
+pub(crate) fn sample_outline(
     o: &Outline,
     origin: Vec2,
     dx: Real,

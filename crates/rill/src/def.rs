@@ -5,6 +5,7 @@
 //! building a world, so bad input is refused with the field's path and the
 //! reason, never clamped.
 
+pub use crate::bodies::def::{BodyDef, BodyShapeDef};
 use crate::geometry::outline_segments;
 use crate::kernel::KernelKind;
 use crate::math::{Real, Vec2};
@@ -648,6 +649,8 @@ pub struct SceneDef {
     pub blocks: Vec<BlockDef>,
     /// Pouring nozzles.
     pub emitters: Vec<EmitterDef>,
+    /// Rigid bodies that float and sink (at most 1000). Default none.
+    pub bodies: Vec<BodyDef>,
     /// Particle capacity. Default: the particles of the blocks (emitters and
     /// bursts then add nothing); range [1, 4,000,000].
     pub max_particles: Option<u32>,
@@ -666,6 +669,7 @@ impl Default for SceneDef {
             containers: Vec::new(),
             blocks: Vec::new(),
             emitters: Vec::new(),
+            bodies: Vec::new(),
             max_particles: None,
         }
     }
@@ -837,6 +841,7 @@ impl SceneDef {
                 ));
             }
         }
+        crate::bodies::def::validate_bodies(self)?;
         let n = self.initial_particles();
         if n > MAX_PARTICLES as u64 {
             return Err(err(

@@ -11,4 +11,11 @@ pub trait NonPressureForce: Send + Sync {
     /// `acc[i] += aᵢ` for every fluid particle, from the neighbour lists in
     /// `sim.nb` (valid for the current positions).
     fn accumulate(&self, sim: &Sim, acc: &mut [Vec2]);
+    /// The acceleration `accumulate` gives fluid particle i from boundary
+    /// particle b alone (its boundary term; g = ∇ᵢW_ib), m/s². Rigid bodies
+    /// take its reaction, −mᵢ times it, so a force with a boundary term
+    /// must give it here for momentum to be conserved. Default: none.
+    fn boundary_acceleration(&self, _sim: &Sim, _i: usize, _b: usize, _g: Vec2) -> Vec2 {
+        Vec2::ZERO
+    }
 }

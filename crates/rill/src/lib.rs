@@ -7,6 +7,7 @@
 //! The core has no I/O, no clock and no JSON: scene files are read by the
 //! `rill-scene` crate into [`SceneDef`].
 
+pub mod bodies;
 pub mod boundary;
 pub mod container;
 pub mod def;
@@ -25,6 +26,7 @@ pub mod solver;
 pub mod viscosity;
 pub mod world;
 
+pub use bodies::def::{BodyDef, BodyShapeDef};
 pub use def::{
     BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, FluidDef, OutletDef, SceneDef,
     ShapeDef, SolverDef, SolverMethod,

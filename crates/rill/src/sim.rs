@@ -5,6 +5,7 @@
 //! non-pressure accelerations, choose the time step, advect with the wall
 //! guard.
 
+use crate::bodies::Bodies;
 use crate::boundary::Boundary;
 use crate::container::{Container, Pose, RESAMPLE_DRIFT};
 use crate::def::{EquationOfState, SceneDef, SolverMethod};
@@ -121,6 +122,8 @@ pub struct Sim {
     pub nb: Neighbourhood,
     /// The containers: their walls, poses and wall guards.
     pub containers: Vec<Container>,
+    /// Rigid bodies, two-way coupled (their particles are in `boundary`).
+    pub bodies: Bodies,
     /// Where the wall lattice is anchored (it continues the fluid blocks'
     /// lattice), m.
     pub lattice_origin: Vec2,
@@ -163,6 +166,7 @@ impl Sim {
             boundary,
             nb: Neighbourhood::new(grid),
             containers,
+            bodies: Bodies::default(),
             lattice_origin,
             forces: Vec::new(),
             acc: Vec::with_capacity(cap),
@@ -233,7 +237,7 @@ impl Sim {
 
     /// Largest speed of the walls, m/s.
     pub fn max_wall_speed(&self) -> Real {
-        if self.containers.iter().any(|c| c.is_moving()) {
+        if !self.bodies.is_empty() || self.containers.iter().any(|c| c.is_moving()) {
             self.boundary.max_speed()
         } else {
             0.0
@@ -253,6 +257,7 @@ impl Sim {
             self.params.support,
             grid,
         );
+        self.bodies.append_particles(&mut self.boundary);
         self.neighbours_valid = false;
     }
 
@@ -288,6 +293,7 @@ impl Sim {
             &b.psi,
             &mut self.fluid.rho,
         );
+        self.bodies.collect_pairs(&self.nb, &self.boundary);
         self.neighbours_valid = true;
     }
 
@@ -301,6 +307,7 @@ impl Sim {
             f.accumulate(self, &mut acc);
         }
         self.acc = acc;
+        crate::bodies::react_non_pressure(self);
     }
 
     /// Largest speed of a particle or a moving wall, m/s: what the CFL
@@ -352,11 +359,19 @@ impl Sim {
                 any_moved = true;
             }
         }
+        // Rigid bodies step with the liquid's forces so far; their guard
+        // runs before the walls', which have the last word.
+        self.bodies.begin_advect(dt, &self.containers);
         let (containers, poses) = (&self.containers, &self.poses);
         let count = &self.guard_corrections;
-        par::update2(&mut self.fluid.x, &mut self.fluid.v, |_, x, v| {
+        let n = self.fluid.x.len();
+        let (bodies, hits) = self.bodies.guard(n, self.params.support);
+        par::update2(&mut self.fluid.x, &mut self.fluid.v, |i, x, v| {
             let p0 = *x;
             let mut p1 = p0 + *v * dt;
+            if bodies.apply(i, p0, &mut p1, v, &hits) {
+                count.fetch_add(1, Ordering::Relaxed);
+            }
             for (c, from) in containers.iter().zip(poses) {
                 if c.guard(from, p0, &mut p1, v) {
                     count.fetch_add(1, Ordering::Relaxed);
@@ -377,6 +392,7 @@ impl Sim {
                 self.moved = moved;
             }
         }
+        self.bodies.end_advect(&mut self.boundary, self.fluid.mass);
         self.neighbours_valid = false;
     }
 

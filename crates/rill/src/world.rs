@@ -104,9 +104,11 @@ impl World {
             .unwrap_or(lo);
         let n0 = def.initial_particles() as usize;
         let capacity = def.max_particles.map(|m| m as usize).unwrap_or(n0).max(n0);
+        let bodies = crate::bodies::Bodies::new(&def.bodies, &params, &containers)?;
         let mut fluid = Fluid::with_capacity(capacity, params.mass);
         for b in &def.blocks {
-            for p in b.lattice(dx) {
+            // A body displaces the blocks' liquid it covers.
+            for p in b.lattice(dx).filter(|&p| !bodies.covers(p, 0.5 * dx)) {
                 fluid.push(p, Vec2::ZERO, params.rest_density);
             }
         }
@@ -115,6 +117,8 @@ impl World {
             SolverMethod::Wcsph => Box::new(Wcsph),
         };
         let mut sim = Sim::new(params, fluid, containers, origin, grid);
+        sim.bodies = bodies;
+        sim.bodies.append_particles(&mut sim.boundary);
         sim.forces.push(Box::new(Morris1997));
         sim.forces.push(Box::new(Monaghan1992));
         sim.find_neighbours(&mut []);
@@ -164,6 +168,7 @@ impl World {
                 remaining - s.dt
             };
         }
+        self.sim.bodies.end_frame();
         stats.guard_corrections = self.sim.take_guard_corrections();
         self.flow_log
             .push_back((self.time, self.added, self.sim.removed));
@@ -309,6 +314,12 @@ impl World {
             outflow,
             particle_volume: self.sim.params.spacing * self.sim.params.spacing,
         }
+    }
+
+    /// The rigid bodies, with their current states and the liquid's force
+    /// on them over the last frame.
+    pub fn bodies(&self) -> &[crate::bodies::Body] {
+        &self.sim.bodies.list
     }
 
     /// The containers, with their current poses.
@@ -545,6 +556,19 @@ impl World {
             eat(f.x[i].y.to_bits());
             eat(f.v[i].x.to_bits());
             eat(f.v[i].y.to_bits());
+        }
+        for b in &self.sim.bodies.list {
+            let s = &b.state;
+            for v in [
+                s.position.x,
+                s.position.y,
+                s.angle,
+                s.velocity.x,
+                s.velocity.y,
+                s.omega,
+            ] {
+                eat(v.to_bits());
+            }
         }
         h
     }

@@ -19,6 +19,7 @@
 //! half the previous substep's summed κ (see `Dfsph::solve`).
 
 use super::{density_rate, PressureSolver, SubstepStats};
+use crate::bodies::Part;
 use crate::math::{Real, Vec2};
 use crate::neighbourhood::at;
 use crate::par;
@@ -130,6 +131,19 @@ impl Dfsph {
             }
             *v -= (f * m + b) * dt;
         });
+        // The boundary term's reaction on rigid bodies, which move at once.
+        if !sim.bodies.is_empty() {
+            let psi = &sim.boundary.psi;
+            sim.bodies.react(
+                &sim.nb,
+                &sim.boundary,
+                m,
+                Part::Pressure,
+                Some(dt),
+                |i, k, g| g * -(psi[k] * (s[i] + sb[k])),
+            );
+            sim.bodies.refresh_velocities(&mut sim.boundary);
+        }
     }
 
     /// Wall stiffness s_b = p_b/ρ₀² from the pressure `dp` just applied to
@@ -283,6 +297,7 @@ impl PressureSolver for Dfsph {
         // 3. predict velocities
         let acc = &sim.acc;
         par::update(&mut sim.fluid.v, |i, v| *v += acc[i] * dt);
+        crate::bodies::predict(sim, dt);
         // 4. constant-density solve
         let density_iterations = self.solve(sim, dt, Solve::Density);
         // 5. advect

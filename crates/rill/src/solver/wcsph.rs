@@ -13,6 +13,7 @@
 //! 6. neighbours and densities at the new positions.
 
 use super::{PressureSolver, SubstepStats};
+use crate::bodies::Part;
 use crate::def::EquationOfState;
 use crate::math::{max_length, Real, Vec2};
 use crate::neighbourhood::at;
@@ -71,6 +72,23 @@ impl Wcsph {
             }
             *a -= s * m + sb;
         });
+        // The boundary term's reaction on rigid bodies.
+        if !sim.bodies.is_empty() {
+            let (p, rho, psi, pb) = (
+                &sim.fluid.p,
+                &sim.fluid.rho,
+                &sim.boundary.psi,
+                &sim.boundary.p,
+            );
+            sim.bodies.react(
+                &sim.nb,
+                &sim.boundary,
+                m,
+                Part::Pressure,
+                None,
+                |i, b, g| g * -(psi[b] * (p[i] / (rho[i] * rho[i]) + pb[b] / (rho0 * rho0))),
+            );
+        }
     }
 }
 
@@ -94,6 +112,7 @@ impl PressureSolver for Wcsph {
         );
         let acc = &sim.acc;
         par::update(&mut sim.fluid.v, |i, v| *v += acc[i] * dt);
+        crate::bodies::predict(sim, dt);
         sim.advect(dt);
         sim.find_neighbours(&mut []);
         SubstepStats {

@@ -56,4 +56,23 @@ impl NonPressureForce for Monaghan1992 {
             *a += s;
         });
     }
+
+    /// The boundary term of the loop above for the one pair (i, b).
+    fn boundary_acceleration(&self, sim: &Sim, i: usize, b: usize, g: Vec2) -> Vec2 {
+        let p = &sim.params;
+        if p.artificial_viscosity == 0.0 {
+            return Vec2::ZERO;
+        }
+        let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
+        let bd = &sim.boundary;
+        let d = x[i] - bd.x[b];
+        let vd = (v[i] - bd.v[b]).dot(d);
+        if vd >= 0.0 {
+            return Vec2::ZERO;
+        }
+        let k = p.artificial_viscosity * p.sound_speed * p.h;
+        let eta2 = 0.01 * p.h * p.h;
+        let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (rho[i] + p.rest_density));
+        g * -(bd.psi[b] * pi)
+    }
 }

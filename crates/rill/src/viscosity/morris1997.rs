@@ -47,4 +47,19 @@ impl NonPressureForce for Morris1997 {
             *a += s * (two_mu / rho[i]);
         });
     }
+
+    /// The boundary term of the loop above for the one pair (i, b).
+    fn boundary_acceleration(&self, sim: &Sim, i: usize, b: usize, g: Vec2) -> Vec2 {
+        let p = &sim.params;
+        if p.viscosity == 0.0 {
+            return Vec2::ZERO;
+        }
+        let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
+        let bd = &sim.boundary;
+        let d = x[i] - bd.x[b];
+        let eta2 = 0.01 * p.h * p.h;
+        (v[i] - bd.v[b])
+            * (bd.psi[b] / p.rest_density * d.dot(g) / (d.length_squared() + eta2))
+            * (2.0 * p.viscosity / rho[i])
+    }
 }
