@@ -34,12 +34,17 @@ pub struct BenchArgs {
     /// Simulated seconds per WCSPH variant (its substeps are ~20× shorter).
     #[arg(long)]
     pub wcsph_seconds: Option<f64>,
+    /// Floating boxes added to the scene, comma-separated counts (each
+    /// variant runs with each): see [`crate::bodies_csv::bench_boxes`].
+    #[arg(long, value_delimiter = ',', default_value = "0")]
+    pub bodies: Vec<usize>,
     /// CSV output.
     #[arg(long, default_value = "bench/dam-break.csv")]
     pub out: PathBuf,
 }
 
 struct Row {
+    bodies: usize,
     solver: String,
     threads: usize,
     particles: usize,
@@ -98,10 +103,15 @@ pub fn bench(a: BenchArgs) -> Result<(), CliError> {
             )));
         }
         for &solver in &solvers {
-            for &threads in &a.threads {
+            for (&threads, &bodies) in a
+                .threads
+                .iter()
+                .flat_map(|t| a.bodies.iter().map(move |b| (t, b)))
+            {
                 let mut def = base.clone();
                 def.fluid.spacing = (area / n as f64).sqrt() as f32;
                 def.solver.method = solver;
+                def.bodies = crate::bodies_csv::bench_boxes(&def, bodies)?;
                 let seconds = match solver {
                     rill::SolverMethod::Wcsph => a.wcsph_seconds.unwrap_or(a.seconds),
                     rill::SolverMethod::Dfsph => a.seconds,
@@ -143,6 +153,7 @@ fn run_variant(def: &rill::SceneDef, threads: usize, seconds: f64) -> Result<Row
     }
     let nb_end = measure::median_neighbour_count(&w, radius);
     Ok(Row {
+        bodies: w.bodies().len(),
         solver: w.solver_name().to_string(),
         threads,
         particles: w.particle_count(),
@@ -162,15 +173,16 @@ fn run_variant(def: &rill::SceneDef, threads: usize, seconds: f64) -> Result<Row
 
 const HEADER: &str = "solver,threads,particles,sim_seconds,ms_per_frame_median,substeps_per_frame_median,\
 density_iterations_per_frame_median,divergence_iterations_per_frame_median,mean_density_error,max_density_error,\
-compression_neighbour_ratio,kernel_pairs_per_second,bytes_per_particle,guard_corrections";
+compression_neighbour_ratio,kernel_pairs_per_second,bytes_per_particle,guard_corrections,bodies";
 
 fn print_row(r: &Row) {
     println!(
-        "{:6} {:>2} thr {:>6} particles  {:>8.2} ms/frame  {:>5.0} substeps  {:>5.0}+{:<4.0} iters  \
+        "{:6} {:>2} thr {:>6} particles {:>3} bodies  {:>8.2} ms/frame  {:>5.0} substeps  {:>5.0}+{:<4.0} iters  \
          density err mean {:.3}% max {:.2}%  compression {:.3}  {:.1} M pairs/s  {:.0} B/particle  guard {}",
         r.solver,
         r.threads,
         r.particles,
+        r.bodies,
         r.ms_median,
         r.substeps,
         r.density_iterations,
@@ -197,7 +209,7 @@ fn write_csv(path: &PathBuf, rows: &[Row]) -> Result<(), CliError> {
     text.push('\n');
     for r in rows {
         text.push_str(&format!(
-            "{},{},{},{:.4},{:.3},{},{},{},{:.6e},{:.6e},{:.4},{:.4e},{:.1},{}\n",
+            "{},{},{},{:.4},{:.3},{},{},{},{:.6e},{:.6e},{:.4},{:.4e},{:.1},{},{}\n",
             r.solver,
             r.threads,
             r.particles,
@@ -211,7 +223,8 @@ fn write_csv(path: &PathBuf, rows: &[Row]) -> Result<(), CliError> {
             r.compression,
             r.pairs_per_s,
             r.bytes_per_particle,
-            r.guard
+            r.guard,
+            r.bodies
         ));
     }
     f.write_all(text.as_bytes())

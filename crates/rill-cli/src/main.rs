@@ -1,6 +1,7 @@
 //! `rill`: run scenes headless, write time series, benchmark.
 
 mod bench;
+mod bodies_csv;
 mod run;
 
 use clap::{Parser, Subcommand};

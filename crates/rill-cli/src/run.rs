@@ -91,7 +91,8 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
         .map_err(|e| CliError::io(format!("cannot write {}: {e}", a.out.display())))?;
     let mut out = std::io::BufWriter::new(file);
     let io_err = |e: std::io::Error| CliError::io(format!("writing {}: {e}", a.out.display()));
-    writeln!(out, "{CSV_HEADER}").map_err(io_err)?;
+    let body_header = crate::bodies_csv::header(world.bodies().len());
+    writeln!(out, "{CSV_HEADER}{body_header}").map_err(io_err)?;
     let bar = if a.quiet {
         ProgressBar::hidden()
     } else {
@@ -117,7 +118,8 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
         for _ in 0..frames {
             let stats = world.step_frame();
             guard += stats.guard_corrections as u64;
-            writeln!(out, "{}", csv_row(&world, &stats)).map_err(io_err)?;
+            let row = csv_row(&world, &stats) + &crate::bodies_csv::row(&world);
+            writeln!(out, "{row}").map_err(io_err)?;
             bar.set_message(format!(
                 "t = {:.3} s, {} substeps",
                 world.time(),

@@ -58,3 +58,21 @@ fn state_changes_when_the_simulation_runs() {
     // Guards against a hash that ignores the state.
     assert_ne!(hash_after(1, 1), hash_after(2, 1));
 }
+
+#[test]
+fn bodies_are_bit_identical_for_any_thread_count() {
+    // The bodies' reactions are summed in particle order on one thread and
+    // the rigid-body engine runs on one thread: the state of the liquid and
+    // of the bodies (in the hash) must not depend on the thread count. 30
+    // frames: the boxes fall into the water and the solves move them.
+    for (method, frames) in [(SolverMethod::Dfsph, 30), (SolverMethod::Wcsph, 8)] {
+        let one = hash_of("floating-boxes.json", method, 0.015, frames, 1);
+        for threads in [2, 3] {
+            assert_eq!(
+                one,
+                hash_of("floating-boxes.json", method, 0.015, frames, threads),
+                "{method:?}, {threads} threads"
+            );
+        }
+    }
+}

@@ -17,28 +17,49 @@ pub fn up(w: &World) -> Vec2 {
 /// Width of the columns the waterline is read in, in particle spacings.
 pub const WATERLINE_COLUMN_SPACINGS: Real = 2.0;
 
+/// How far out beside a body the waterline is read, in particle spacings.
+pub const WATERLINE_REACH_SPACINGS: Real = 8.0;
+
 /// The free surface beside body `k`, m along [`up`] (a height, the dot
 /// product of a point on it with up); `None` when no liquid is beside it.
 ///
-/// Beside the body, on either side, columns two spacings wide reach out one
-/// body width (at least 8 spacings). In each, the surface is the top of the
-/// liquid that rises without a gap of more than two spacings from the
-/// column's lowest particle (half a spacing above the centre of the last
-/// one): droplets and spray above are not liquid level. The waterline is
-/// the median over the columns with liquid.
+/// On either side of the body, four columns two spacings wide reach out
+/// eight spacings. In each, the surface is the top of the liquid that rises
+/// without a gap of more than two spacings from the column's lowest
+/// particle, plus half a spacing (the top particle's share): droplets and
+/// spray above are not liquid level. Columns under or over another body
+/// are left out (the liquid there ends at that body), and so are columns
+/// with fewer than half the particles of the fullest (a sliver cut by a
+/// wall). The waterline is the median over the rest.
 pub fn waterline(w: &World, k: usize) -> Option<Real> {
-    let b = w.bodies().get(k)?;
+    let bodies = w.bodies();
+    let b = bodies.get(k)?;
     let dx = w.params().spacing;
     let up = up(w);
     let across = up.perp();
-    let outline = b.world_outline();
-    let (u0, u1) = outline.iter().fold((Real::MAX, Real::MIN), |(a, c), p| {
-        (a.min(p.dot(across)), c.max(p.dot(across)))
-    });
-    let reach = (u1 - u0).max(8.0 * dx);
+    let extent = |o: &[Vec2]| {
+        o.iter().fold((Real::MAX, Real::MIN), |(a, c), p| {
+            (a.min(p.dot(across)), c.max(p.dot(across)))
+        })
+    };
+    let (u0, u1) = extent(&b.world_outline());
+    let others: Vec<(Real, Real)> = bodies
+        .iter()
+        .enumerate()
+        .filter(|&(j, _)| j != k)
+        .map(|(_, o)| extent(&o.world_outline()))
+        .collect();
     let col = WATERLINE_COLUMN_SPACINGS * dx;
-    let n = (reach / col).ceil() as usize;
-    // Columns 0..n left of the body (outwards), n..2n right.
+    let n = (WATERLINE_REACH_SPACINGS / WATERLINE_COLUMN_SPACINGS).round() as usize;
+    let reach = n as Real * col;
+    // Columns 0..n beyond u0 (outwards), n..2n beyond u1, with their spans.
+    let span = |c: usize| {
+        if c < n {
+            (u0 - (c + 1) as Real * col, u0 - c as Real * col)
+        } else {
+            (u1 + (c - n) as Real * col, u1 + (c - n + 1) as Real * col)
+        }
+    };
     let mut columns: Vec<Vec<Real>> = vec![Vec::new(); 2 * n];
     for p in &w.fluid().x {
         let u = p.dot(across);
@@ -53,9 +74,12 @@ pub fn waterline(w: &World, k: usize) -> Option<Real> {
             c.push(p.dot(up));
         }
     }
+    let fullest = columns.iter().map(Vec::len).max().unwrap_or(0);
     let mut levels: Vec<Real> = Vec::new();
-    for c in &mut columns {
-        if c.is_empty() {
+    for (ci, c) in columns.iter_mut().enumerate() {
+        let (a, e) = span(ci);
+        if c.is_empty() || 2 * c.len() < fullest || others.iter().any(|&(o0, o1)| o0 < e && o1 > a)
+        {
             continue;
         }
         c.sort_by(|a, b| a.total_cmp(b));
