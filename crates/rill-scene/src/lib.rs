@@ -27,6 +27,24 @@ pub fn from_json(text: &str) -> Result<SceneDef, DefError> {
     Ok(def)
 }
 
+/// Parses one body (the JSON of an entry of a scene's `bodies`), e.g. for
+/// `World::add_body`. The error's `field` is the JSON path under `body`;
+/// the world checks the values when the body is added.
+pub fn body_from_json(text: &str) -> Result<rill::BodyDef, DefError> {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        DefError {
+            field: if path == "." || path == "?" {
+                "body".to_string()
+            } else {
+                format!("body.{path}")
+            },
+            message: e.into_inner().to_string(),
+        }
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -24,6 +24,8 @@
 //! crate is also an rlib): the tests below and `examples/step_time.rs` call
 //! them exactly as JavaScript does.
 
+pub mod bodies;
+
 use rill::{measure, DefError, Vec2, World};
 use std::cell::RefCell;
 

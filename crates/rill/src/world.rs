@@ -322,6 +322,15 @@ impl World {
         &self.sim.bodies.list
     }
 
+    /// Adds a rigid body while the world runs (a drop tool); see
+    /// [`crate::bodies::add_body`] for what is refused. Returns its index.
+    pub fn add_body(&mut self, body: crate::BodyDef) -> Result<usize, DefError> {
+        let field = format!("bodies[{}]", self.sim.bodies.len());
+        let k = crate::bodies::add_body(&mut self.sim, &body, &field)?;
+        self.def.bodies.push(body);
+        Ok(k)
+    }
+
     /// The containers, with their current poses.
     pub fn containers(&self) -> &[Container] {
         &self.sim.containers

@@ -241,3 +241,53 @@ fn bad_bodies_are_refused_with_the_field_named() {
         "{c:?}"
     );
 }
+
+#[test]
+fn a_tilting_tank_carries_its_floating_box() {
+    // The tank's walls are kinematic for the rigid-body engine too: tilted
+    // 30° each way at 90°/s, it pushes the box about, and neither the box
+    // nor the liquid leaves it; no liquid enters the box.
+    let dx = 0.01;
+    let mut def = SceneDef::default();
+    def.fluid.spacing = dx;
+    def.solver.method = SolverMethod::Dfsph;
+    def.gravity_ramp = 0.3;
+    def.containers.push(ContainerDef::preset(
+        rill::ShapeDef::Rect {
+            width: 0.5,
+            height: 0.4,
+        },
+        [0.0, 0.0],
+    ));
+    def.blocks.push(BlockDef {
+        min: [-0.25, -0.2],
+        max: [0.25, -0.05],
+    });
+    def.bodies
+        .push(BodyDef::boxed(0.12, 0.06, 600.0, [0.0, -0.05]));
+    let mut w = World::new(&def).unwrap();
+    let n = w.particle_count();
+    let mut worst_inside = 0;
+    let mut box_out = false;
+    for (target, frames) in [(30.0, 40), (-30.0, 60), (0.0, 40)] {
+        w.set_container_pose(0, target, 1.0).unwrap();
+        for _ in 0..frames {
+            w.step_frame();
+            worst_inside = worst_inside.max(inside_bodies(&w));
+            let c = &w.containers()[0];
+            box_out |= !w.bodies()[0].world_outline().iter().all(|&p| c.contains(p));
+            assert_eq!(
+                rill::measure::particles_outside(&w),
+                0,
+                "liquid left the tank"
+            );
+        }
+    }
+    eprintln!(
+        "tilt: box at {:?}, {worst_inside} particles inside it at worst",
+        w.bodies()[0].state.position
+    );
+    assert!(!box_out, "the box left the tank");
+    assert_eq!(worst_inside, 0);
+    assert_eq!(w.particle_count(), n);
+}

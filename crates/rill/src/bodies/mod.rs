@@ -385,20 +385,50 @@ impl Bodies {
 
     /// Adds every body's particles to `b` at the bodies' poses.
     pub fn append_particles(&self, b: &mut Boundary) {
-        for (k, body) in self.list.iter().enumerate() {
-            let f = Frame::of(&body.state);
-            for (l, &psi) in body.samples.iter().zip(&body.psi) {
-                let x = f.to_world(*l);
-                b.x.push(x);
-                b.v.push(body.state.velocity_at(x));
-                b.psi.push(psi);
-                b.psi0.push(psi);
-                b.p.push(0.0);
-                b.local.push(*l);
-                b.owner.push(BODY_OWNER | k as u16);
-            }
+        for k in 0..self.list.len() {
+            self.push_particles(k, b);
         }
         b.sort();
+    }
+
+    fn push_particles(&self, k: usize, b: &mut Boundary) {
+        let body = &self.list[k];
+        let f = Frame::of(&body.state);
+        for (l, &psi) in body.samples.iter().zip(&body.psi) {
+            let x = f.to_world(*l);
+            b.x.push(x);
+            b.v.push(body.state.velocity_at(x));
+            b.psi.push(psi);
+            b.psi0.push(psi);
+            b.p.push(0.0);
+            b.local.push(*l);
+            b.owner.push(BODY_OWNER | k as u16);
+        }
+    }
+
+    /// Adds a body while the world runs (see [`add_body`]).
+    fn add(
+        &mut self,
+        d: &BodyDef,
+        p: &Params,
+        containers: &[Container],
+        b: &mut Boundary,
+    ) -> Result<usize, DefError> {
+        if self.engine.is_none() {
+            *self = Bodies::new(core::slice::from_ref(d), p, containers)?;
+        } else {
+            let mut body = Body::new(d, p);
+            if let Some(e) = self.engine.as_mut() {
+                body.mass = e.add_body(d, &body.outline, body.state);
+            }
+            self.list.push(body);
+            self.now.push(Acc::default());
+            self.frame.push(Acc::default());
+        }
+        let k = self.list.len() - 1;
+        self.push_particles(k, b);
+        b.sort();
+        Ok(k)
     }
 
     /// Gives the bodies' particles in `b` their bodies' velocities.
@@ -682,4 +712,63 @@ pub fn react_non_pressure(sim: &mut Sim) {
         );
     }
     sim.bodies.now = now;
+}
+
+/// Adds the body `d` to a running world; `field` names it in errors
+/// (`bodies[5]`). Refused, changing nothing, unless it is valid, wholly
+/// inside a closed container at its current pose, clear of the other
+/// bodies, and clear of the liquid by half a spacing (drop it above the
+/// surface: a body that appeared inside the liquid would have to push it
+/// away at once). Returns the body's index.
+pub fn add_body(sim: &mut Sim, d: &BodyDef, field: &str) -> Result<usize, DefError> {
+    let dx = sim.params.spacing;
+    d.validate(field, dx)?;
+    if sim.bodies.len() >= def::MAX_BODIES {
+        return Err(DefError {
+            field: field.into(),
+            message: format!(
+                "there are already {} bodies, the most allowed",
+                def::MAX_BODIES
+            ),
+        });
+    }
+    let outline = d.world_outline(dx);
+    let inside = sim.containers.iter().filter(|c| c.closed).any(|c| {
+        outline.iter().all(|&p| c.contains(p))
+            && !c
+                .world_outline()
+                .iter()
+                .any(|&q| point_in_polygon(q, &outline))
+    });
+    let refuse = |message: String| {
+        Err(DefError {
+            field: format!("{field}.position"),
+            message,
+        })
+    };
+    if !inside {
+        return refuse("the body is not wholly inside a closed container".into());
+    }
+    for (j, o) in sim.bodies.list.iter().enumerate() {
+        let other = o.world_outline();
+        if outline.iter().any(|&q| point_in_polygon(q, &other))
+            || other.iter().any(|&q| point_in_polygon(q, &outline))
+        {
+            return refuse(format!("the body overlaps bodies[{j}]"));
+        }
+    }
+    let probe = Body::new(d, &sim.params);
+    let wet = sim.fluid.x.iter().filter(|&&p| {
+        (p - probe.state.position).length() <= probe.radius + dx
+            && (probe.contains(p) || probe.outline_distance(p) < 0.5 * dx)
+    });
+    let n = wet.count();
+    if n > 0 {
+        return refuse(format!("the body would cover {n} particles of liquid"));
+    }
+    let k = sim
+        .bodies
+        .add(d, &sim.params, &sim.containers, &mut sim.boundary)?;
+    sim.neighbours_valid = false;
+    Ok(k)
 }

@@ -1,0 +1,176 @@
+//! Rigid bodies for the app: their states for drawing, their outlines, and
+//! dropping new ones in (conventions as in the crate's documentation).
+
+use crate::{fail, handle, set_error, Handle};
+use std::cell::RefCell;
+
+/// f32 per body at [`rill_bodies`].
+pub const BODY_FLOATS: usize = 10;
+
+thread_local! {
+    /// The last [`rill_bodies`] and [`rill_body_outline`] answers.
+    static STATES: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+    static OUTLINE: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Number of bodies.
+///
+/// # Safety
+/// As for [`crate::rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_body_count(h: *mut Handle) -> u32 {
+    unsafe { handle(h) }.map_or(0, |h| h.world.bodies().len() as u32)
+}
+
+/// Every body's state, [`BODY_FLOATS`] f32 each: centre of mass x, y (m),
+/// angle (rad), velocity x, y (m/s), angular velocity (rad/s), submerged
+/// fraction, buoyant force (N/m), drag x, y (N/m) (see
+/// `rill::bodies::measure::BodyReadout`). Valid until the next call.
+///
+/// # Safety
+/// As for [`crate::rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_bodies(h: *mut Handle) -> *const f32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return std::ptr::null();
+    };
+    let w = &h.world;
+    STATES.with(|s| {
+        let mut s = s.borrow_mut();
+        s.clear();
+        for k in 0..w.bodies().len() {
+            let r = rill::bodies::measure::readout(w, k).unwrap_or_default();
+            s.extend_from_slice(&[
+                r.position.x,
+                r.position.y,
+                r.angle,
+                r.velocity.x,
+                r.velocity.y,
+                r.omega,
+                r.submerged_fraction,
+                r.buoyancy,
+                r.drag.x,
+                r.drag.y,
+            ]);
+        }
+        s.as_ptr()
+    })
+}
+
+/// Body `k`'s outline as the liquid sees it, x, y pairs in its own frame
+/// (centre of mass at the origin, angle 0), m; draw it at the position and
+/// angle of [`rill_bodies`]. Its length is [`rill_body_outline_len`]. Null,
+/// with the error set, for a bad index. Valid until the next call.
+///
+/// # Safety
+/// As for [`crate::rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_body_outline(h: *mut Handle, k: u32) -> *const f32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return std::ptr::null();
+    };
+    let Some(b) = h.world.bodies().get(k as usize) else {
+        set_error(format!(
+            "bodies[{k}]: there are only {} bodies",
+            h.world.bodies().len()
+        ));
+        return std::ptr::null();
+    };
+    OUTLINE.with(|o| {
+        let mut o = o.borrow_mut();
+        o.clear();
+        o.extend(b.outline.iter().flat_map(|p| [p.x, p.y]));
+        o.as_ptr()
+    })
+}
+
+/// Number of f32 at [`rill_body_outline`] for body `k` (0 for a bad index).
+///
+/// # Safety
+/// As for [`crate::rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_body_outline_len(h: *mut Handle, k: u32) -> u32 {
+    unsafe { handle(h) }
+        .and_then(|h| {
+            h.world
+                .bodies()
+                .get(k as usize)
+                .map(|b| 2 * b.outline.len() as u32)
+        })
+        .unwrap_or(0)
+}
+
+/// Drops in a body given as JSON (`len` bytes at `ptr`), the format of an
+/// entry of a scene's `bodies`, e.g.
+/// `{"shape": {"box": {"width": 0.1, "height": 0.05}}, "density": 600,
+/// "position": [0.2, 0.5]}`. Returns its index, or −1 with the error set
+/// (a bad field; a body outside every closed container, over another body,
+/// or over the liquid).
+///
+/// # Safety
+/// As for [`crate::rill_step`]; `ptr` must point at `len` readable bytes.
+#[no_mangle]
+pub unsafe extern "C" fn rill_add_body(h: *mut Handle, ptr: *const u8, len: usize) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return -1;
+    };
+    let bytes: &[u8] = if len == 0 {
+        &[]
+    } else {
+        // SAFETY: the caller guarantees `len` readable bytes at `ptr`.
+        unsafe { std::slice::from_raw_parts(ptr, len) }
+    };
+    let Ok(text) = std::str::from_utf8(bytes) else {
+        set_error("body: is not UTF-8 text");
+        return -1;
+    };
+    match rill_scene::body_from_json(text).and_then(|d| h.world.add_body(d)) {
+        Ok(k) => k as i32,
+        Err(e) => {
+            fail(&e);
+            -1
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENE: &str = r#"{
+        "fluid": { "spacing": 0.02 },
+        "solver": { "method": "dfsph" },
+        "containers": [ { "outline": [[0, 0], [1, 0], [1, 1], [0, 1]] } ],
+        "blocks": [ { "min": [0, 0], "max": [1, 0.3] } ]
+    }"#;
+
+    #[test]
+    fn a_body_dropped_in_floats_and_is_read_back() {
+        let h = unsafe { crate::rill_world_new(SCENE.as_ptr(), SCENE.len()) };
+        assert!(!h.is_null());
+        let body = r#"{"shape": {"box": {"width": 0.2, "height": 0.1}}, "density": 500, "position": [0.5, 0.5]}"#;
+        assert_eq!(unsafe { rill_add_body(h, body.as_ptr(), body.len()) }, 0);
+        // Over the liquid: refused, with the field named.
+        let wet =
+            r#"{"shape": {"ball": {"radius": 0.05}}, "density": 500, "position": [0.5, 0.1]}"#;
+        assert_eq!(unsafe { rill_add_body(h, wet.as_ptr(), wet.len()) }, -1);
+        let err = unsafe {
+            std::slice::from_raw_parts(crate::rill_last_error_ptr(), crate::rill_last_error_len())
+        };
+        assert!(std::str::from_utf8(err)
+            .unwrap()
+            .starts_with("bodies[1].position"));
+        let bad = r#"{"shape": {"box": {"width": 0.2}}, "density": 500, "position": [0.5, 0.5]}"#;
+        assert_eq!(unsafe { rill_add_body(h, bad.as_ptr(), bad.len()) }, -1);
+        assert_eq!(unsafe { rill_body_count(h) }, 1);
+        assert_eq!(unsafe { rill_body_outline_len(h, 0) }, 8);
+        for _ in 0..60 {
+            assert_eq!(unsafe { crate::rill_step(h, 1.0 / 60.0) }, 1);
+        }
+        let s = unsafe { std::slice::from_raw_parts(rill_bodies(h), BODY_FLOATS) };
+        // Fell 0.15 m onto the water and floats: its centre is near the
+        // surface (0.3 m), not on the floor.
+        assert!(s[1] > 0.25 && s[1] < 0.4, "y = {}", s[1]);
+        unsafe { crate::rill_world_free(h) };
+    }
+}
