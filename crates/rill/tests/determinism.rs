@@ -83,3 +83,21 @@ fn tilting_and_draining_are_bit_identical_for_any_thread_count() {
     assert_eq!(one, run(2));
     assert_eq!(one, run(3));
 }
+
+#[test]
+fn bodies_are_bit_identical_for_any_thread_count() {
+    // The bodies' reactions are summed in particle order on one thread and
+    // the rigid-body engine runs on one thread: the state of the liquid and
+    // of the bodies (in the hash) must not depend on the thread count. 30
+    // frames: the boxes fall into the water and the solves move them.
+    for (method, frames) in [(SolverMethod::Dfsph, 30), (SolverMethod::Wcsph, 8)] {
+        let one = hash_of("floating-boxes.json", method, 0.015, frames, 1);
+        for threads in [2, 3] {
+            assert_eq!(
+                one,
+                hash_of("floating-boxes.json", method, 0.015, frames, threads),
+                "{method:?}, {threads} threads"
+            );
+        }
+    }
+}
