@@ -2,7 +2,8 @@
 //!
 //! New particles are never placed on top of others (closer than
 //! [`MIN_GAP`] spacings) or inside a wall (closer than half a spacing to a
-//! wall line, or outside every closed container): an overlapping pair would
+//! wall line, or outside every closed container, or inside a rigid body or
+//! within half a spacing of it): an overlapping pair would
 //! get a huge pressure and explode.
 
 use crate::def::EmitterDef;
@@ -85,6 +86,9 @@ pub fn place_ok(sim: &Sim, p: Vec2) -> bool {
         return false;
     }
     if sim.containers.iter().any(|c| c.wall_distance(p) < 0.5 * dx) {
+        return false;
+    }
+    if sim.bodies.covers(p, 0.5 * dx) {
         return false;
     }
     let gap2 = (MIN_GAP * dx) * (MIN_GAP * dx);

@@ -291,3 +291,15 @@ fn a_tilting_tank_carries_its_floating_box() {
     assert_eq!(worst_inside, 0);
     assert_eq!(w.particle_count(), n);
 }
+
+#[test]
+fn a_burst_over_a_body_fills_around_it() {
+    let dx = 0.01;
+    let mut def = tank(dx, 0.6, 0.4, 0.1);
+    def.max_particles = Some(10_000);
+    def.bodies.push(BodyDef::ball(0.05, 500.0, [0.3, 0.25]));
+    let mut w = World::new(&def).unwrap();
+    let added = w.burst(rill::Vec2::new(0.3, 0.25), 0.1).unwrap();
+    assert!(added > 100, "added {added}");
+    assert_eq!(inside_bodies(&w), 0, "a burst put liquid inside the ball");
+}
