@@ -38,6 +38,9 @@ pub struct Params {
     pub artificial_viscosity: Real,
     /// Numerical sound speed c₀, m/s.
     pub sound_speed: Real,
+    /// Reference speed of the flow, m/s: free fall over the tallest block,
+    /// or from the highest nozzle to the lowest floor plus its exit speed.
+    pub reference_speed: Real,
     pub gravity: Vec2,
     pub method: SolverMethod,
     pub eos: EquationOfState,
@@ -99,6 +102,7 @@ impl Params {
             viscosity: f.viscosity,
             artificial_viscosity: f.artificial_viscosity,
             sound_speed,
+            reference_speed: v_ref,
             gravity,
             method: s.method,
             eos: s.eos,

@@ -69,16 +69,27 @@ impl Dfsph {
         }
     }
 
-    /// CFL limit dt ≤ λ·dx/v_max. The force limit (see `substep`) is for
-    /// body forces, gravity: the viscous accelerations, which spike at
-    /// impacts, are dissipative and held by the viscous limit, and pressure
-    /// is implicit here.
+    /// CFL limit dt ≤ λ·dx/v_max, and dt ≤ dx/v_ref with v_ref = √(2gH)
+    /// of the deepest liquid the scene can hold (`Params::reference_speed`).
+    /// The second holds liquid at rest: without it a tank 40 spacings deep
+    /// at dt = 1/120 s, at rest, rang up to 0.6 m/s, and one 80 spacings
+    /// deep at 1/240 s to 1.7 m/s. Both failed at dt·√(2gH)/dx ≈ 2.3 and
+    /// held at 1.2 (`regression_dfsph_deep_tank_at_rest.rs`). The force
+    /// limit (see `substep`) is for body forces, gravity: the viscous
+    /// accelerations, which spike at impacts, are dissipative and held by
+    /// the viscous limit, and pressure is implicit here.
     fn cfl_limit(sim: &Sim) -> Real {
+        let p = &sim.params;
         let v_max = sim.max_speed();
-        if v_max > 0.0 {
-            sim.params.cfl * sim.params.spacing / v_max
+        let rest = if p.reference_speed > 0.0 {
+            p.spacing / p.reference_speed
         } else {
             Real::INFINITY
+        };
+        if v_max > 0.0 {
+            (p.cfl * p.spacing / v_max).min(rest)
+        } else {
+            rest
         }
     }
 
