@@ -1142,7 +1142,9 @@ mod tests {
             let n = rill_count(h) as usize;
             assert!(n > 30, "{n} poured");
             let x = std::slice::from_raw_parts(rill_positions(h), 2 * n);
-            for i in 0..n {
+            // The stream's particles still in flight (the first ones reach
+            // the floor at about frame 11 and splash).
+            for i in (0..n).filter(|&i| x[2 * i + 1] > 0.1) {
                 assert!(
                     (x[2 * i] - 0.25).abs() < 0.03,
                     "particle at x = {}",
