@@ -29,7 +29,7 @@ impl core::fmt::Display for DefError {
 
 impl std::error::Error for DefError {}
 
-fn err(field: impl Into<String>, message: impl Into<String>) -> DefError {
+pub(crate) fn err(field: impl Into<String>, message: impl Into<String>) -> DefError {
     DefError {
         field: field.into(),
         message: message.into(),
@@ -37,7 +37,13 @@ fn err(field: impl Into<String>, message: impl Into<String>) -> DefError {
 }
 
 /// Checks `lo ≤ v ≤ hi` and finiteness.
-fn check_range(field: &str, v: Real, lo: Real, hi: Real, unit: &str) -> Result<(), DefError> {
+pub(crate) fn check_range(
+    field: &str,
+    v: Real,
+    lo: Real,
+    hi: Real,
+    unit: &str,
+) -> Result<(), DefError> {
     if !v.is_finite() {
         return Err(err(field, format!("must be a finite number, got {v}")));
     }

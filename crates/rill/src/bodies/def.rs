@@ -1,7 +1,7 @@
 //! Scene definitions of rigid bodies: plain data with documented units,
 //! defaults and ranges, checked by [`BodyDef::validate`].
 
-use crate::def::DefError;
+use crate::def::{check_range, err, DefError};
 use crate::geometry::{outline_segments, signed_area};
 use crate::math::{Real, Vec2};
 
@@ -300,26 +300,6 @@ pub fn ball_segments(radius: Real, dx: Real) -> usize {
     n.clamp(MIN_BALL_SEGMENTS, 4096)
 }
 
-fn err(field: &str, message: impl Into<String>) -> DefError {
-    DefError {
-        field: field.into(),
-        message: message.into(),
-    }
-}
-
-fn check_range(field: &str, v: Real, lo: Real, hi: Real, unit: &str) -> Result<(), DefError> {
-    if !v.is_finite() {
-        return Err(err(field, format!("must be a finite number, got {v}")));
-    }
-    if v < lo || v > hi {
-        return Err(err(
-            field,
-            format!("{v} {unit} is out of range [{lo}, {hi}] {unit}"),
-        ));
-    }
-    Ok(())
-}
-
 /// Centroid of a simple polygon (either winding), m.
 pub fn centroid(v: &[Vec2]) -> Vec2 {
     let (mut a, mut cx, mut cy) = (0.0f64, 0.0f64, 0.0f64);
@@ -399,7 +379,7 @@ pub fn validate_bodies(scene: &crate::def::SceneDef) -> Result<(), DefError> {
         });
         if !inside {
             return Err(err(
-                &format!("{field}.position"),
+                format!("{field}.position"),
                 "the body is not wholly inside a closed container",
             ));
         }
@@ -408,7 +388,7 @@ pub fn validate_bodies(scene: &crate::def::SceneDef) -> Result<(), DefError> {
                 || p.iter().any(|&q| crate::geometry::point_in_polygon(q, o));
             if overlap {
                 return Err(err(
-                    &format!("{field}.position"),
+                    format!("{field}.position"),
                     format!("the body overlaps bodies[{j}]"),
                 ));
             }
