@@ -50,10 +50,28 @@ pub(crate) fn check_range(
     if v < lo || v > hi {
         return Err(err(
             field,
-            format!("{v} {unit} is out of range [{lo}, {hi}] {unit}"),
+            if unit.is_empty() {
+                format!("{v} is out of range [{lo}, {hi}]")
+            } else {
+                format!("{v} {unit} is out of range [{lo}, {hi}] {unit}")
+            },
         ));
     }
     Ok(())
+}
+
+/// Largest kernel support, in spacings, at which DFSPH holds a block of
+/// liquid at rest at ρ₀: measured with a 0.5 × 0.2 m block of 1 cm
+/// spacing over 3 s (`regression_dfsph_large_support_swells.rs`). Beyond
+/// it, with 30+ neighbours, the Jacobi iteration overshoots; since κ only
+/// grows within a solve and only compression is corrected, the overshoot
+/// is never taken back and the liquid swells: the cubic spline lost 6 %
+/// of its density at 2.8, the Wendland kernel 18 % at 3.5.
+pub fn dfsph_max_support_ratio(kernel: KernelKind) -> Real {
+    match kernel {
+        KernelKind::CubicSpline => 2.6,
+        KernelKind::WendlandC2 => 3.2,
+    }
 }
 
 /// Pressure solver, selected by name.
@@ -105,7 +123,9 @@ pub struct FluidDef {
     /// Smoothing kernel. Default `cubic_spline`.
     pub kernel: KernelKind,
     /// Kernel support radius in particle spacings. Default 2.4 (about 20
-    /// neighbours); range [1.8, 4].
+    /// neighbours); range [1.8, 4], and with the `dfsph` solver at most
+    /// 2.6 (cubic spline) or 3.2 (Wendland C2), see
+    /// [`dfsph_max_support_ratio`].
     pub support_ratio: Real,
     /// Monaghan (1992) artificial viscosity α, dimensionless, for stability
     /// of the pressure waves. Default 0.02; range [0, 1]. (Larger values
@@ -766,6 +786,22 @@ impl SceneDef {
         check_range("fluid.rest_density", f.rest_density, 1.0, 20_000.0, "kg/m³")?;
         check_range("fluid.viscosity", f.viscosity, 0.0, 100.0, "Pa·s")?;
         check_range("fluid.support_ratio", f.support_ratio, 1.8, 4.0, "spacings")?;
+        if self.solver.method == SolverMethod::Dfsph {
+            let hi = dfsph_max_support_ratio(f.kernel);
+            if f.support_ratio > hi {
+                return Err(err(
+                    "fluid.support_ratio",
+                    format!(
+                        "{} spacings is more than {hi} spacings, the largest the dfsph solver \
+                         holds with the {} kernel: with more neighbours its Jacobi solve \
+                         overshoots and the liquid swells (use a smaller support or \
+                         \"wcsph\")",
+                        f.support_ratio,
+                        f.kernel.name()
+                    ),
+                ));
+            }
+        }
         check_range(
             "fluid.artificial_viscosity",
             f.artificial_viscosity,

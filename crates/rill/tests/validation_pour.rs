@@ -45,12 +45,10 @@ fn poured_volume_gives_its_level() {
     );
 }
 
-/// Not met since DFSPH's substep is bounded by dx/√(2gH)
-/// (`regression_dfsph_deep_tank_at_rest.rs`): the probe reads 1,009 Pa
-/// against 1,045 Pa (−3.5 %); it read −1.4 % before that bound, with 4×
-/// longer substeps at rest. The level is unaffected. See the closing note.
+/// Regression: DFSPH's pressure readout was the last substep's (κ + κᵥ)ρ,
+/// which rings from substep to substep; it read 1,009 Pa here against
+/// 1,045 Pa (−3.5 %). It is now the average over the frame's substeps.
 #[test]
-#[ignore = "not met: the DFSPH bottom probe reads -3.5 % of rho g (h - y) since the deep-tank time-step bound"]
 fn poured_volume_gives_hydrostatic_pressure_at_the_probe() {
     let (level, p, w) = pour();
     let def = w.def();

@@ -41,6 +41,9 @@ pub struct Dfsph {
     dp: Vec<Real>,
     /// Per-iteration stiffness p_b/ρ₀² of each wall particle.
     wall: Vec<Real>,
+    /// Time since the frame began, s: the weight of the pressure readout
+    /// averaged so far.
+    frame_time: Real,
 }
 
 /// Fewest iterations of each solve (Bender & Koschier 2017: two for the
@@ -319,9 +322,22 @@ impl PressureSolver for Dfsph {
         let divergence_iterations = self.solve(sim, dt, Solve::Divergence);
         // Pressure for readouts and probes: both solves applied a pressure
         // acceleration of the same form in this substep, so the pressure
-        // that acted is p = (κ + κᵥ) ρ.
+        // that acted is p = (κ + κᵥ) ρ. It rings from substep to substep
+        // (the half warm start), so the readout is its average over the
+        // frame's substeps, weighted by their lengths: the pressure that
+        // acted during the frame. Sampling the last substep alone read the
+        // bottom of a poured tank 3.5 % low and made up a lateral pressure
+        // gradient of 50 % across it (`validation_pour.rs`).
         let (kappa, kappa_v, rho) = (&self.kappa, &self.kappa_v, &sim.fluid.rho);
-        par::map(&mut sim.fluid.p, |i| (kappa[i] + kappa_v[i]) * rho[i]);
+        let w_old = self.frame_time / (self.frame_time + dt);
+        par::update(&mut sim.fluid.p, |i, p| {
+            *p = w_old * *p + (1.0 - w_old) * (kappa[i] + kappa_v[i]) * rho[i]
+        });
+        self.frame_time = if dt >= remaining {
+            0.0
+        } else {
+            self.frame_time + dt
+        };
         SubstepStats {
             dt,
             density_iterations,
