@@ -2,6 +2,7 @@
 //! dropping new ones in (conventions as in the crate's documentation).
 
 use crate::{fail, handle, set_error, Handle};
+use rill::Vec2;
 use std::cell::RefCell;
 
 /// f32 per body at [`rill_bodies`].
@@ -133,6 +134,61 @@ pub unsafe extern "C" fn rill_add_body(h: *mut Handle, ptr: *const u8, len: usiz
     }
 }
 
+/// Starts or moves a drag of body `k`: its point (`gx`, `gy`) in the
+/// body's own frame (as [`rill_body_outline`]), m, is pulled towards the
+/// world point (`tx`, `ty`), m, by a stiff critically damped spring whose
+/// force is capped in proportion to the body's mass (see
+/// `rill::bodies::Drag`). Call it again as the pointer moves. Returns 1, or
+/// 0 with the error set (a bad index, a coordinate not finite or off the
+/// body), changing nothing.
+///
+/// # Safety
+/// As for [`crate::rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_drag_body(
+    h: *mut Handle,
+    k: u32,
+    gx: f32,
+    gy: f32,
+    tx: f32,
+    ty: f32,
+) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    h.world
+        .drag_body(k as usize, Vec2::new(gx, gy), Vec2::new(tx, ty))
+        .map_or_else(|e| fail(&e), |()| 1)
+}
+
+/// Lets go of body `k`: it keeps the velocity it has, so a drag can throw
+/// it. Returns 1, or 0 with the error set for a bad index.
+///
+/// # Safety
+/// As for [`crate::rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_release_body(h: *mut Handle, k: u32) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    h.world
+        .release_body(k as usize)
+        .map_or_else(|e| fail(&e), |()| 1)
+}
+
+/// Removes every body. Returns 1 (0 for a bad handle).
+///
+/// # Safety
+/// As for [`crate::rill_step`].
+#[no_mangle]
+pub unsafe extern "C" fn rill_clear_bodies(h: *mut Handle) -> i32 {
+    let Some(h) = (unsafe { handle(h) }) else {
+        return 0;
+    };
+    h.world.clear_bodies();
+    1
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -171,6 +227,52 @@ mod tests {
         // Fell 0.15 m onto the water and floats: its centre is near the
         // surface (0.3 m), not on the floor.
         assert!(s[1] > 0.25 && s[1] < 0.4, "y = {}", s[1]);
+        unsafe { crate::rill_world_free(h) };
+    }
+
+    fn last_error() -> String {
+        let err = unsafe {
+            std::slice::from_raw_parts(crate::rill_last_error_ptr(), crate::rill_last_error_len())
+        };
+        std::str::from_utf8(err).unwrap().to_owned()
+    }
+
+    #[test]
+    fn a_body_is_dragged_released_and_cleared() {
+        let h = unsafe { crate::rill_world_new(SCENE.as_ptr(), SCENE.len()) };
+        assert!(!h.is_null());
+        let body = r#"{"shape": {"box": {"width": 0.1, "height": 0.1}}, "density": 2700, "position": [0.3, 0.6]}"#;
+        assert_eq!(unsafe { rill_add_body(h, body.as_ptr(), body.len()) }, 0);
+        // Aluminium, held in the air at (0.7, 0.7) by its centre: it does
+        // not fall, and ends up there.
+        for _ in 0..60 {
+            assert_eq!(unsafe { rill_drag_body(h, 0, 0.0, 0.0, 0.7, 0.7) }, 1);
+            assert_eq!(unsafe { crate::rill_step(h, 1.0 / 60.0) }, 1);
+        }
+        let s = unsafe { std::slice::from_raw_parts(rill_bodies(h), BODY_FLOATS) };
+        let off = (s[0] - 0.7).hypot(s[1] - 0.7);
+        assert!(off < 0.02, "{off} m from the target");
+        // Refusals name the field; nothing changes.
+        assert_eq!(unsafe { rill_drag_body(h, 3, 0.0, 0.0, 0.7, 0.7) }, 0);
+        assert!(last_error().starts_with("bodies[3]"), "{}", last_error());
+        assert_eq!(unsafe { rill_drag_body(h, 0, f32::NAN, 0.0, 0.7, 0.7) }, 0);
+        assert!(
+            last_error().starts_with("bodies[0].drag.grab_local.x"),
+            "{}",
+            last_error()
+        );
+        assert_eq!(unsafe { rill_release_body(h, 9) }, 0);
+        assert!(last_error().starts_with("bodies[9]"), "{}", last_error());
+        // Let go: it falls, into the water, to the floor.
+        assert_eq!(unsafe { rill_release_body(h, 0) }, 1);
+        for _ in 0..120 {
+            assert_eq!(unsafe { crate::rill_step(h, 1.0 / 60.0) }, 1);
+        }
+        let s = unsafe { std::slice::from_raw_parts(rill_bodies(h), BODY_FLOATS) };
+        assert!(s[1] < 0.1, "y = {} after release", s[1]);
+        assert_eq!(unsafe { rill_clear_bodies(h) }, 1);
+        assert_eq!(unsafe { rill_body_count(h) }, 0);
+        assert_eq!(unsafe { crate::rill_step(h, 1.0 / 60.0) }, 1);
         unsafe { crate::rill_world_free(h) };
     }
 }

@@ -334,6 +334,27 @@ impl World {
         Ok(k)
     }
 
+    /// Starts or moves a drag of body `k`: its point `grab_local` (in the
+    /// body's frame, centre of mass at the origin, m) is pulled towards the
+    /// world point `target` (m) by a critically damped spring whose force
+    /// is capped in proportion to the body's mass (see
+    /// [`crate::bodies::Drag`]). Call again as the pointer moves; refused,
+    /// changing nothing, for a bad index or coordinate.
+    pub fn drag_body(&mut self, k: usize, grab_local: Vec2, target: Vec2) -> Result<(), DefError> {
+        crate::bodies::drag_body(&mut self.sim, k, grab_local, target)
+    }
+
+    /// Lets go of body `k` (it keeps its velocity: a drag can throw it).
+    pub fn release_body(&mut self, k: usize) -> Result<(), DefError> {
+        crate::bodies::release_body(&mut self.sim, k)
+    }
+
+    /// Removes every body.
+    pub fn clear_bodies(&mut self) {
+        crate::bodies::clear_bodies(&mut self.sim);
+        self.def.bodies.clear();
+    }
+
     /// The containers, with their current poses.
     pub fn containers(&self) -> &[Container] {
         &self.sim.containers

@@ -191,6 +191,9 @@ pub struct Body {
     pub state: BodyState,
     /// The liquid's force over the last frame.
     pub fluid_force: FluidForce,
+    /// The pull of a pointer that holds the body, if one does (see
+    /// [`Drag`]).
+    pub drag: Option<Drag>,
     /// Boundary particles, local, m, and their Ψ_b, kg/m.
     samples: Vec<Vec2>,
     psi: Vec<Real>,
@@ -239,6 +242,7 @@ impl Body {
                 omega: def.angular_velocity_deg.to_radians(),
             },
             fluid_force: FluidForce::default(),
+            drag: None,
             samples,
             psi,
             guard: WallGuard::new(edges, grid, dx),
@@ -557,6 +561,10 @@ impl Bodies {
             self.frame[k].add_scaled(&a, dt as f64);
             self.kick(k, &a, dt);
             self.list[k].state.velocity += gravity * dt;
+            // After gravity and the explicit forces: the pull holds the
+            // body against them (and the pressure solve that follows sees
+            // the body where the pull is taking it).
+            pull(&mut self.list[k], dt);
         }
         self.frame_time += dt as f64;
     }
@@ -771,4 +779,163 @@ pub fn add_body(sim: &mut Sim, d: &BodyDef, field: &str) -> Result<usize, DefErr
         .add(d, &sim.params, &sim.containers, &mut sim.boundary)?;
     sim.neighbours_valid = false;
     Ok(k)
+}
+
+/// Natural frequency of a drag's spring, Hz: the grabbed point follows the
+/// pointer within about 1/(2π·5) ≈ 0.03 s, quick to the eye yet slow
+/// against a substep (ω·dt ≪ 1 even at the longest substep).
+pub const DRAG_FREQUENCY_HZ: f64 = 5.0;
+
+/// Damping ratio of a drag's spring: critical, so the body comes to the
+/// pointer without ringing round it.
+pub const DRAG_DAMPING_RATIO: f64 = 1.0;
+
+/// The most a drag may accelerate a body's grabbed point, m/s²: the force
+/// is capped at this times the body's mass (4 g). Enough to lift the
+/// heaviest body out of the liquid against gravity and to throw it; not
+/// enough to launch it at absurd speeds or through a wall from one jerk of
+/// the pointer (a 1 m jump of the target gives at most √(2·40·1) ≈ 9 m/s).
+pub const DRAG_MAX_ACCELERATION: f64 = 40.0;
+
+/// A pointer pulling body k's point `grab_local` towards `target`: a stiff
+/// spring-damper (a "mouse joint") at [`DRAG_FREQUENCY_HZ`], critically
+/// damped, whose force is capped at [`DRAG_MAX_ACCELERATION`] × the body's
+/// mass. Applied to the body's velocities in each substep's prediction,
+/// next to gravity and the liquid's explicit forces, so the liquid and the
+/// walls see the body move as they see the fluid push it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Drag {
+    /// The grabbed point in the body's frame (centre of mass at the
+    /// origin, angle 0), m.
+    pub grab_local: Vec2,
+    /// Where the grabbed point is pulled to, world, m.
+    pub target: Vec2,
+}
+
+/// The velocity change of one substep of `dt` s that a drag gives body `b`.
+///
+/// A soft point constraint C = x_grab − target, solved implicitly as in
+/// Catto (2011), "Soft constraints", GDC, and Box2D's mouse joint: with the
+/// spring's stiffness k = M ω² and damping c = 2 M ζ ω (M the body's mass,
+/// ω = 2π f), γ = 1/(dt (c + dt k)) and β = dt k γ, the impulse is
+/// P = −K⁻¹ (Ċ + β C), K the point's effective-mass matrix plus γ·I.
+/// Implicit, it stays stable however stiff against the substep; its size
+/// is capped at dt × [`DRAG_MAX_ACCELERATION`] × M. Computed in f64.
+fn pull(b: &mut Body, dt: Real) {
+    let Some(d) = b.drag else {
+        return;
+    };
+    let m = b.mass.mass as f64;
+    if m <= 0.0 || dt <= 0.0 {
+        return;
+    }
+    let h = dt as f64;
+    let inv_m = 1.0 / m;
+    let inv_i = if b.mass.inertia > 0.0 {
+        1.0 / b.mass.inertia as f64
+    } else {
+        0.0
+    };
+    let w = core::f64::consts::TAU * DRAG_FREQUENCY_HZ;
+    let k = m * w * w;
+    let c = 2.0 * m * DRAG_DAMPING_RATIO * w;
+    let gamma = 1.0 / (h * (c + h * k));
+    let beta = h * k * gamma;
+    let r = Frame::of(&b.state).vec_to_world(d.grab_local);
+    let (rx, ry) = (r.x as f64, r.y as f64);
+    let s = &b.state;
+    let err = [
+        (s.position.x + r.x - d.target.x) as f64,
+        (s.position.y + r.y - d.target.y) as f64,
+    ];
+    let om = s.omega as f64;
+    let cdot = [s.velocity.x as f64 - om * ry, s.velocity.y as f64 + om * rx];
+    // K = (1/M) I + (1/I) [r]ₓᵀ[r]ₓ + γ I, symmetric positive definite.
+    let (k11, k12, k22) = (
+        inv_m + inv_i * ry * ry + gamma,
+        -inv_i * rx * ry,
+        inv_m + inv_i * rx * rx + gamma,
+    );
+    let det = k11 * k22 - k12 * k12;
+    if det <= 0.0 {
+        return;
+    }
+    let rhs = [cdot[0] + beta * err[0], cdot[1] + beta * err[1]];
+    let mut p = [
+        -(k22 * rhs[0] - k12 * rhs[1]) / det,
+        -(k11 * rhs[1] - k12 * rhs[0]) / det,
+    ];
+    let most = h * DRAG_MAX_ACCELERATION * m;
+    let len = p[0].hypot(p[1]);
+    if len > most {
+        p = [p[0] * most / len, p[1] * most / len];
+    }
+    let st = &mut b.state;
+    st.velocity.x += (p[0] * inv_m) as Real;
+    st.velocity.y += (p[1] * inv_m) as Real;
+    st.omega += (inv_i * (rx * p[1] - ry * p[0])) as Real;
+}
+
+/// Body `k` of `sim`, or an error naming it if there is none.
+fn body_field(sim: &Sim, k: usize) -> Result<String, DefError> {
+    let n = sim.bodies.len();
+    if k < n {
+        Ok(format!("bodies[{k}]"))
+    } else {
+        Err(DefError {
+            field: format!("bodies[{k}]"),
+            message: format!("there are only {n} bodies"),
+        })
+    }
+}
+
+/// Starts or moves a drag of body `k` (see [`Drag`]): its point
+/// `grab_local` (body frame, m, within the body's extent) is pulled
+/// towards `target` (world, m) from the next substep on. Refused, changing
+/// nothing, for a bad index or a coordinate that is not finite or out of
+/// range.
+pub fn drag_body(sim: &mut Sim, k: usize, grab_local: Vec2, target: Vec2) -> Result<(), DefError> {
+    let field = body_field(sim, k)?;
+    let b = &sim.bodies.list[k];
+    for (a, v) in [("x", grab_local.x), ("y", grab_local.y)] {
+        crate::def::check_range(
+            &format!("{field}.drag.grab_local.{a}"),
+            v,
+            -b.radius,
+            b.radius,
+            "m",
+        )?;
+    }
+    if grab_local.length() > b.radius {
+        return Err(DefError {
+            field: format!("{field}.drag.grab_local"),
+            message: format!(
+                "({}, {}) m is farther than {} m (the body's extent) from its centre",
+                grab_local.x, grab_local.y, b.radius
+            ),
+        });
+    }
+    for (a, v) in [("x", target.x), ("y", target.y)] {
+        crate::def::check_range(&format!("{field}.drag.target.{a}"), v, -1e4, 1e4, "m")?;
+    }
+    sim.bodies.list[k].drag = Some(Drag { grab_local, target });
+    Ok(())
+}
+
+/// Ends the drag of body `k`, if any: it goes on with the velocity it has
+/// (a drag that moved it throws it). Refused for a bad index.
+pub fn release_body(sim: &mut Sim, k: usize) -> Result<(), DefError> {
+    body_field(sim, k)?;
+    sim.bodies.list[k].drag = None;
+    Ok(())
+}
+
+/// Removes every body (and the rigid-body engine with them); the walls are
+/// sampled anew without the bodies' particles.
+pub fn clear_bodies(sim: &mut Sim) {
+    if sim.bodies.is_empty() {
+        return;
+    }
+    sim.bodies = Bodies::default();
+    sim.resample_walls();
 }
