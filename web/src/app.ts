@@ -7,7 +7,10 @@ import type { ParamId, Params } from './params';
 import { fromQuery, toQuery } from './url';
 import { FRAME_DT, layout as makeLayout, sceneJson, viewBounds } from './scene';
 import type { Layout } from './scene';
-import type { Domain, FromWorker, LiveKey, LiveSettings, NozzleMount, PoseMsg } from './protocol';
+import type { BodyShape, Domain, FromWorker, LiveKey, LiveSettings, NozzleMount, PoseMsg } from './protocol';
+import { bodyAt, bodyDrop, bodyOutline, MATERIAL_COLOUR, readBodies, toBodyFrame } from './bodies';
+import type { BodyView } from './bodies';
+import { BodyPanel } from './ui/bodies';
 import { SimClient } from './sim-client';
 import { fillReading } from './physics/fill';
 import type { FillReading } from './physics/fill';
@@ -49,6 +52,11 @@ const UPRIGHT_DEG = 0.5;
 type Ready = Extract<FromWorker, { type: 'ready' }>;
 type FrameMsg = Extract<FromWorker, { type: 'frame' }>;
 type StatsMsg = Extract<FromWorker, { type: 'stats' }>;
+type BodiesMsg = Extract<FromWorker, { type: 'bodies' }>;
+
+/** The engine's smallest body, in particle spacings (MIN_BODY_SPACINGS in
+ * crates/rill/src/bodies/def.rs); shown as a hint, the engine decides. */
+const MIN_BODY_SPACINGS = 4;
 
 /** Read-only window onto the app for the console and the end-to-end tests. */
 export interface RillDebug {
@@ -84,6 +92,10 @@ export interface RillDebug {
   worldToClient(x: number, y: number): [number, number];
   /** The layout of the running world as built. */
   layout(): Layout;
+  /** The bodies of the last frame. */
+  bodies(): BodyView[];
+  /** The body whose readouts are shown (selected, or the last dropped). */
+  selectedBody(): number | null;
 }
 
 declare global {
@@ -160,6 +172,7 @@ export class App {
   private readonly readouts: Readouts;
   private readonly plot: FillPlot;
   private readonly theory: TheoryPanel;
+  private readonly bodyPanel: BodyPanel;
   private readonly status: HTMLElement;
   private readonly playButton: HTMLButtonElement;
   private readonly badge: HTMLElement;
@@ -186,6 +199,16 @@ export class App {
   private needsUpload = false;
   private needsDraw = true;
   private drag: { from: Point; to: Point } | null = null;
+  /** The bodies as the worker last listed them, and their states in the
+   * last frame. */
+  private bodyShapes: BodyShape[] = [];
+  private bodies: BodyView[] = [];
+  /** Shown in the readouts: the hovered body, else the selected one (the
+   * last dropped, grabbed or picked from the list). */
+  private selected: number | null = null;
+  private hovered: number | null = null;
+  /** A held body: its index, the grabbed point in its frame, the pointer. */
+  private grab: { index: number; local: Point; target: Point } | null = null;
   private lastRaf = 0;
   private frameMs = 0;
   private drawMs = 0;
@@ -230,6 +253,17 @@ export class App {
     this.readouts = new Readouts(byId('readouts', HTMLElement));
     this.plot = new FillPlot(byId('plot', HTMLElement));
     this.theory = new TheoryPanel(byId('theory', HTMLElement));
+    this.bodyPanel = new BodyPanel(
+      byId('bodies', HTMLElement),
+      (index) => {
+        this.selected = index;
+        this.showBodies();
+        this.needsDraw = true;
+      },
+      () => {
+        this.client.send({ type: 'clearBodies' });
+      },
+    );
     this.view = fitView(this.layout.viewBounds, 1, 1);
     for (const e of errors) this.message(e, 'warn');
 
@@ -248,6 +282,9 @@ export class App {
       },
       error: (m) => {
         this.onError(m);
+      },
+      bodies: (m) => {
+        this.onBodies(m);
       },
     });
 
@@ -269,7 +306,36 @@ export class App {
       },
     });
     attachPointer(this.wrap, (x, y) => this.clientToWorld(x, y), {
-      burst: (p) => {
+      grab: (p) => this.grabBody(p),
+      drag: (p) => {
+        const g = this.grab;
+        if (g === null) return;
+        g.target = p;
+        this.client.send({ type: 'dragBody', index: g.index, gx: g.local[0], gy: g.local[1], x: p[0], y: p[1] });
+        this.needsDraw = true;
+      },
+      release: () => {
+        const g = this.grab;
+        if (g === null) return;
+        this.grab = null;
+        this.client.send({ type: 'releaseBody', index: g.index });
+        this.wrap.classList.remove('grabbing');
+        this.needsDraw = true;
+      },
+      hover: (p) => {
+        const b = p === null ? null : bodyAt(this.bodyShapes, this.bodies, p);
+        const index = b?.index ?? null;
+        this.wrap.classList.toggle('over-body', index !== null);
+        if (index !== this.hovered) {
+          this.hovered = index;
+          this.showBodies();
+        }
+      },
+      click: (p) => {
+        if (this.params.tool === 'drop') {
+          this.client.send({ type: 'dropBody', requestId: this.nextRequest++, body: bodyDrop(this.params, p) });
+          return;
+        }
         const radius = Math.max(BURST_RADIUS, BURST_MIN_SPACINGS * this.layout.spacing);
         this.client.send({ type: 'burst', x: p[0], y: p[1], radius });
       },
@@ -339,8 +405,44 @@ export class App {
     this.needsDraw = true;
   }
 
+  /** A press at `p`: grabs the body under it, if any. */
+  private grabBody(p: Point): boolean {
+    const b = bodyAt(this.bodyShapes, this.bodies, p);
+    if (b === null) return false;
+    const local = toBodyFrame(b, p);
+    this.grab = { index: b.index, local, target: p };
+    this.selected = b.index;
+    this.client.send({ type: 'dragBody', index: b.index, gx: local[0], gy: local[1], x: p[0], y: p[1] });
+    this.wrap.classList.add('grabbing');
+    this.showBodies();
+    this.needsDraw = true;
+    return true;
+  }
+
+  private onBodies(m: BodiesMsg): void {
+    this.bodyShapes = m.shapes;
+    if (m.dropped !== null) {
+      this.selected = m.dropped.index;
+      this.controls.showError('bodySize', null);
+    }
+    if (this.selected !== null && this.selected >= m.shapes.length) this.selected = null;
+    if (this.hovered !== null && this.hovered >= m.shapes.length) this.hovered = null;
+    if (this.grab !== null && this.grab.index >= m.shapes.length) {
+      this.grab = null;
+      this.wrap.classList.remove('grabbing');
+    }
+    this.bodies = this.bodies.slice(0, m.shapes.length);
+    this.showBodies();
+    this.needsDraw = true;
+  }
+
+  private showBodies(): void {
+    this.bodyPanel.update(this.bodies, this.hovered ?? this.selected);
+  }
+
   private onReady(m: Ready): void {
     this.world = m;
+    this.bodyPanel.setMinimum(MIN_BODY_SPACINGS * m.spacing);
     this.pose = m.pose;
     this.walls = m.walls;
     this.domain = m.domain;
@@ -389,6 +491,8 @@ export class App {
       this.renderer?.setWalls(m.walls, this.layout.spacing);
     }
     if (m.domain !== null) this.domain = m.domain;
+    this.bodies = readBodies(this.bodyShapes, m.bodies);
+    this.showBodies();
     this.needsUpload = true;
     this.needsDraw = true;
     const cap = this.stats?.capacity ?? this.world?.capacity ?? 0;
@@ -532,6 +636,13 @@ export class App {
   }
 
   private onError(m: Extract<FromWorker, { type: 'error' }>): void {
+    if (m.context === 'dropBody') {
+      // The engine's reason, as it gave it (over the liquid, over another
+      // body, outside the container, too small, ...).
+      if (m.message.includes('.shape.')) this.controls.showError('bodySize', `Refused by the engine: ${m.message}`);
+      this.message(`Body not dropped: ${m.message}`, 'error');
+      return;
+    }
     if (m.context === 'init' && m.requestId !== undefined) {
       const p = this.pending.get(m.requestId);
       this.pending.delete(m.requestId);
@@ -662,7 +773,24 @@ export class App {
       level: fill !== null && this.stats !== null && this.stats.fillLevel !== null ? fill.level : null,
       levelLabel: fill === null ? '' : `${(fill.height * 1000).toFixed(0)} mm`,
       drag: this.drag,
+      bodies: this.bodies.map((b) => ({
+        outline: bodyOutline(this.bodyShapes[b.index]?.outline ?? new Float32Array(0), b),
+        fill: MATERIAL_COLOUR[b.material],
+        selected: b.index === (this.hovered ?? this.selected),
+      })),
+      grab: this.grabLine(),
     });
+  }
+
+  /** The held body's grabbed point (where it is now) and the pointer. */
+  private grabLine(): { from: Point; to: Point } | null {
+    const g = this.grab;
+    const b = g === null ? undefined : this.bodies[g.index];
+    if (g === null || b === undefined) return null;
+    const c = Math.cos(b.angle);
+    const s = Math.sin(b.angle);
+    const from: Point = [b.x + c * g.local[0] - s * g.local[1], b.y + s * g.local[0] + c * g.local[1]];
+    return { from, to: g.target };
   }
 
   private debugApi(): RillDebug {
@@ -696,6 +824,8 @@ export class App {
         return [r.left + px, r.top + py];
       },
       layout: () => this.layout,
+      bodies: () => this.bodies.map((b) => ({ ...b })),
+      selectedBody: () => this.selected,
     };
   }
 }

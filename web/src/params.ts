@@ -6,6 +6,10 @@ export type ContainerKind = 'rect' | 'cylinder' | 'cone' | 'ramp';
 export type SolverKind = 'wcsph' | 'dfsph';
 export type ViewKind = 'surface' | 'particles';
 export type ColourKind = 'depth' | 'speed';
+/** What a click on the canvas (away from a body) does. */
+export type ToolKind = 'burst' | 'drop';
+export type BodyShapeKind = 'box' | 'ball' | 'plank';
+export type MaterialKind = 'wood' | 'ice' | 'aluminium' | 'custom';
 
 export interface Params {
   container: ContainerKind;
@@ -28,6 +32,11 @@ export interface Params {
   solver: SolverKind;
   view: ViewKind;
   colour: ColourKind;
+  tool: ToolKind;
+  bodyShape: BodyShapeKind;
+  bodySize: number;
+  bodyMaterial: MaterialKind;
+  bodyDensity: number;
 }
 
 export type ParamId = keyof Params;
@@ -35,9 +44,10 @@ export type ParamId = keyof Params;
 /**
  * What changing a parameter does: `rebuild` makes a new world from a new
  * scene (geometry, resolution, solver), `live` calls a setter on the running
- * world, `view` only changes the drawing.
+ * world, `view` only changes the drawing, `tool` only what the next click
+ * on the canvas does (the bodies already dropped keep theirs).
  */
-export type Effect = 'rebuild' | 'live' | 'view';
+export type Effect = 'rebuild' | 'live' | 'view' | 'tool';
 
 interface SpecBase {
   label: string;
@@ -88,6 +98,17 @@ export type AnySpec = ParamSpecs[ParamId];
 
 /** Gravity with the zero-g toggle on, m/s²: small, so the pour still moves. */
 export const ZERO_G = 0.1;
+
+/** Densities of the body materials, kg/m³ (the liquid is water, 1000):
+ * wood (pine) floats with 60 % under, ice 92 %, aluminium sinks. */
+export const MATERIAL_DENSITY: Readonly<Record<Exclude<MaterialKind, 'custom'>, number>> = {
+  wood: 600,
+  ice: 920,
+  aluminium: 2700,
+};
+
+/** A plank is a box this many times as long as it is thick. */
+export const PLANK_ASPECT = 4;
 
 export const PARAMS: ParamSpecs = {
   container: {
@@ -370,6 +391,78 @@ export const PARAMS: ParamSpecs = {
     ],
     default: 'depth',
   },
+  tool: {
+    id: 'tool',
+    kind: 'choice',
+    label: 'Click does',
+    effect: 'tool',
+    help: 'What a click on the canvas away from a body does: a burst of liquid, or drop the body set below there (a press on a body always grabs it)',
+    options: [
+      { value: 'burst', label: 'burst of liquid' },
+      { value: 'drop', label: 'drop a body' },
+    ],
+    default: 'burst',
+  },
+  bodyShape: {
+    id: 'bodyShape',
+    kind: 'choice',
+    label: 'Body shape',
+    effect: 'tool',
+    help: `Shape of the next body dropped: a square box, a ball, or a plank (a box ${String(PLANK_ASPECT)}× as long as thick)`,
+    options: [
+      { value: 'box', label: 'box (square)' },
+      { value: 'ball', label: 'ball' },
+      { value: 'plank', label: `plank (${String(PLANK_ASPECT)}:1)` },
+    ],
+    default: 'box',
+  },
+  bodySize: {
+    id: 'bodySize',
+    kind: 'number',
+    label: 'Body size',
+    unit: 'm',
+    // The engine refuses a body narrower than 4 particle spacings (its
+    // MIN_BODY_SPACINGS): 0.044 m at the default resolution, 0.13 m at the
+    // coarsest. Below that a drop is refused with the engine's message.
+    min: 0.02,
+    max: 0.3,
+    default: 0.08,
+    scale: 'lin',
+    digits: 3,
+    integer: false,
+    effect: 'tool',
+    help: `Side of a box, diameter of a ball, length of a plank (its thickness is 1/${String(PLANK_ASPECT)} of it); at least 4 particle spacings across`,
+  },
+  bodyMaterial: {
+    id: 'bodyMaterial',
+    kind: 'choice',
+    label: 'Material',
+    effect: 'tool',
+    help: 'Density of the next body dropped: wood 600, ice 920, aluminium 2,700 kg/m³, or the custom density below',
+    options: [
+      { value: 'wood', label: 'wood (600 kg/m³)' },
+      { value: 'ice', label: 'ice (920 kg/m³)' },
+      { value: 'aluminium', label: 'aluminium (2,700 kg/m³)' },
+      { value: 'custom', label: 'custom density' },
+    ],
+    default: 'wood',
+  },
+  bodyDensity: {
+    id: 'bodyDensity',
+    kind: 'number',
+    label: 'Density',
+    unit: 'kg/m³',
+    // The engine's range for a body's density (BodyDef::validate).
+    min: 1,
+    max: 20000,
+    default: 600,
+    scale: 'log',
+    digits: 3,
+    integer: false,
+    effect: 'tool',
+    help: 'Density of a custom body; lighter than water (1000) floats, heavier sinks',
+    appliesTo: (p) => p.bodyMaterial === 'custom',
+  },
 };
 
 /** Display and URL order. */
@@ -394,6 +487,11 @@ export const PARAM_IDS: readonly ParamId[] = [
   'pourVolume',
   'view',
   'colour',
+  'tool',
+  'bodyShape',
+  'bodySize',
+  'bodyMaterial',
+  'bodyDensity',
 ];
 
 export function defaults(): Params {
@@ -418,7 +516,17 @@ export function defaults(): Params {
     solver: PARAMS.solver.default,
     view: PARAMS.view.default,
     colour: PARAMS.colour.default,
+    tool: PARAMS.tool.default,
+    bodyShape: PARAMS.bodyShape.default,
+    bodySize: PARAMS.bodySize.default,
+    bodyMaterial: PARAMS.bodyMaterial.default,
+    bodyDensity: PARAMS.bodyDensity.default,
   };
+}
+
+/** Density of the next body dropped, kg/m³. */
+export function bodyDensity(p: Params): number {
+  return p.bodyMaterial === 'custom' ? p.bodyDensity : MATERIAL_DENSITY[p.bodyMaterial];
 }
 
 /** Gravity the world gets, m/s² (downward). */

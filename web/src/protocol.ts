@@ -3,6 +3,40 @@
 // latest `frame` it got. Both sides check what they receive with the guards
 // below, since a structured-clone message is untyped at run time.
 
+import type { MaterialKind } from './params';
+
+/** f32 per body in a frame's `bodies` (crates/rill-wasm/src/bodies.rs,
+ * BODY_FLOATS): centre of mass x, y (m), angle (rad), velocity x, y (m/s),
+ * angular velocity (rad/s), submerged fraction (0–1), buoyant force (N/m),
+ * drag x, y (N/m). */
+export const BODY_FLOATS = 10;
+
+/** A body's shape as a scene's `bodies` entry names it, m. */
+export type BodyShapeMsg = { box: { width: number; height: number } } | { ball: { radius: number } };
+
+/** A body to drop: the fields of a scene `bodies` entry, and its material
+ * (for its colour; the engine needs only the density). */
+export interface BodyDrop {
+  shape: BodyShapeMsg;
+  /** kg/m³. */
+  density: number;
+  /** Centre, m. */
+  position: [number, number];
+  material: MaterialKind;
+}
+
+/** A body as the page draws it: what does not change while it moves. */
+export interface BodyShape {
+  /** The outline in the body's frame (centre of mass at the origin,
+   * angle 0), x, y pairs, m. */
+  outline: Float32Array;
+  /** kg/m³; null for a body the page did not drop (a scene's own). */
+  density: number | null;
+  material: MaterialKind;
+}
+
+export const MATERIALS: readonly MaterialKind[] = ['wood', 'ice', 'aluminium', 'custom'];
+
 /**
  * How the nozzle (emitter 0) rides with container 0: its exit is at local
  * (x, top − depth/scale), i.e. `depth` m (world) under the lid whatever the
@@ -64,7 +98,17 @@ export type ToWorker =
   /** A disc of liquid at (x, y), m. */
   | { type: 'burst'; x: number; y: number; radius: number }
   /** User force: a velocity change (dvx, dvy) m/s near (x, y). */
-  | { type: 'force'; x: number; y: number; radius: number; dvx: number; dvy: number };
+  | { type: 'force'; x: number; y: number; radius: number; dvx: number; dvy: number }
+  /** Drop a body in. Answered by `bodies` (with `dropped` = this
+   * requestId) or an `error` (context dropBody, the engine's reason). */
+  | { type: 'dropBody'; requestId: number; body: BodyDrop }
+  /** Pull body `index`'s point (gx, gy), in its own frame, m, towards the
+   * world point (x, y), m; sent again as the pointer moves. */
+  | { type: 'dragBody'; index: number; gx: number; gy: number; x: number; y: number }
+  /** Let go of body `index` (it keeps its velocity). */
+  | { type: 'releaseBody'; index: number }
+  /** Remove every body. */
+  | { type: 'clearBodies' };
 
 /** Container 0 where it is now and where it is going. */
 export interface PoseMsg {
@@ -114,6 +158,18 @@ export type FromWorker =
       walls: Float32Array | null;
       /** The domain when it changed, else null. */
       domain: Domain | null;
+      /** Every body's state, BODY_FLOATS f32 each, in the order of the
+       * last `bodies` message: a copy, transferred. */
+      bodies: Float32Array;
+    }
+  | {
+      /** The bodies now (after a world was built, a body dropped, the
+       * bodies cleared); frames after this one carry their states. */
+      type: 'bodies';
+      shapes: BodyShape[];
+      /** The dropBody request this answers, with the new body's index;
+       * null when no drop caused it. */
+      dropped: { requestId: number; index: number } | null;
     }
   | {
       type: 'stats';
@@ -148,7 +204,7 @@ export type FromWorker =
   | {
       type: 'error';
       /** What was being done: the message says why it failed. */
-      context: 'load' | 'init' | 'setParams' | 'burst' | 'force' | 'step' | 'message';
+      context: ErrorContext;
       message: string;
       /** The engine stopped (a panic): nothing runs until the next reset. */
       fatal: boolean;
@@ -158,6 +214,18 @@ export type FromWorker =
     };
 
 export type ToWorkerType = ToWorker['type'];
+
+export type ErrorContext =
+  | 'load'
+  | 'init'
+  | 'setParams'
+  | 'burst'
+  | 'force'
+  | 'step'
+  | 'dropBody'
+  | 'dragBody'
+  | 'clearBodies'
+  | 'message';
 
 function isRecord(x: unknown): x is Record<string, unknown> {
   return typeof x === 'object' && x !== null;
@@ -208,6 +276,46 @@ function isWalls(x: unknown): x is Float32Array {
   return x instanceof Float32Array && x.length % 4 === 0;
 }
 
+function isBodyShape(x: unknown): x is BodyShapeMsg {
+  if (!isRecord(x)) return false;
+  const keys = Object.keys(x);
+  if (keys.length !== 1) return false;
+  if (isRecord(x.box)) return isNum(x.box.width) && isNum(x.box.height);
+  if (isRecord(x.ball)) return isNum(x.ball.radius);
+  return false;
+}
+
+function isMaterial(x: unknown): x is MaterialKind {
+  return typeof x === 'string' && (MATERIALS as readonly string[]).includes(x);
+}
+
+function isBodyDrop(x: unknown): x is BodyDrop {
+  return (
+    isRecord(x) &&
+    isBodyShape(x.shape) &&
+    isNum(x.density) &&
+    Array.isArray(x.position) &&
+    x.position.length === 2 &&
+    x.position.every(isNum) &&
+    isMaterial(x.material)
+  );
+}
+
+function isIndex(x: unknown): x is number {
+  return isNum(x) && Number.isInteger(x) && x >= 0;
+}
+
+function isBodyShapeEntry(x: unknown): x is BodyShape {
+  return (
+    isRecord(x) &&
+    x.outline instanceof Float32Array &&
+    x.outline.length >= 6 &&
+    x.outline.length % 2 === 0 &&
+    (x.density === null || isNum(x.density)) &&
+    isMaterial(x.material)
+  );
+}
+
 function isLiveKey(x: unknown): x is LiveKey {
   return typeof x === 'string' && (LIVE_KEYS as readonly string[]).includes(x);
 }
@@ -238,12 +346,31 @@ export function isToWorker(x: unknown): x is ToWorker {
       return isNum(x.x) && isNum(x.y) && isNum(x.radius);
     case 'force':
       return isNum(x.x) && isNum(x.y) && isNum(x.radius) && isNum(x.dvx) && isNum(x.dvy);
+    case 'dropBody':
+      return isNum(x.requestId) && isBodyDrop(x.body);
+    case 'dragBody':
+      return isIndex(x.index) && isNum(x.gx) && isNum(x.gy) && isNum(x.x) && isNum(x.y);
+    case 'releaseBody':
+      return isIndex(x.index);
+    case 'clearBodies':
+      return true;
     default:
       return false;
   }
 }
 
-const ERROR_CONTEXTS: readonly string[] = ['load', 'init', 'setParams', 'burst', 'force', 'step', 'message'];
+const ERROR_CONTEXTS: readonly ErrorContext[] = [
+  'load',
+  'init',
+  'setParams',
+  'burst',
+  'force',
+  'step',
+  'dropBody',
+  'dragBody',
+  'clearBodies',
+  'message',
+];
 
 export function isFromWorker(x: unknown): x is FromWorker {
   if (!isRecord(x)) return false;
@@ -270,7 +397,15 @@ export function isFromWorker(x: unknown): x is FromWorker {
         typeof x.playing === 'boolean' &&
         isPose(x.pose) &&
         (x.walls === null || isWalls(x.walls)) &&
-        (x.domain === null || isDomain(x.domain))
+        (x.domain === null || isDomain(x.domain)) &&
+        x.bodies instanceof Float32Array &&
+        x.bodies.length % BODY_FLOATS === 0
+      );
+    case 'bodies':
+      return (
+        Array.isArray(x.shapes) &&
+        x.shapes.every(isBodyShapeEntry) &&
+        (x.dropped === null || (isRecord(x.dropped) && isNum(x.dropped.requestId) && isIndex(x.dropped.index)))
       );
     case 'stats':
       return (
@@ -298,7 +433,7 @@ export function isFromWorker(x: unknown): x is FromWorker {
     case 'error':
       return (
         typeof x.context === 'string' &&
-        ERROR_CONTEXTS.includes(x.context) &&
+        (ERROR_CONTEXTS as readonly string[]).includes(x.context) &&
         typeof x.message === 'string' &&
         typeof x.fatal === 'boolean' &&
         optionalNum(x.requestId) &&

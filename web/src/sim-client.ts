@@ -36,6 +36,9 @@ export class SimClient {
       case 'stats':
         this.handlers.stats?.(m);
         return;
+      case 'bodies':
+        this.handlers.bodies?.(m);
+        return;
       case 'error':
         this.handlers.error?.(m);
         return;

@@ -1,7 +1,7 @@
 // The 2D layer over the liquid: container walls (the engine's segments at
 // the current pose, the open drain left out), the domain edge where
-// outflow is removed, the nozzle, the fill level, the pressure probe and
-// the drag arrow. A 2D canvas gives crisp lines of any width, which
+// outflow is removed, the nozzle, the fill level, the pressure probe, the
+// rigid bodies (filled outlines over the liquid) and the drag arrow. A 2D canvas gives crisp lines of any width, which
 // WebGL's lines do not.
 
 import { intervalsAt } from '../geometry/polygon';
@@ -23,6 +23,11 @@ export interface OverlayScene {
   levelLabel: string;
   /** Current drag: from, to in world m. */
   drag: { from: Point; to: Point } | null;
+  /** Rigid bodies at their poses (world m), drawn in order; `selected`
+   * gets a highlighted edge. */
+  bodies: readonly { outline: readonly Point[]; fill: string; selected: boolean }[];
+  /** A held body: the grabbed point and the pointer, world m. */
+  grab: { from: Point; to: Point } | null;
 }
 
 export class Overlay {
@@ -84,6 +89,38 @@ export class Overlay {
         c.textBaseline = 'bottom';
         c.fillText(s.levelLabel, right[0] + 6, right[1] + 6);
       }
+    }
+
+    // Bodies, over the liquid.
+    c.lineJoin = 'round';
+    for (const b of s.bodies) {
+      if (b.outline.length < 3) continue;
+      c.beginPath();
+      b.outline.forEach((p, i) => {
+        const [x, y] = px(p);
+        if (i === 0) c.moveTo(x, y);
+        else c.lineTo(x, y);
+      });
+      c.closePath();
+      c.fillStyle = b.fill;
+      c.fill();
+      c.strokeStyle = b.selected ? '#58a6ff' : 'rgba(14, 17, 22, 0.8)';
+      c.lineWidth = b.selected ? 2.5 : 1.5;
+      c.stroke();
+    }
+    if (s.grab !== null) {
+      const [ax, ay] = px(s.grab.from);
+      const [bx, by] = px(s.grab.to);
+      c.strokeStyle = 'rgba(88, 166, 255, 0.9)';
+      c.lineWidth = 1.5;
+      c.beginPath();
+      c.moveTo(ax, ay);
+      c.lineTo(bx, by);
+      c.stroke();
+      c.fillStyle = 'rgba(88, 166, 255, 0.9)';
+      c.beginPath();
+      c.arc(ax, ay, 3, 0, 2 * Math.PI);
+      c.fill();
     }
 
     // Walls.

@@ -1,5 +1,7 @@
-// Canvas pointer input: a click or tap drops a burst of liquid there; a
-// drag pushes the liquid along with the pointer (the user force).
+// Canvas pointer input: a press on a body grabs it (moving drags it,
+// release lets go); elsewhere a click or tap does the tool's action (a
+// burst of liquid or a dropped body) and a drag pushes the liquid along
+// with the pointer (the user force). Moving without a button hovers.
 
 import type { Point } from '../geometry/polygon';
 
@@ -7,8 +9,17 @@ import type { Point } from '../geometry/polygon';
 export const CLICK_SLOP_PX = 6;
 
 export interface PointerActions {
+  /** A press at `at` (world, m): true if it grabbed a body, which then
+   * follows the pointer (`drag`) until `release`. */
+  grab(at: Point): boolean;
+  /** The grabbed body's target moved to `at`, world m. */
+  drag(at: Point): void;
+  /** The grab ended (button up or the pointer lost). */
+  release(): void;
+  /** The pointer is over `at` without a button, or left (null). */
+  hover(at: Point | null): void;
   /** World position of the click, m. */
-  burst(at: Point): void;
+  click(at: Point): void;
   /** Drag moved from → to (world m) in dtS seconds of wall time. */
   push(from: Point, to: Point, dtS: number): void;
   /** Current drag for the overlay, or null when it ends. */
@@ -24,17 +35,29 @@ export function attachPointer(
   let dragging = false;
   let last: { p: Point; t: number } | null = null;
   let start: Point | null = null;
+  /** The pointer holding a body, if one does. */
+  let grabbing: number | null = null;
 
   canvas.addEventListener('pointerdown', (e) => {
     if (e.button !== 0) return;
     canvas.setPointerCapture(e.pointerId);
+    const at = toWorld(e.clientX, e.clientY);
+    if (actions.grab(at)) {
+      grabbing = e.pointerId;
+      return;
+    }
     down = { x: e.clientX, y: e.clientY, id: e.pointerId };
     dragging = false;
-    start = toWorld(e.clientX, e.clientY);
+    start = at;
     last = { p: start, t: e.timeStamp };
   });
 
   canvas.addEventListener('pointermove', (e) => {
+    if (grabbing === e.pointerId) {
+      actions.drag(toWorld(e.clientX, e.clientY));
+      return;
+    }
+    if (down === null) actions.hover(toWorld(e.clientX, e.clientY));
     if (down?.id !== e.pointerId || last === null || start === null) return;
     if (!dragging && Math.hypot(e.clientX - down.x, e.clientY - down.y) < CLICK_SLOP_PX) return;
     dragging = true;
@@ -46,8 +69,13 @@ export function attachPointer(
   });
 
   const end = (e: PointerEvent, cancelled: boolean): void => {
+    if (grabbing === e.pointerId) {
+      grabbing = null;
+      actions.release();
+      return;
+    }
     if (down?.id !== e.pointerId) return;
-    if (!dragging && !cancelled) actions.burst(toWorld(down.x, down.y));
+    if (!dragging && !cancelled) actions.click(toWorld(down.x, down.y));
     if (dragging) actions.dragging(null);
     down = null;
     dragging = false;
@@ -59,5 +87,8 @@ export function attachPointer(
   });
   canvas.addEventListener('pointercancel', (e) => {
     end(e, true);
+  });
+  canvas.addEventListener('pointerleave', () => {
+    if (down === null && grabbing === null) actions.hover(null);
   });
 }

@@ -5,6 +5,8 @@
 // memory. Any call into the module may grow memory, which detaches every
 // view made before; so views are made fresh on each read and never kept.
 
+import { BODY_FLOATS } from '../protocol';
+
 /** The module's exports, as crates/rill-wasm/src/lib.rs declares them
  * (pointers are byte offsets into `memory`). */
 interface RillExports {
@@ -64,6 +66,14 @@ interface RillExports {
   rill_domain(h: number): number;
   rill_out(h: number): number;
   rill_out_len(h: number): number;
+  rill_body_count(h: number): number;
+  rill_bodies(h: number): number;
+  rill_body_outline(h: number, k: number): number;
+  rill_body_outline_len(h: number, k: number): number;
+  rill_add_body(h: number, ptr: number, len: number): number;
+  rill_drag_body(h: number, k: number, gx: number, gy: number, tx: number, ty: number): number;
+  rill_release_body(h: number, k: number): number;
+  rill_clear_bodies(h: number): number;
   rill_last_error_ptr(): number;
   rill_last_error_len(): number;
 }
@@ -114,6 +124,14 @@ const FUNCTIONS = [
   'rill_domain',
   'rill_out',
   'rill_out_len',
+  'rill_body_count',
+  'rill_bodies',
+  'rill_body_outline',
+  'rill_body_outline_len',
+  'rill_add_body',
+  'rill_drag_body',
+  'rill_release_body',
+  'rill_clear_bodies',
   'rill_last_error_ptr',
   'rill_last_error_len',
 ] as const satisfies readonly (keyof RillExports)[];
@@ -422,6 +440,46 @@ export class World {
   domain(): [number, number, number, number] {
     const [a = 0, b = 0, c = 0, d = 0] = this.readout((e) => e.rill_domain(this.h));
     return [a, b, c, d];
+  }
+
+  get bodyCount(): number {
+    return this.engine.call((x) => x.rill_body_count(this.h));
+  }
+  /** Every body's state, BODY_FLOATS (protocol.ts) f32 each: a view valid
+   * until the next call. */
+  bodiesView(): Float32Array {
+    const n = this.bodyCount;
+    return this.view((x) => x.rill_bodies(this.h), BODY_FLOATS * n);
+  }
+  /** Body `k`'s outline in its own frame, x, y pairs, m: a copy. */
+  bodyOutline(k: number): Float32Array {
+    const n = this.engine.call((x) => x.rill_body_outline_len(this.h, k));
+    if (n === 0) throw new EngineError(`bodies[${String(k)}]: no such body`, false);
+    return this.view((x) => x.rill_body_outline(this.h, k), n).slice();
+  }
+  /** Drops in a body (a scene `bodies` entry as JSON); returns its index.
+   * Throws EngineError with the engine's reason if it is refused. */
+  addBody(json: string): number {
+    const bytes = encoder.encode(json);
+    const k = this.engine.call((x) => {
+      const ptr = x.rill_alloc(bytes.length) >>> 0;
+      new Uint8Array(x.memory.buffer, ptr, bytes.length).set(bytes);
+      const r = x.rill_add_body(this.h, ptr, bytes.length);
+      x.rill_free(ptr, bytes.length);
+      return r;
+    });
+    if (k < 0) throw new EngineError(this.engine.lastError(), false);
+    return k;
+  }
+  /** Pulls body `k`'s point (gx, gy) (its frame, m) towards (tx, ty) (m). */
+  dragBody(k: number, gx: number, gy: number, tx: number, ty: number): void {
+    this.ok(this.engine.call((x) => x.rill_drag_body(this.h, k, gx, gy, tx, ty)));
+  }
+  releaseBody(k: number): void {
+    this.ok(this.engine.call((x) => x.rill_release_body(this.h, k)));
+  }
+  clearBodies(): void {
+    this.ok(this.engine.call((x) => x.rill_clear_bodies(this.h)));
   }
 
   setGravity(gx: number, gy: number): void {

@@ -2,7 +2,8 @@
 // pacer.ts) and posts frames. The page never waits on it.
 
 import { isToWorker } from '../protocol';
-import type { Domain, FromWorker, LiveKey, NozzleMount, PoseMsg, ToWorker } from '../protocol';
+import type { BodyShape, Domain, FromWorker, LiveKey, NozzleMount, PoseMsg, ToWorker } from '../protocol';
+import type { MaterialKind } from '../params';
 import { FRAME_DT } from '../scene';
 import { applyPose } from '../geometry/presets';
 import { Engine, EngineError } from './engine';
@@ -32,6 +33,9 @@ const state = {
   /** What the last frame sent, to send walls and domain only when new. */
   sentWalls: -1,
   sentDomain: '',
+  /** Density and material of each body, in the engine's order (the
+   * engine keeps only the density; the material is the page's colour). */
+  bodies: [] as { density: number; material: MaterialKind }[],
   playing: false,
   timer: 0 as ReturnType<typeof setTimeout> | 0,
   /** A tick queued through `immediate` (not cancellable: it checks). */
@@ -128,11 +132,39 @@ function postFrame(): void {
   const d = w.domain();
   const domain: Domain | null = d.join() === state.sentDomain ? null : d;
   state.sentDomain = d.join();
-  const transfer: Transferable[] = [positions.buffer, velocities.buffer];
+  const bodies = w.bodiesView().slice();
+  const transfer: Transferable[] = [positions.buffer, velocities.buffer, bodies.buffer];
   if (walls !== null) transfer.push(walls.buffer);
   post(
-    { type: 'frame', count, time, positions, velocities, playing: state.playing, pose: poseOf(w), walls, domain },
+    {
+      type: 'frame',
+      count,
+      time,
+      positions,
+      velocities,
+      playing: state.playing,
+      pose: poseOf(w),
+      walls,
+      domain,
+      bodies,
+    },
     transfer,
+  );
+}
+
+/** Tells the page what bodies there are now: their outlines, densities
+ * and materials (one message for all; sent only when the set changes). */
+function postBodies(w: World, dropped: { requestId: number; index: number } | null): void {
+  const n = w.bodyCount;
+  const shapes: BodyShape[] = [];
+  for (let k = 0; k < n; k++) {
+    // A scene's own bodies (none in the app's scenes) count as custom.
+    const info = state.bodies[k];
+    shapes.push({ outline: w.bodyOutline(k), density: info?.density ?? null, material: info?.material ?? 'custom' });
+  }
+  post(
+    { type: 'bodies', shapes, dropped },
+    shapes.map((s) => s.outline.buffer),
   );
 }
 
@@ -304,10 +336,12 @@ async function handle(m: ToWorker): Promise<void> {
         const w = e.createWorld(m.scene);
         state.world?.free();
         state.world = w;
+        state.bodies = [];
         state.nozzle = m.nozzle;
         state.nozzlePose = '';
         state.pacer.reset();
         ready(w, m.requestId);
+        postBodies(w, null);
         postFrame();
         postStats();
       } catch (e) {
@@ -364,6 +398,54 @@ async function handle(m: ToWorker): Promise<void> {
         w.push(m.x, m.y, m.radius, m.dvx, m.dvy);
       } catch (e) {
         report('force', e);
+      }
+      return;
+    }
+    case 'dropBody': {
+      const w = state.world;
+      if (w === null) return;
+      const { shape, density, position, material } = m.body;
+      try {
+        // The scene format's `bodies` entry (crates/rill/src/bodies/def.rs).
+        const index = w.addBody(JSON.stringify({ shape, density, position }));
+        state.bodies[index] = { density, material };
+        postBodies(w, { requestId: m.requestId, index });
+        if (!state.playing) postFrame();
+      } catch (e) {
+        report('dropBody', e, m.requestId);
+      }
+      return;
+    }
+    case 'dragBody': {
+      const w = state.world;
+      if (w === null) return;
+      try {
+        w.dragBody(m.index, m.gx, m.gy, m.x, m.y);
+      } catch (e) {
+        report('dragBody', e);
+      }
+      return;
+    }
+    case 'releaseBody': {
+      const w = state.world;
+      if (w === null) return;
+      try {
+        w.releaseBody(m.index);
+      } catch (e) {
+        report('dragBody', e);
+      }
+      return;
+    }
+    case 'clearBodies': {
+      const w = state.world;
+      if (w === null) return;
+      try {
+        w.clearBodies();
+        state.bodies = [];
+        postBodies(w, null);
+        if (!state.playing) postFrame();
+      } catch (e) {
+        report('clearBodies', e);
       }
       return;
     }

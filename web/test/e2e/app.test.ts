@@ -712,4 +712,116 @@ void describe('Liquid Pour Simulator', () => {
     assert.deepEqual(errors, []);
     await page.close();
   });
+  void it('drops bodies: refuses one into the liquid or too small with the reason; wood floats, aluminium sinks', LONG, async () => {
+    // Water 0.16 m deep in the 0.3 m × 0.4 m box (floor at y = 0), nozzle
+    // off; clicks drop 0.08 m boxes.
+    const { page, errors } = await open('?fill=40&pour=0&maxParticles=1000&tool=drop&bodySize=0.08');
+    await pause(page);
+    const dx = (await state(page)).spacing;
+    const bodies = (): Promise<ReturnType<RillDebug['bodies']>> => page.evaluate(() => window.rill?.bodies() ?? []);
+    const click = async (x: number, y: number): Promise<void> => {
+      const [cx, cy] = await toClient(page, x, y);
+      await page.mouse.click(cx, cy);
+    };
+    const lastError = page.locator('#status li.error').last();
+
+    // Into the liquid: the engine refuses, and says why.
+    await click(0, 0.08);
+    await lastError.waitFor({ state: 'visible', timeout: 30_000 });
+    assert.match(
+      (await lastError.textContent()) ?? '',
+      /^Body not dropped: bodies\[0\]\.position: the body would cover \d+ particles of liquid/,
+    );
+    // Too small (under 4 spacings, 0.044 m here): refused with the
+    // engine's minimum, shown under the size control too.
+    await type(page, 'bodySize', '0.02');
+    await click(-0.07, 0.3);
+    const sizeError = page.locator('#p-bodySize-error');
+    await sizeError.waitFor({ state: 'visible', timeout: 30_000 });
+    assert.match((await sizeError.textContent()) ?? '', /bodies\[0\]\.shape\.box\.width: 0\.02 m is out of range \[0\.04\d*, 100\] m/);
+    assert.equal((await bodies()).length, 0, 'a refused drop added a body');
+
+    // A wood box on the left, an aluminium one on the right, over the water.
+    await type(page, 'bodySize', '0.08');
+    await click(-0.07, 0.3);
+    await page.waitForFunction(() => window.rill?.bodies().length === 1, null, { timeout: 30_000 });
+    await page.locator('#p-bodyMaterial').selectOption('aluminium');
+    await click(0.07, 0.3);
+    await page.waitForFunction(() => window.rill?.bodies().length === 2, null, { timeout: 30_000 });
+    // The last dropped is the one read out.
+    assert.equal(await page.evaluate(() => window.rill?.selectedBody()), 1);
+    assert.equal(await page.locator('[data-body-readout="density"]').textContent(), '2,700 kg/m³');
+    assert.equal(await page.locator('[data-body-readout="count"]').textContent(), '2 bodies');
+    const [wood0, alu0] = await bodies();
+    assert.ok(wood0 !== undefined && alu0 !== undefined);
+    assert.deepEqual([wood0.material, wood0.density, alu0.material, alu0.density], ['wood', 600, 'aluminium', 2700]);
+    assert.ok(Math.abs(wood0.x + 0.07) < 1e-3 && Math.abs(wood0.y - 0.3) < 1e-3, `dropped at (${wood0.x}, ${wood0.y})`);
+
+    // Let them fall and settle for 3 s, then sample the wood's submerged
+    // fraction over 1 s.
+    await page.getByRole('button', { name: 'Play' }).click();
+    const t0 = (await state(page)).time;
+    await simUntil(page, t0 + 3);
+    const fractions: number[] = [];
+    let woodLow = Infinity;
+    let aluHigh = -Infinity;
+    for (let k = 1; k <= 10; k++) {
+      await simUntil(page, t0 + 3 + 0.1 * k);
+      const [wood, alu] = await bodies();
+      assert.ok(wood !== undefined && alu !== undefined);
+      fractions.push(wood.submerged);
+      woodLow = Math.min(woodLow, wood.y);
+      aluHigh = Math.max(aluHigh, alu.y);
+    }
+    const fraction = fractions.reduce((a, f) => a + f, 0) / fractions.length;
+    console.log(
+      `wood box (600 kg/m³): submerged fraction ${fraction.toFixed(3)} (0.6 expected), lowest centre ${woodLow.toFixed(4)} m; ` +
+        `aluminium box: highest centre ${aluHigh.toFixed(4)} m (0.04 m on the floor), dx ${dx.toFixed(4)} m`,
+    );
+    assert.ok(fraction > 0.3 && fraction < 0.9, `wood submerged fraction ${fraction}`);
+    // Floats: its bottom (0.04 m under the centre) well clear of the floor.
+    assert.ok(woodLow - 0.04 > 0.05, `wood centre down to ${woodLow} m`);
+    // Sinks: resting on the floor (centre half its height up).
+    assert.ok(aluHigh < 0.04 + 2 * dx, `aluminium centre at ${aluHigh} m`);
+    // The readouts show the selected (aluminium) body with units.
+    assert.equal(await page.locator('[data-body-readout="submerged"]').textContent(), '100 %');
+    assert.match((await page.locator('[data-body-readout="buoyancy"]').textContent()) ?? '', /^-?\d+\.\d{2} N\/m$/);
+    assert.match((await page.locator('[data-body-readout="speed"]').textContent()) ?? '', /^\d+\.\d{3} m\/s$/);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  void it('grabs a body, lifts it out of the water, and lets it go', LONG, async () => {
+    const { page, errors } = await open('?fill=40&pour=0&maxParticles=1000&tool=drop&bodySize=0.08');
+    const bodies = (): Promise<ReturnType<RillDebug['bodies']>> => page.evaluate(() => window.rill?.bodies() ?? []);
+    const [dx0, dy0] = await toClient(page, 0, 0.3);
+    await page.mouse.click(dx0, dy0);
+    await page.waitForFunction(() => window.rill?.bodies().length === 1, null, { timeout: 30_000 });
+    // Floating after 2 s.
+    await simUntil(page, (await state(page)).time + 2);
+    const [floating] = await bodies();
+    assert.ok(floating !== undefined && floating.y < 0.25, `not floating: y = ${floating?.y}`);
+    // Press on it (its centre), pull it up and to the left, hold.
+    const [gx, gy] = await toClient(page, floating.x, floating.y);
+    await page.mouse.move(gx, gy);
+    await page.mouse.down();
+    const target: [number, number] = [-0.06, 0.3];
+    const [tx, ty] = await toClient(page, target[0], target[1]);
+    await page.mouse.move(tx, ty, { steps: 8 });
+    const t1 = (await state(page)).time;
+    await simUntil(page, t1 + 1.5);
+    const [held] = await bodies();
+    assert.ok(held !== undefined);
+    const off = Math.hypot(held.x - target[0], held.y - target[1]);
+    console.log(`held body: ${off.toFixed(4)} m from the pointer after 1.5 s`);
+    assert.ok(off < 0.03, `held ${off} m from the pointer`);
+    assert.equal((await bodies()).length, 1, 'the press dropped another body instead of grabbing');
+    // Let go: it falls back and floats again.
+    await page.mouse.up();
+    await simUntil(page, (await state(page)).time + 2);
+    const [after] = await bodies();
+    assert.ok(after !== undefined && after.y < 0.25 && after.y > 0.1, `after release y = ${after?.y}`);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
 });

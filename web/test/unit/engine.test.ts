@@ -9,6 +9,8 @@ import { contains } from '../../src/geometry/polygon';
 import { layout, sceneJson } from '../../src/scene';
 import { hydrostaticPressure, DRAIN_CD } from '../../src/physics/theory';
 import { DrainRun } from '../../src/physics/torricelli';
+import { bodyDrop } from '../../src/bodies';
+import { BODY_FLOATS } from '../../src/protocol';
 
 let engine: Engine;
 
@@ -18,6 +20,44 @@ beforeAll(async () => {
 });
 
 const small = { ...defaults(), maxParticles: 1000, pourRate: 200 };
+
+describe('bodies through the engine wrapper', () => {
+  it('drops, drags, releases and clears bodies, and passes on the refusals', () => {
+    const p = { ...small, fill: 40, pour: false, bodyMaterial: 'aluminium' as const };
+    const w = engine.createWorld(JSON.stringify(sceneJson(p)));
+    const drop = bodyDrop(p, [0, 0.3]);
+    expect(w.addBody(JSON.stringify({ shape: drop.shape, density: drop.density, position: drop.position }))).toBe(0);
+    expect(w.bodyCount).toBe(1);
+    // A 0.08 m square: four corners, ±0.04 m.
+    expect(Array.from(w.bodyOutline(0)).map((v) => Math.abs(v))).toEqual(new Array<number>(8).fill(0.04).map(Math.fround));
+    // Into the liquid (0.16 m deep): refused with the engine's reason.
+    expect(() => w.addBody(JSON.stringify({ shape: drop.shape, density: 600, position: [0, 0.05] }))).toThrow(
+      /^bodies\[1\]\.position: the body would cover \d+ particles of liquid$/,
+    );
+    // Held in the air by its centre for 1 s: it stays up, near the target.
+    for (let k = 0; k < 60; k++) {
+      w.dragBody(0, 0, 0, -0.05, 0.3);
+      w.step(1 / 60);
+    }
+    const held = w.bodiesView().slice();
+    expect(held.length).toBe(BODY_FLOATS);
+    expect(Math.hypot((held[0] ?? 0) + 0.05, (held[1] ?? 0) - 0.3)).toBeLessThan(0.02);
+    expect(() => {
+      w.dragBody(3, 0, 0, 0, 0.3);
+    }).toThrow(/^bodies\[3\]: there are only 1 bodies$/);
+    expect(() => {
+      w.dragBody(0, Number.NaN, 0, 0, 0.3);
+    }).toThrow(/bodies\[0\]\.drag\.grab_local\.x/);
+    // Let go: aluminium sinks to the floor.
+    w.releaseBody(0);
+    for (let k = 0; k < 120; k++) w.step(1 / 60);
+    expect(w.bodiesView()[1]).toBeLessThan(0.04 + 2 * w.spacing);
+    w.clearBodies();
+    expect(w.bodyCount).toBe(0);
+    expect(w.bodiesView().length).toBe(0);
+    w.free();
+  });
+});
 
 describe('engine (rill.wasm)', () => {
   it('pours at the set rate', () => {

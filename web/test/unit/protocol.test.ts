@@ -1,6 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { isFromWorker, isToWorker } from '../../src/protocol';
-import type { FromWorker, PoseMsg, ToWorker } from '../../src/protocol';
+import { BODY_FLOATS, isFromWorker, isToWorker } from '../../src/protocol';
+import type { BodyDrop, FromWorker, PoseMsg, ToWorker } from '../../src/protocol';
+
+const drop: BodyDrop = {
+  shape: { box: { width: 0.08, height: 0.02 } },
+  density: 600,
+  position: [0.05, 0.3],
+  material: 'wood',
+};
 
 const nozzle = { x: 0, top: 0.2, depth: 0.04, width: 0.066, speed: 1.1, rate: 100 };
 
@@ -17,6 +24,11 @@ describe('messages to the worker', () => {
     { type: 'step' },
     { type: 'burst', x: 0.1, y: 0.2, radius: 0.03 },
     { type: 'force', x: 0, y: 0, radius: 0.05, dvx: 1, dvy: -1 },
+    { type: 'dropBody', requestId: 4, body: drop },
+    { type: 'dropBody', requestId: 5, body: { ...drop, shape: { ball: { radius: 0.03 } }, material: 'custom' } },
+    { type: 'dragBody', index: 0, gx: 0.01, gy: -0.02, x: 0.1, y: 0.3 },
+    { type: 'releaseBody', index: 2 },
+    { type: 'clearBodies' },
   ];
 
   it.each(good)('accepts $type', (m) => {
@@ -38,6 +50,18 @@ describe('messages to the worker', () => {
     { type: 'setParams', drainWidth: '0.04' },
     { type: 'burst', x: 0.1, y: 0.2 },
     { type: 'force', x: 0, y: 0, radius: 0.05, dvx: Number.POSITIVE_INFINITY, dvy: 0 },
+    { type: 'dropBody', body: drop },
+    { type: 'dropBody', requestId: 1, body: { ...drop, density: Number.NaN } },
+    { type: 'dropBody', requestId: 1, body: { ...drop, material: 'steel' } },
+    { type: 'dropBody', requestId: 1, body: { ...drop, position: [0.1] } },
+    { type: 'dropBody', requestId: 1, body: { ...drop, shape: { box: { width: 0.1 } } } },
+    { type: 'dropBody', requestId: 1, body: { ...drop, shape: { box: { width: 0.1, height: 0.1 }, ball: { radius: 1 } } } },
+    { type: 'dropBody', requestId: 1, body: { ...drop, shape: { polygon: { vertices: [] } } } },
+    { type: 'dragBody', index: -1, gx: 0, gy: 0, x: 0, y: 0 },
+    { type: 'dragBody', index: 1.5, gx: 0, gy: 0, x: 0, y: 0 },
+    { type: 'dragBody', index: 0, gx: Number.NaN, gy: 0, x: 0, y: 0 },
+    { type: 'dragBody', index: 0, gx: 0, gy: 0, x: 0 },
+    { type: 'releaseBody' },
   ])('refuses %j', (m) => {
     expect(isToWorker(m)).toBe(false);
   });
@@ -55,6 +79,7 @@ describe('messages from the worker', () => {
     pose,
     walls: null,
     domain: null,
+    bodies: new Float32Array(BODY_FLOATS),
   };
 
   it('accepts a frame whose arrays match its count, with or without new walls', () => {
@@ -65,6 +90,35 @@ describe('messages from the worker', () => {
     expect(isFromWorker({ ...frame, pose: { ...pose, moving: 'yes' } })).toBe(false);
     expect(isFromWorker({ ...frame, positions: new Float32Array(3) })).toBe(false);
     expect(isFromWorker({ ...frame, positions: [0, 0, 0, 0] })).toBe(false);
+  });
+
+  it('accepts a frame whose body states are whole bodies, in one Float32Array', () => {
+    expect(isFromWorker({ ...frame, bodies: new Float32Array(0) })).toBe(true);
+    expect(isFromWorker({ ...frame, bodies: new Float32Array(3 * BODY_FLOATS) })).toBe(true);
+    expect(isFromWorker({ ...frame, bodies: new Float32Array(BODY_FLOATS + 1) })).toBe(false);
+    expect(isFromWorker({ ...frame, bodies: Array.from({ length: BODY_FLOATS }, () => 0) })).toBe(false);
+    const noBodies: Record<string, unknown> = { ...frame };
+    delete noBodies.bodies;
+    expect(isFromWorker(noBodies)).toBe(false);
+  });
+
+  it('accepts the list of bodies with their outlines, densities and materials', () => {
+    const square = new Float32Array([-0.04, -0.04, 0.04, -0.04, 0.04, 0.04, -0.04, 0.04]);
+    const m: FromWorker = {
+      type: 'bodies',
+      shapes: [
+        { outline: square, density: 600, material: 'wood' },
+        { outline: square, density: null, material: 'custom' },
+      ],
+      dropped: { requestId: 7, index: 1 },
+    };
+    expect(isFromWorker(m)).toBe(true);
+    expect(isFromWorker({ ...m, shapes: [], dropped: null })).toBe(true);
+    expect(isFromWorker({ ...m, shapes: [{ outline: square.subarray(0, 4), density: 600, material: 'wood' }] })).toBe(false);
+    expect(isFromWorker({ ...m, shapes: [{ outline: square.subarray(0, 7), density: 600, material: 'wood' }] })).toBe(false);
+    expect(isFromWorker({ ...m, shapes: [{ outline: square, density: 600, material: 'gold' }] })).toBe(false);
+    expect(isFromWorker({ ...m, shapes: [{ outline: [0, 0, 1, 0, 0, 1], density: 600, material: 'wood' }] })).toBe(false);
+    expect(isFromWorker({ ...m, dropped: { requestId: 7, index: -1 } })).toBe(false);
   });
 
   it('accepts stats with and without a probe reading and a fill level', () => {
@@ -100,6 +154,9 @@ describe('messages from the worker', () => {
     expect(isFromWorker({ ...e, key: 'size' })).toBe(true);
     expect(isFromWorker({ ...e, key: 'colour' })).toBe(false);
     expect(isFromWorker({ ...e, context: 'elsewhere' })).toBe(false);
+    expect(isFromWorker({ ...e, context: 'dropBody', requestId: 4 })).toBe(true);
+    expect(isFromWorker({ ...e, context: 'dragBody' })).toBe(true);
+    expect(isFromWorker({ ...e, context: 'clearBodies' })).toBe(true);
     expect(isFromWorker({ ...e, requestId: 'x' })).toBe(false);
   });
 
