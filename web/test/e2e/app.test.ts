@@ -821,6 +821,11 @@ void describe('Liquid Pour Simulator', () => {
     await simUntil(page, (await state(page)).time + 2);
     const [after] = await bodies();
     assert.ok(after !== undefined && after.y < 0.25 && after.y > 0.1, `after release y = ${after?.y}`);
+    // Clear bodies: none left, none drawn, and the liquid runs on.
+    await page.getByRole('button', { name: 'Clear bodies' }).click();
+    await page.waitForFunction(() => window.rill?.bodies().length === 0, null, { timeout: 30_000 });
+    assert.equal(await page.locator('[data-body-readout="count"]').textContent(), 'no bodies');
+    await simUntil(page, (await state(page)).time + 0.2);
     assert.deepEqual(errors, []);
     await page.close();
   });
