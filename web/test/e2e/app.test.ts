@@ -396,23 +396,32 @@ void describe('Liquid Pour Simulator', () => {
     const f0 = (await state(page)).frames;
     await page.waitForFunction((f) => (window.rill?.state().frames ?? 0) > f + 30, f0, { timeout: 60_000 });
     // The main thread never waits on the simulation: timers keep firing.
+    // A page that waited on each step would stall on most ticks (a step
+    // takes longer than a frame here), so the 90th percentile of the gaps
+    // is the check; the worst gap only has to stay under a second, since
+    // on a loaded 2-core machine the OS alone can hold the page for a few
+    // hundred ms (seen: 441 ms once, with a build running beside it).
     // (A string, not a function: tsx would wrap a named inner function in a
     // helper that does not exist in the page.)
-    const worstGap = Number(
-      await page.evaluate(`new Promise((resolve) => {
+    const gaps = await page.evaluate<number[]>(`new Promise((resolve) => {
         let last = performance.now();
-        let worst = 0;
+        const gaps = [];
         const end = last + 1500;
         const tick = () => {
           const now = performance.now();
-          worst = Math.max(worst, now - last);
+          gaps.push(now - last);
           last = now;
-          if (now < end) setTimeout(tick, 10); else resolve(worst);
+          if (now < end) setTimeout(tick, 10); else resolve(gaps);
         };
         setTimeout(tick, 10);
-      })`),
-    );
-    assert.ok(worstGap < 250, `main thread stalled for ${worstGap.toFixed(0)} ms`);
+      })`);
+    gaps.sort((a, b) => a - b);
+    const p90 = gaps[Math.floor(0.9 * (gaps.length - 1))] ?? Infinity;
+    const worst = gaps[gaps.length - 1] ?? Infinity;
+    console.log(`timer gaps over 1.5 s: ${gaps.length} ticks, 90th percentile ${p90.toFixed(0)} ms, worst ${worst.toFixed(0)} ms`);
+    assert.ok(gaps.length >= 10, `only ${gaps.length} timer ticks in 1.5 s`);
+    assert.ok(p90 < 100, `main thread stalled: 90th percentile timer gap ${p90.toFixed(0)} ms`);
+    assert.ok(worst < 1000, `main thread stalled for ${worst.toFixed(0)} ms`);
     assert.deepEqual(errors, []);
     await page.close();
   });
