@@ -37,21 +37,20 @@ impl NonPressureForce for Monaghan1992 {
         par::update(acc, |i, a| {
             let (xi, vi, ri) = (x[i], v[i], rho[i]);
             let mut s = Vec2::ZERO;
+            // Branch-free: receding pairs (vᵢⱼ·xᵢⱼ ≥ 0) add exactly zero.
+            // Which pairs approach is unpredictable, and the branch cost
+            // more than the division it skipped.
             for (j, g) in fl.of(i) {
                 let d = xi - at(x, j);
-                let vd = (vi - at(v, j)).dot(d);
-                if vd < 0.0 {
-                    let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (ri + at(rho, j)));
-                    s -= g * (m * pi);
-                }
+                let vd = (vi - at(v, j)).dot(d).min(0.0);
+                let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (ri + at(rho, j)));
+                s -= g * (m * pi);
             }
             for (b, g) in bl.of(i) {
                 let d = xi - at(bx, b);
-                let vd = (vi - at(bv, b)).dot(d);
-                if vd < 0.0 {
-                    let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (ri + rho0));
-                    s -= g * (at(psi, b) * pi);
-                }
+                let vd = (vi - at(bv, b)).dot(d).min(0.0);
+                let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (ri + rho0));
+                s -= g * (at(psi, b) * pi);
             }
             *a += s;
         });
