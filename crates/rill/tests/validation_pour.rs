@@ -47,7 +47,8 @@ fn poured_volume_gives_its_level() {
 
 /// Regression: DFSPH's pressure readout was the last substep's (κ + κᵥ)ρ,
 /// which rings from substep to substep; it read 1,009 Pa here against
-/// 1,045 Pa (−3.5 %). It is now the average over the frame's substeps.
+/// 1,045 Pa (−3.5 %). It is now a running mean over 1/60 s (see
+/// `regression_dfsph_pressure_readout_per_substep.rs`).
 #[test]
 fn poured_volume_gives_hydrostatic_pressure_at_the_probe() {
     let (level, p, w) = pour();

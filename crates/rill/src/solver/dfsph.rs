@@ -41,10 +41,12 @@ pub struct Dfsph {
     dp: Vec<Real>,
     /// Per-iteration stiffness p_b/ρ₀² of each wall particle.
     wall: Vec<Real>,
-    /// Time since the frame began, s: the weight of the pressure readout
-    /// averaged so far.
-    frame_time: Real,
 }
+
+/// Time constant of the running mean that is DFSPH's pressure readout, s:
+/// one 1/60 s frame, many substeps of the ringing it smooths and short
+/// against the changes a probe should follow.
+pub const PRESSURE_READOUT_TIME: Real = 1.0 / 60.0;
 
 /// Fewest iterations of each solve (Bender & Koschier 2017: two for the
 /// density solve, one for the divergence solve).
@@ -323,21 +325,17 @@ impl PressureSolver for Dfsph {
         // Pressure for readouts and probes: both solves applied a pressure
         // acceleration of the same form in this substep, so the pressure
         // that acted is p = (κ + κᵥ) ρ. It rings from substep to substep
-        // (the half warm start), so the readout is its average over the
-        // frame's substeps, weighted by their lengths: the pressure that
-        // acted during the frame. Sampling the last substep alone read the
-        // bottom of a poured tank 3.5 % low and made up a lateral pressure
-        // gradient of 50 % across it (`validation_pour.rs`).
+        // (the half warm start), so the readout is its running mean over
+        // `PRESSURE_READOUT_TIME` of simulated time, however the caller
+        // cuts time into steps. The last substep alone read the bottom of
+        // a poured tank 3.5 % low and made up a lateral pressure gradient
+        // of 50 % across it (`validation_pour.rs`); the app, which steps a
+        // substep at a time when it runs behind, read 20 % low.
         let (kappa, kappa_v, rho) = (&self.kappa, &self.kappa_v, &sim.fluid.rho);
-        let w_old = self.frame_time / (self.frame_time + dt);
+        let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp();
         par::update(&mut sim.fluid.p, |i, p| {
-            *p = w_old * *p + (1.0 - w_old) * (kappa[i] + kappa_v[i]) * rho[i]
+            *p += a * ((kappa[i] + kappa_v[i]) * rho[i] - *p)
         });
-        self.frame_time = if dt >= remaining {
-            0.0
-        } else {
-            self.frame_time + dt
-        };
         SubstepStats {
             dt,
             density_iterations,
