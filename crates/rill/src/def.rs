@@ -127,13 +127,22 @@ pub struct FluidDef {
     /// 2.6 (cubic spline) or 3.2 (Wendland C2), see
     /// [`dfsph_max_support_ratio`].
     pub support_ratio: Real,
-    /// Monaghan (1992) artificial viscosity α, dimensionless, for stability
-    /// of the pressure waves. Default 0.02; range [0, 1]. (Larger values
-    /// trade one validation for another: at 0.1 a WCSPH tank at rest settles
-    /// and the dam-break front falls within 10 % of Martin & Moyce, but the
-    /// residual column drains too slowly, and the numerical viscosity
-    /// α c₀ h/8 swamps the physical one at app resolutions.)
-    pub artificial_viscosity: Real,
+    /// Monaghan (1992) artificial viscosity α between liquid particles,
+    /// dimensionless: it damps the pressure waves of the weakly
+    /// compressible solver. Default 0.1 for WCSPH, 0.02 for DFSPH (which
+    /// has no pressure waves to damp); range [0, 1]. At WCSPH's earlier
+    /// 0.02 a tank at rest kept 1.6e-2 m/s of sloshing noise for 30 s
+    /// (7e-3·√(gH)); at 0.1 it settles to 1.4e-3 m/s
+    /// (`validation_hydrostatic.rs`). Its numerical viscosity α c₀ h/8
+    /// acts only between approaching particles.
+    pub artificial_viscosity: Option<Real>,
+    /// The same between liquid and wall (or body) particles. Default 0.02;
+    /// range [0, 1]. Against a wall it acts as a friction that water's
+    /// viscosity does not have (that is the Morris no-slip term), so it is
+    /// kept small: at 0.1 the dam break's residual column stuck to the wall
+    /// (H* 0.575 against Martin & Moyce's 0.50 at τ = 2); at 0 the front
+    /// ran 15 % ahead of their data.
+    pub wall_artificial_viscosity: Real,
 }
 
 impl Default for FluidDef {
@@ -144,7 +153,8 @@ impl Default for FluidDef {
             viscosity: 0.001,
             kernel: KernelKind::CubicSpline,
             support_ratio: 2.4,
-            artificial_viscosity: 0.02,
+            artificial_viscosity: None,
+            wall_artificial_viscosity: 0.02,
         }
     }
 }
@@ -802,9 +812,12 @@ impl SceneDef {
                 ));
             }
         }
+        if let Some(a) = f.artificial_viscosity {
+            check_range("fluid.artificial_viscosity", a, 0.0, 1.0, "")?;
+        }
         check_range(
-            "fluid.artificial_viscosity",
-            f.artificial_viscosity,
+            "fluid.wall_artificial_viscosity",
+            f.wall_artificial_viscosity,
             0.0,
             1.0,
             "",

@@ -34,8 +34,10 @@ pub struct Params {
     pub h: Real,
     /// Dynamic viscosity μ, Pa·s.
     pub viscosity: Real,
-    /// Monaghan artificial viscosity α.
+    /// Monaghan artificial viscosity α between liquid particles.
     pub artificial_viscosity: Real,
+    /// Monaghan artificial viscosity α between liquid and wall particles.
+    pub wall_artificial_viscosity: Real,
     /// Numerical sound speed c₀, m/s.
     pub sound_speed: Real,
     /// Reference speed of the flow, m/s: free fall over the tallest block,
@@ -100,7 +102,11 @@ impl Params {
             support,
             h: 0.5 * support,
             viscosity: f.viscosity,
-            artificial_viscosity: f.artificial_viscosity,
+            artificial_viscosity: f.artificial_viscosity.unwrap_or(match s.method {
+                SolverMethod::Wcsph => 0.1,
+                SolverMethod::Dfsph => 0.02,
+            }),
+            wall_artificial_viscosity: f.wall_artificial_viscosity,
             sound_speed,
             reference_speed: v_ref,
             gravity,
@@ -344,7 +350,8 @@ impl Sim {
     pub fn stability_limit(&self, velocity_limit: Real, max_accel: Real) -> Real {
         let p = &self.params;
         let mut dt = velocity_limit.min(p.max_dt);
-        let nu = p.viscosity / p.rest_density + p.artificial_viscosity * p.sound_speed * p.h / 8.0;
+        let alpha = p.artificial_viscosity.max(p.wall_artificial_viscosity);
+        let nu = p.viscosity / p.rest_density + alpha * p.sound_speed * p.h / 8.0;
         if nu > 0.0 {
             dt = dt.min(0.125 * p.h * p.h / nu);
         }

@@ -125,9 +125,10 @@ fn dfsph_dam_break_matches_martin_and_moyce() {
 }
 
 /// The issue's full criterion: 10 % at every point up to T = 3. At T =
-/// 0.84–1.83 both solvers run 8–15 % ahead; kept as the target.
+/// 0.84–1.83 WCSPH runs up to 11 % and DFSPH up to 15 % ahead; kept as
+/// the target.
 #[test]
-#[ignore = "not met yet: front 8-15 % ahead of Martin & Moyce for T < 2, see issue 2 closing note"]
+#[ignore = "not met yet: front up to 11 % (WCSPH) and 15 % (DFSPH) ahead of Martin & Moyce for T < 2, see issue 2 closing note"]
 fn dam_break_front_within_ten_percent_everywhere() {
     for method in [SolverMethod::Wcsph, SolverMethod::Dfsph] {
         let r = run(method);

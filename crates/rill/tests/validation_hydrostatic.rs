@@ -11,9 +11,12 @@
 //!
 //! The block is displaced by 1 µm from the wall lattice. A perfectly aligned
 //! square lattice is a symmetric state that rounding alone decides to leave
-//! or not: aligned, WCSPH at α = 0.02 read 6e-4 m/s here; displaced by 1 µm,
-//! or with the neighbour lists merely summed in another order, it kept
-//! 1.2e-2 m/s for 30 s. The test must not rest on that symmetry.
+//! or not: aligned, WCSPH at its earlier α = 0.02 read 6e-4 m/s here;
+//! displaced by 1 µm, or with the neighbour lists merely summed in another
+//! order, it kept 1.2e-2 m/s for 30 s. The test must not rest on that
+//! symmetry. At WCSPH's α = 0.1 (between liquid particles) it settles to
+//! 1.2e-3, 1.4e-3, 3.2e-4 and 1.1e-3 m/s displaced by 0, 1 µm, 0.1 mm and
+//! 3 mm.
 
 mod common;
 use rill::{measure, SolverMethod, Vec2, World};
@@ -133,12 +136,9 @@ fn dfsph_pressure_is_hydrostatic() {
     check_pressure(SolverMethod::Dfsph);
 }
 
-/// Not met once the lattice is displaced by 1 µm: WCSPH keeps 1.6e-2 m/s
-/// (α = 0.02; 8.6e-3 at α = 0.05). An α of 0.1 settles it (1.9e-3 m/s) but then the dam
-/// break's residual column drains too slowly (H* 0.575 against 0.50 at
-/// τ = 2), so α stays 0.02; see the issue 2 closing note.
+/// Met since WCSPH's artificial viscosity between liquid particles is 0.1
+/// (it was 0.02, with which the displaced lattice kept 1.6e-2 m/s).
 #[test]
-#[ignore = "not met: WCSPH at rest keeps ~7e-3·√(gH) once the initial lattice is displaced by 1 µm, see issue 2 closing note"]
 fn wcsph_tank_settles() {
     check_settles(SolverMethod::Wcsph);
 }

@@ -8,6 +8,9 @@
 //! It damps only approaching pairs: a numerical stabiliser of pressure waves
 //! and impacts, not a physical viscosity (its effective kinematic viscosity
 //! is about α c₀ h / 8 in 2D). The physical one is [`super::morris1997`].
+//! Against wall and body particles it uses its own, smaller α
+//! (`FluidDef::wall_artificial_viscosity`), since there it acts as a wall
+//! friction.
 
 use crate::force::NonPressureForce;
 use crate::math::Vec2;
@@ -24,13 +27,14 @@ impl NonPressureForce for Monaghan1992 {
 
     fn accumulate(&self, sim: &Sim, acc: &mut [Vec2]) {
         let p = &sim.params;
-        if p.artificial_viscosity == 0.0 {
+        if p.artificial_viscosity == 0.0 && p.wall_artificial_viscosity == 0.0 {
             return;
         }
         let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
         let (bx, bv, psi) = (&sim.boundary.x, &sim.boundary.v, &sim.boundary.psi);
         let m = sim.fluid.mass;
         let k = p.artificial_viscosity * p.sound_speed * p.h;
+        let kw = p.wall_artificial_viscosity * p.sound_speed * p.h;
         let eta2 = 0.01 * p.h * p.h;
         let rho0 = p.rest_density;
         let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
@@ -49,7 +53,7 @@ impl NonPressureForce for Monaghan1992 {
             for (b, g) in bl.of(i) {
                 let d = xi - at(bx, b);
                 let vd = (vi - at(bv, b)).dot(d).min(0.0);
-                let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (ri + rho0));
+                let pi = -kw * vd / ((d.length_squared() + eta2) * 0.5 * (ri + rho0));
                 s -= g * (at(psi, b) * pi);
             }
             *a += s;
@@ -59,7 +63,7 @@ impl NonPressureForce for Monaghan1992 {
     /// The boundary term of the loop above for the one pair (i, b).
     fn boundary_acceleration(&self, sim: &Sim, i: usize, b: usize, g: Vec2) -> Vec2 {
         let p = &sim.params;
-        if p.artificial_viscosity == 0.0 {
+        if p.wall_artificial_viscosity == 0.0 {
             return Vec2::ZERO;
         }
         let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
@@ -69,7 +73,7 @@ impl NonPressureForce for Monaghan1992 {
         if vd >= 0.0 {
             return Vec2::ZERO;
         }
-        let k = p.artificial_viscosity * p.sound_speed * p.h;
+        let k = p.wall_artificial_viscosity * p.sound_speed * p.h;
         let eta2 = 0.01 * p.h * p.h;
         let pi = -k * vd / ((d.length_squared() + eta2) * 0.5 * (rho[i] + p.rest_density));
         g * -(bd.psi[b] * pi)
