@@ -212,6 +212,8 @@ fn bad_bodies_are_refused_with_the_field_named() {
     let mut d = base();
     d.bodies[0].shape = BodyShapeDef::Ball { radius: 0.015 };
     assert_eq!(refused(&d), "bodies[0].shape.ball.radius");
+    // A concave polygon whose notch leaves it 0.02 m thick (under 4
+    // spacings, 0.04 m).
     let mut d = base();
     d.bodies[0].shape = BodyShapeDef::Polygon {
         vertices: vec![[0.0, 0.0], [0.1, 0.0], [0.05, 0.02], [0.1, 0.1], [0.0, 0.1]],

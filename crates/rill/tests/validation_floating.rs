@@ -221,3 +221,93 @@ fn box_of_density_1500_sinks_to_the_floor_and_stays() {
         x_hi - x_lo
     );
 }
+
+/// A concave body: a U-shaped hull 0.8 m wide and 0.4 m high with walls and
+/// floor 0.1 m thick (area 0.14 m²), of density 800 (112 kg per metre of
+/// depth), its hold dry. Archimedes counts everything under the waterline
+/// that is not water, the empty hold included: the hull floats upright
+/// with a draft of 112 / (1000 × 0.8) = 0.14 m, 0.04 m up the hold, its
+/// rim 0.26 m above the water. (Its own area under water is then 0.088 m²,
+/// a submerged fraction of 0.63, not the 0.8 of a solid body.)
+#[test]
+fn u_shaped_hull_of_density_800_floats_on_its_hold() {
+    let hull = vec![
+        [-0.4, -0.2],
+        [0.4, -0.2],
+        [0.4, 0.2],
+        [0.3, 0.2],
+        [0.3, -0.1],
+        [-0.3, -0.1],
+        [-0.3, 0.2],
+        [-0.4, 0.2],
+    ];
+    let draft: f32 = 0.14;
+    let mut def = floating(0.8, 0.4, 800.0);
+    def.bodies[0].shape = rill::BodyShapeDef::Polygon { vertices: hull };
+    // The vertices' frame (the body's `position`) is 0.2 m above the
+    // bottom; start the bottom at the expected draft, with the water
+    // beside and under the hull and none in its hold.
+    def.bodies[0].position = [0.5 * TANK_W, DEPTH - draft + 0.2];
+    let (x0, x1) = (0.5 * TANK_W - 0.4, 0.5 * TANK_W + 0.4);
+    def.blocks = vec![
+        BlockDef {
+            min: [0.0, 0.0],
+            max: [x0, DEPTH],
+        },
+        BlockDef {
+            min: [x1, 0.0],
+            max: [TANK_W, DEPTH],
+        },
+        BlockDef {
+            min: [x0, 0.0],
+            max: [x1, DEPTH - draft],
+        },
+    ];
+    let mut w = World::new(&def).unwrap();
+    let (mut drafts, mut angles, mut hold, mut inside) = (Vec::new(), Vec::new(), 0, 0);
+    let seconds = 5.0;
+    while w.time() < seconds - 1e-9 {
+        w.step_frame();
+        let b = &w.bodies()[0];
+        let o = b.world_outline();
+        // The hold: the outline's vertices 3..=6 (the inner corners).
+        let cavity = [o[3], o[4], o[5], o[6]];
+        inside = inside.max(w.fluid().x.iter().filter(|&&p| b.contains(p)).count());
+        hold = hold.max(
+            w.fluid()
+                .x
+                .iter()
+                .filter(|&&p| rill::geometry::point_in_polygon(p, &cavity))
+                .count(),
+        );
+        if w.time() > seconds - 1.0 {
+            // The bottom's depth under the waterline beside the hull.
+            let bottom = 0.5 * (o[0].y + o[1].y);
+            drafts.push((measure::waterline(&w, 0).unwrap() - bottom) as f64);
+            angles.push(b.state.angle as f64);
+        }
+    }
+    let n = drafts.len() as f64;
+    let d = drafts.iter().sum::<f64>() / n;
+    let angle = angles.iter().sum::<f64>() / n;
+    eprintln!(
+        "U hull, 800 kg/m³: mass {:.2} kg/m (expected 112), draft {d:.4} m (expected {draft}), angle {:.2}°, particles in the hold {hold}, inside {inside}",
+        w.bodies()[0].mass.mass,
+        angle.to_degrees()
+    );
+    assert!(
+        (w.bodies()[0].mass.mass - 112.0).abs() < 0.01,
+        "mass of the triangulated hull"
+    );
+    assert_eq!(inside, 0, "fluid particles inside the hull");
+    assert_eq!(hold, 0, "liquid got into the hold");
+    assert!(
+        (d / draft as f64 - 1.0).abs() <= 0.05,
+        "draft {d:.4} m, expected {draft} m ± 5 %"
+    );
+    assert!(
+        angle.abs() < 5f64.to_radians(),
+        "the hull heeled over: {:.1}°",
+        angle.to_degrees()
+    );
+}

@@ -31,9 +31,11 @@ pub enum BodyShapeDef {
     Box { width: Real, height: Real },
     /// A disc; radius at least 2 spacings (a diameter of 4) and at most 50 m.
     Ball { radius: Real },
-    /// A convex polygon, vertices in the local frame (either winding), m;
-    /// 3 to 64 vertices, at least 4 spacings wide in every direction. The
-    /// body's position is that of its centroid (see [`BodyDef::position`]).
+    /// A simple polygon, convex or not (a boat's hull, an L), vertices in
+    /// the local frame (either winding), m; 3 to 64 vertices. A convex one
+    /// is at least 4 spacings wide in every direction; a concave one at
+    /// least 4 spacings thick everywhere ([`min_thickness`]). The body's
+    /// position is that of its centroid (see [`BodyDef::position`]).
     Polygon { vertices: Vec<[Real; 2]> },
 }
 
@@ -220,15 +222,16 @@ impl BodyDef {
                 }
                 let v: Vec<Vec2> = vertices.iter().map(|p| Vec2::new(p[0], p[1])).collect();
                 outline_segments(&v, true).map_err(|e| err(&f, e.to_string()))?;
-                if !is_convex(&v) {
-                    return Err(err(&f, "the polygon must be convex"));
-                }
-                let w = min_width(&v);
+                let (w, what) = if is_convex(&v) {
+                    (min_width(&v), "across at its narrowest")
+                } else {
+                    (min_thickness(&v), "thick at its thinnest")
+                };
                 if w < min {
                     return Err(err(
                         &f,
                         format!(
-                            "the polygon is {w:.4} m across at its narrowest, less than {MIN_BODY_SPACINGS} particle spacings ({min} m)"
+                            "the polygon is {w:.4} m {what}, less than {MIN_BODY_SPACINGS} particle spacings ({min} m)"
                         ),
                     ));
                 }
@@ -357,6 +360,83 @@ pub fn min_width(v: &[Vec2]) -> Real {
     best
 }
 
+/// Thinnest part of a simple polygon (either winding), m: the least
+/// distance, through the polygon, from a vertex to an edge it faces (its
+/// foot on the edge, the way between them inside). A U-shaped hull's is
+/// the thickness of its walls and floor; a convex polygon's is at least
+/// its [`min_width`].
+pub fn min_thickness(v: &[Vec2]) -> Real {
+    let n = v.len();
+    let ccw = crate::geometry::signed_area(v) > 0.0;
+    let mut best = Real::INFINITY;
+    for i in 0..n {
+        let (a, b) = (v[i], v[(i + 1) % n]);
+        let d = b - a;
+        let l2 = d.length_squared();
+        if l2 == 0.0 {
+            continue;
+        }
+        // Inward normal: left of a→b for a counter-clockwise polygon.
+        let inward = if ccw { d.perp() } else { -d.perp() } * (1.0 / l2.sqrt());
+        for (j, &p) in v.iter().enumerate() {
+            if j == i || j == (i + 1) % n {
+                continue;
+            }
+            let t = (p - a).dot(d) / l2;
+            let depth = (p - a).dot(inward);
+            if !(0.0..=1.0).contains(&t) || depth <= 0.0 || depth >= best {
+                continue;
+            }
+            let foot = a + d * t;
+            if crate::geometry::point_in_polygon((foot + p) * 0.5, v) {
+                best = depth;
+            }
+        }
+    }
+    best
+}
+
+/// Triangles of a simple polygon by ear clipping, as vertex indices
+/// (counter-clockwise), for a rigid-body engine that wants convex parts.
+/// Exact (the triangles cover the polygon and nothing else), so mass and
+/// inertia come out as the polygon's. Empty for a degenerate polygon.
+pub fn triangulate(v: &[Vec2]) -> Vec<[usize; 3]> {
+    let mut idx: Vec<usize> = (0..v.len()).collect();
+    if crate::geometry::signed_area(v) < 0.0 {
+        idx.reverse();
+    }
+    let p = |k: usize| (v[k].x as f64, v[k].y as f64);
+    let cross = |a: usize, b: usize, c: usize| {
+        let ((ax, ay), (bx, by), (cx, cy)) = (p(a), p(b), p(c));
+        (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    };
+    let mut out = Vec::with_capacity(v.len().saturating_sub(2));
+    while idx.len() > 3 {
+        let m = idx.len();
+        let ear = (0..m).find(|&k| {
+            let (a, b, c) = (idx[(k + m - 1) % m], idx[k], idx[(k + 1) % m]);
+            cross(a, b, c) > 0.0
+                && idx.iter().all(|&q| {
+                    q == a
+                        || q == b
+                        || q == c
+                        || cross(a, b, q) < 0.0
+                        || cross(b, c, q) < 0.0
+                        || cross(c, a, q) < 0.0
+                })
+        });
+        let Some(k) = ear else {
+            return Vec::new();
+        };
+        out.push([idx[(k + m - 1) % m], idx[k], idx[(k + 1) % m]]);
+        idx.remove(k);
+    }
+    if idx.len() == 3 && cross(idx[0], idx[1], idx[2]) > 0.0 {
+        out.push([idx[0], idx[1], idx[2]]);
+    }
+    out
+}
+
 /// Checks a scene's bodies: each one's fields, and that it starts inside a
 /// closed container, clear of the walls and of the other bodies.
 pub fn validate_bodies(scene: &crate::def::SceneDef) -> Result<(), DefError> {
@@ -395,4 +475,87 @@ pub fn validate_bodies(scene: &crate::def::SceneDef) -> Result<(), DefError> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(p: &[[Real; 2]]) -> Vec<Vec2> {
+        p.iter().map(|q| Vec2::new(q[0], q[1])).collect()
+    }
+
+    /// A U: 0.4 × 0.2 with walls and floor 0.05 thick, counter-clockwise.
+    fn hull() -> Vec<Vec2> {
+        v(&[
+            [-0.2, -0.1],
+            [0.2, -0.1],
+            [0.2, 0.1],
+            [0.15, 0.1],
+            [0.15, -0.05],
+            [-0.15, -0.05],
+            [-0.15, 0.1],
+            [-0.2, 0.1],
+        ])
+    }
+
+    #[test]
+    fn triangles_cover_a_concave_polygon_exactly() {
+        for mut p in [hull(), v(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])] {
+            for _ in 0..2 {
+                let tris = triangulate(&p);
+                assert_eq!(tris.len(), p.len() - 2);
+                let sum: Real = tris
+                    .iter()
+                    .map(|t| crate::geometry::signed_area(&[p[t[0]], p[t[1]], p[t[2]]]))
+                    .sum();
+                let area = crate::geometry::signed_area(&p).abs();
+                // Every triangle counter-clockwise, together the polygon.
+                assert!(tris
+                    .iter()
+                    .all(|t| crate::geometry::signed_area(&[p[t[0]], p[t[1]], p[t[2]]]) > 0.0));
+                assert!((sum - area).abs() < 1e-6 * area, "{sum} vs {area}");
+                p.reverse();
+            }
+        }
+    }
+
+    #[test]
+    fn thickness_of_a_hull_is_its_walls() {
+        let t = min_thickness(&hull());
+        assert!((t - 0.05).abs() < 1e-6, "{t}");
+        let mut h = hull();
+        h.reverse();
+        assert!((min_thickness(&h) - 0.05).abs() < 1e-6);
+        // A gap outside the polygon does not count: an L's arm 0.3 from
+        // its other arm's tip across empty space is 0.1 thick.
+        let l = v(&[
+            [0.0, 0.0],
+            [0.4, 0.0],
+            [0.4, 0.1],
+            [0.1, 0.1],
+            [0.1, 0.4],
+            [0.0, 0.4],
+        ]);
+        assert!(
+            (min_thickness(&l) - 0.1).abs() < 1e-6,
+            "{}",
+            min_thickness(&l)
+        );
+    }
+
+    #[test]
+    fn concave_bodies_are_checked_for_thickness() {
+        let d = |vertices: Vec<[Real; 2]>| BodyDef {
+            shape: BodyShapeDef::Polygon { vertices },
+            ..BodyDef::boxed(1.0, 1.0, 500.0, [0.0, 0.0])
+        };
+        let u: Vec<[Real; 2]> = hull().iter().map(|p| [p.x, p.y]).collect();
+        // 0.05 m walls: fine at 1 cm spacing (4 spacings: 0.04 m), too
+        // thin at 2 cm (0.08 m), refused with the thinnest part named.
+        assert!(d(u.clone()).validate("bodies[0]", 0.01).is_ok());
+        let e = d(u).validate("bodies[0]", 0.02).unwrap_err();
+        assert_eq!(e.field, "bodies[0].shape.polygon.vertices");
+        assert!(e.message.contains("thick at its thinnest"), "{}", e.message);
+    }
 }

@@ -2,7 +2,8 @@
 //! outside this file.
 //!
 //! Bodies are dynamic rigid bodies with one collider of their exact shape
-//! (cuboid, ball or convex polygon) and the body's density per unit area,
+//! (cuboid, ball, convex polygon, or a concave polygon as a compound of its
+//! triangles) and the body's density per unit area,
 //! so rapier computes mass and inertia; they never sleep (the liquid's
 //! force changes every substep) and use continuous collision detection
 //! against fast impacts. Container walls are kinematic bodies carrying a
@@ -10,7 +11,7 @@
 //! container's pose each step, so bodies rest on floors, slide down ramps
 //! and are pushed by tilting walls.
 
-use super::def::{BodyDef, BodyShapeDef};
+use super::def::{is_convex, triangulate, BodyDef, BodyShapeDef};
 use super::engine::{BodyState, MassProperties, RigidEngine};
 use crate::container::Pose;
 use crate::geometry::Segment;
@@ -125,12 +126,27 @@ impl RigidEngine for Rapier {
                 r::ColliderBuilder::cuboid(0.5 * width, 0.5 * height)
             }
             BodyShapeDef::Ball { radius } => r::ColliderBuilder::ball(*radius),
-            BodyShapeDef::Polygon { .. } => {
+            BodyShapeDef::Polygon { .. } if is_convex(outline) => {
                 let pts: Vec<r::Vector> = outline.iter().map(|p| v(*p)).collect();
                 // Validated convex with a positive width: the hull exists.
                 r::ColliderBuilder::convex_polyline(pts.clone())
                     .or_else(|| r::ColliderBuilder::convex_hull(&pts))
                     .unwrap_or_else(|| r::ColliderBuilder::ball(1e-3))
+            }
+            BodyShapeDef::Polygon { .. } => {
+                // Concave: a compound of its ear-clipped triangles, exact,
+                // so rapier's mass and inertia are the polygon's (an
+                // approximate convex decomposition would cover part of a
+                // hull's hollow).
+                let parts: Vec<(r::Pose, r::SharedShape)> = triangulate(outline)
+                    .into_iter()
+                    .map(|[a, b, c]| {
+                        let t =
+                            r::SharedShape::triangle(v(outline[a]), v(outline[b]), v(outline[c]));
+                        (r::Pose::IDENTITY, t)
+                    })
+                    .collect();
+                r::ColliderBuilder::compound(parts)
             }
         };
         let c = builder
