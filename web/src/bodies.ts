@@ -3,7 +3,7 @@
 // protocol.ts) read into objects, their outlines in the world for drawing
 // and for finding the body under the pointer.
 
-import { bodyDensity, PLANK_ASPECT } from './params';
+import { BOAT_HEIGHT, BOAT_WALL, bodyDensity, PLANK_ASPECT } from './params';
 import type { MaterialKind, Params } from './params';
 import { BODY_FLOATS } from './protocol';
 import type { BodyDrop, BodyShape, BodyShapeMsg } from './protocol';
@@ -20,7 +20,27 @@ export function bodyShape(p: Params): BodyShapeMsg {
       return { ball: { radius: 0.5 * s } };
     case 'plank':
       return { box: { width: s, height: s / PLANK_ASPECT } };
+    case 'boat':
+      return { polygon: { vertices: boatHull(s) } };
   }
+}
+
+/** A U-shaped hull `length` m long, counter-clockwise about the middle of
+ * its bounding box (see BOAT_HEIGHT, BOAT_WALL). */
+export function boatHull(length: number): [number, number][] {
+  const a = 0.5 * length;
+  const b = 0.5 * BOAT_HEIGHT * length;
+  const t = BOAT_WALL * length;
+  return [
+    [-a, -b],
+    [a, -b],
+    [a, b],
+    [a - t, b],
+    [a - t, -b + t],
+    [-a + t, -b + t],
+    [-a + t, b],
+    [-a, b],
+  ];
 }
 
 /** The body a drop at `at` (world, m) makes. */
@@ -31,7 +51,11 @@ export function bodyDrop(p: Params, at: Point): BodyDrop {
 /** Narrowest width of a body's shape, m (the engine refuses one under 4
  * particle spacings). */
 export function narrowest(s: BodyShapeMsg): number {
-  return 'box' in s ? Math.min(s.box.width, s.box.height) : 2 * s.ball.radius;
+  if ('box' in s) return Math.min(s.box.width, s.box.height);
+  if ('ball' in s) return 2 * s.ball.radius;
+  // The app's only polygon is the boat: its walls are its thinnest part.
+  const xs = s.polygon.vertices.map((p) => p[0]);
+  return BOAT_WALL * (Math.max(...xs) - Math.min(...xs));
 }
 
 /** One body as a frame shows it. */

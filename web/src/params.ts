@@ -8,7 +8,7 @@ export type ViewKind = 'surface' | 'particles';
 export type ColourKind = 'depth' | 'speed';
 /** What a click on the canvas (away from a body) does. */
 export type ToolKind = 'burst' | 'drop';
-export type BodyShapeKind = 'box' | 'ball' | 'plank';
+export type BodyShapeKind = 'box' | 'ball' | 'plank' | 'boat';
 export type MaterialKind = 'wood' | 'ice' | 'aluminium' | 'custom';
 
 export interface Params {
@@ -109,6 +109,11 @@ export const MATERIAL_DENSITY: Readonly<Record<Exclude<MaterialKind, 'custom'>, 
 
 /** A plank is a box this many times as long as it is thick. */
 export const PLANK_ASPECT = 4;
+/** A boat's hull: a U as long as the body size, BOAT_HEIGHT of it high,
+ * with walls and floor BOAT_WALL of it thick (the engine wants 4 particle
+ * spacings of wall: a 0.4 m boat at 10,000 particles). */
+export const BOAT_HEIGHT = 0.4;
+export const BOAT_WALL = 0.125;
 
 export const PARAMS: ParamSpecs = {
   container: {
@@ -408,11 +413,14 @@ export const PARAMS: ParamSpecs = {
     kind: 'choice',
     label: 'Body shape',
     effect: 'tool',
-    help: `Shape of the next body dropped: a square box, a ball, or a plank (a box ${String(PLANK_ASPECT)}× as long as thick)`,
+    help:
+      `Shape of the next body dropped: a square box, a ball, a plank (a box ${String(PLANK_ASPECT)}× as long as thick), ` +
+      `or a boat (a hollow U-shaped hull, walls ${String(100 * BOAT_WALL)} % of its length thick: it floats on its empty hold until water gets in)`,
     options: [
       { value: 'box', label: 'box (square)' },
       { value: 'ball', label: 'ball' },
       { value: 'plank', label: `plank (${String(PLANK_ASPECT)}:1)` },
+      { value: 'boat', label: 'boat (hollow hull)' },
     ],
     default: 'box',
   },

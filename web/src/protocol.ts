@@ -12,7 +12,10 @@ import type { MaterialKind } from './params';
 export const BODY_FLOATS = 10;
 
 /** A body's shape as a scene's `bodies` entry names it, m. */
-export type BodyShapeMsg = { box: { width: number; height: number } } | { ball: { radius: number } };
+export type BodyShapeMsg =
+  | { box: { width: number; height: number } }
+  | { ball: { radius: number } }
+  | { polygon: { vertices: [number, number][] } };
 
 /** A body to drop: the fields of a scene `bodies` entry, and its material
  * (for its colour; the engine needs only the density). */
@@ -282,6 +285,10 @@ function isBodyShape(x: unknown): x is BodyShapeMsg {
   if (keys.length !== 1) return false;
   if (isRecord(x.box)) return isNum(x.box.width) && isNum(x.box.height);
   if (isRecord(x.ball)) return isNum(x.ball.radius);
+  if (isRecord(x.polygon)) {
+    const v = x.polygon.vertices;
+    return Array.isArray(v) && v.every((p) => Array.isArray(p) && p.length === 2 && p.every(isNum));
+  }
   return false;
 }
 

@@ -217,6 +217,8 @@ pub const FILL_COLUMN_SPACINGS: Real = 2.0;
 /// liquid (half a spacing above its centre). The level is the median over
 /// the columns that hold liquid: droplets are not part of the main body,
 /// and a splash or the falling jet raises a few columns, not the median.
+/// Columns under a floating body are left out (the liquid there ends at
+/// its hull), unless all are.
 /// `None` when the container holds no liquid.
 pub fn fill_level(w: &World, index: usize, body: &[bool]) -> Option<Real> {
     let c = w.containers().get(index)?;
@@ -243,7 +245,33 @@ pub fn fill_level(w: &World, index: usize, body: &[bool]) -> Option<Real> {
         let k = (((p.dot(across) - u0) / col) as usize).min(n - 1);
         top[k] = top[k].max(p.dot(up));
     }
-    let mut heights: Vec<Real> = top.into_iter().filter(|&t| t > Real::MIN).collect();
+    // Columns under or over a body: the liquid there ends at the body's
+    // hull, not at the free surface (a boat covering most of the tank would
+    // otherwise give the level of its bottom). Left out unless every
+    // column with liquid is covered.
+    let covered: Vec<bool> = (0..n)
+        .map(|k| {
+            let (a, b) = (u0 + k as Real * col, u0 + (k + 1) as Real * col);
+            w.bodies().iter().any(|bd| {
+                let (lo, hi) = bd
+                    .world_outline()
+                    .iter()
+                    .fold((Real::MAX, Real::MIN), |(l, h), p| {
+                        (l.min(p.dot(across)), h.max(p.dot(across)))
+                    });
+                lo < b && hi > a
+            })
+        })
+        .collect();
+    let open: Vec<Real> = (0..n)
+        .filter(|&k| !covered[k] && top[k] > Real::MIN)
+        .map(|k| top[k])
+        .collect();
+    let mut heights: Vec<Real> = if open.is_empty() {
+        top.into_iter().filter(|&t| t > Real::MIN).collect()
+    } else {
+        open
+    };
     if heights.is_empty() {
         return None;
     }

@@ -305,3 +305,34 @@ fn a_burst_over_a_body_fills_around_it() {
     assert!(added > 100, "added {added}");
     assert_eq!(inside_bodies(&w), 0, "a burst put liquid inside the ball");
 }
+
+/// Regression: the fill level under a wide floating body read the body's
+/// bottom, not the free surface beside it (the app's boat, covering most of
+/// the tank, put the level 0.03 m low). With the liquid at rest, the level
+/// is the liquid's area plus the body's submerged area (its mass over ρ,
+/// by Archimedes) over the tank's width.
+#[test]
+fn the_fill_level_beside_a_wide_floating_box_is_the_free_surface() {
+    let dx = 0.01;
+    let mut def = tank(dx, 0.6, 0.5, 0.2);
+    // 0.4 m × 0.1 m at 500 kg/m³, started half under: a 0.05 m draft.
+    def.bodies.push(BodyDef::boxed(0.4, 0.1, 500.0, [0.3, 0.2]));
+    let mut w = World::new(&def).unwrap();
+    let mut levels = Vec::new();
+    while w.time() < 4.0 - 1e-9 {
+        w.step_frame();
+        if w.time() > 3.0 {
+            let body = rill::measure::main_body(&w, 2.0 * dx);
+            levels.push(rill::measure::fill_level(&w, 0, &body).unwrap() as f64);
+        }
+    }
+    let level = levels.iter().sum::<f64>() / levels.len() as f64;
+    let n = w.particle_count() as f64;
+    let expected = (n * (dx * dx) as f64 + 0.5 * 0.4 * 0.1) / 0.6;
+    eprintln!("fill level {level:.4} m, expected {expected:.4} m");
+    // Within 1.5 spacings, as for the containers' levels (containers.rs).
+    assert!(
+        (level - expected).abs() <= 1.5 * dx as f64,
+        "fill level {level:.4} m vs {expected:.4} m"
+    );
+}

@@ -3,6 +3,7 @@
 // and a button that clears them all. Each value has a data-body-readout
 // name (the end-to-end tests read them as a person would).
 
+import { BOAT_WALL } from '../params';
 import { MATERIAL_COLOUR, speedOf } from '../bodies';
 import type { BodyView } from '../bodies';
 
@@ -84,7 +85,9 @@ export class BodyPanel {
 
   /** The smallest body the engine takes at this resolution, m. */
   setMinimum(min: number): void {
-    this.hint.textContent = `Smallest body: 4 particle spacings = ${(min * 1000).toFixed(0)} mm across (a plank's thickness counts).`;
+    this.hint.textContent =
+      `Smallest body: 4 particle spacings = ${(min * 1000).toFixed(0)} mm across (a plank's thickness counts; ` +
+      `a boat's walls, ${String(100 * BOAT_WALL)} % of its length, so a boat of ${(min / BOAT_WALL).toFixed(2)} m or more).`;
   }
 
   /** Shows the bodies and the readouts of `shown` (selected or hovered). */

@@ -721,6 +721,35 @@ void describe('Liquid Pour Simulator', () => {
     assert.deepEqual(errors, []);
     await page.close();
   });
+  void it('drops a boat (a concave hull) that floats upright on its empty hold', LONG, async () => {
+    // 0.24 m boat, walls 0.03 m (5.5 spacings at 4,000 particles), of wood:
+    // 6.7 kg/m, so by Archimedes (the empty hold counts) a draft of
+    // 6.7 / (1000 × 0.24) = 0.028 m, its centre about 0.16 m up with the
+    // water 0.16 m deep.
+    const { page, errors } = await open('?fill=40&pour=0&maxParticles=4000&tool=drop&bodyShape=boat&bodySize=0.24');
+    await pause(page);
+    const [cx, cy] = await toClient(page, 0, 0.3);
+    await page.mouse.click(cx, cy);
+    await page.waitForFunction(() => window.rill?.bodies().length === 1, null, { timeout: 30_000 });
+    await page.getByRole('button', { name: 'Play' }).click();
+    const t0 = (await state(page)).time;
+    await simUntil(page, t0 + 2);
+    let low = Infinity;
+    let tilt = 0;
+    for (let k = 1; k <= 5; k++) {
+      await simUntil(page, t0 + 2 + 0.1 * k);
+      const [boat] = await page.evaluate(() => window.rill?.bodies() ?? []);
+      assert.ok(boat !== undefined);
+      low = Math.min(low, boat.y);
+      tilt = Math.max(tilt, Math.abs(boat.angle));
+    }
+    console.log(`boat (wood, 0.24 m): lowest centre ${low.toFixed(4)} m, largest tilt ${((tilt * 180) / Math.PI).toFixed(1)}°`);
+    // Afloat (sunk, its centre would be 0.03 m up) and upright.
+    assert.ok(low > 0.12, `boat centre down to ${low} m`);
+    assert.ok(tilt < (15 * Math.PI) / 180, `boat tilted ${tilt} rad`);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
   void it('drops bodies: refuses one into the liquid or too small with the reason; wood floats, aluminium sinks', LONG, async () => {
     // Water 0.16 m deep in the 0.3 m × 0.4 m box (floor at y = 0), nozzle
     // off; clicks drop 0.08 m boxes.

@@ -23,7 +23,7 @@ describe('body parameters', () => {
     expect(PARAMS.bodyMaterial.options.map((o) => o.value)).toEqual(['wood', 'ice', 'aluminium', 'custom']);
     // BodyDef::validate: density in [1, 20000] kg/m³.
     expect([PARAMS.bodyDensity.min, PARAMS.bodyDensity.max, PARAMS.bodyDensity.unit]).toEqual([1, 20000, 'kg/m³']);
-    expect(PARAMS.bodyShape.options.map((o) => o.value)).toEqual(['box', 'ball', 'plank']);
+    expect(PARAMS.bodyShape.options.map((o) => o.value)).toEqual(['box', 'ball', 'plank', 'boat']);
     expect(PARAMS.tool.options.map((o) => o.value)).toEqual(['burst', 'drop']);
     // Clicks keep making bursts unless the tool is switched.
     expect(defaults().tool).toBe('burst');
@@ -75,6 +75,25 @@ describe('the body a drop makes', () => {
     expect(plank).toEqual({ box: { width: 0.2, height: 0.2 / PLANK_ASPECT } });
     expect(narrowest(plank)).toBeCloseTo(0.05, 12);
     expect(narrowest({ ball: { radius: 0.03 } })).toBeCloseTo(0.06, 12);
+  });
+
+  it('is a boat: a U-shaped hull, counter-clockwise, with walls an eighth of its length thick', () => {
+    const boat = bodyDrop({ ...d, bodyShape: 'boat', bodySize: 0.4 }, [0.1, 0.3]);
+    expect('polygon' in boat.shape).toBe(true);
+    const v = 'polygon' in boat.shape ? boat.shape.polygon.vertices : [];
+    expect(v).toHaveLength(8);
+    // Shoelace: outer 0.4 × 0.16 less the hold 0.3 × 0.11, positive (CCW).
+    let area = 0;
+    v.forEach((p, i) => {
+      const q = v[(i + 1) % v.length] ?? p;
+      area += 0.5 * (p[0] * q[1] - q[0] * p[1]);
+    });
+    expect(area).toBeCloseTo(0.4 * 0.16 - 0.3 * 0.11, 12);
+    expect(narrowest(boat.shape)).toBeCloseTo(0.05, 12);
+    expect(isToWorker({ type: 'dropBody', requestId: 2, body: boat })).toBe(true);
+    // A malformed polygon is not a valid message.
+    const bad = { ...boat, shape: { polygon: { vertices: [[0, 0], [1]] } } };
+    expect(isToWorker({ type: 'dropBody', requestId: 3, body: bad })).toBe(false);
   });
 
   it('is where the click was, with the material and its density, and a valid message', () => {
