@@ -287,7 +287,13 @@ function isBodyShape(x: unknown): x is BodyShapeMsg {
   if (isRecord(x.ball)) return isNum(x.ball.radius);
   if (isRecord(x.polygon)) {
     const v = x.polygon.vertices;
-    return Array.isArray(v) && v.every((p) => Array.isArray(p) && p.length === 2 && p.every(isNum));
+    // 3 to 64 vertices, as the engine takes (its bodies/def.rs).
+    return (
+      Array.isArray(v) &&
+      v.length >= 3 &&
+      v.length <= 64 &&
+      v.every((p) => Array.isArray(p) && p.length === 2 && p.every(isNum))
+    );
   }
   return false;
 }
