@@ -112,6 +112,20 @@ impl Handle {
         }
     }
 
+    /// Index of closed container `index`, or an error naming it: `what`
+    /// (a readout) is measured in closed containers only.
+    fn closed_container(&self, index: u32, what: &str) -> Result<usize, DefError> {
+        let i = self.container(index)?;
+        if self.world.containers()[i].closed {
+            Ok(i)
+        } else {
+            Err(DefError {
+                field: format!("containers[{i}]"),
+                message: format!("is an open outline: {what} is measured in closed containers"),
+            })
+        }
+    }
+
     /// Sets the readout values; returns 1.
     fn put(&mut self, values: impl IntoIterator<Item = f64>) -> i32 {
         self.out.clear();
@@ -718,16 +732,10 @@ pub unsafe extern "C" fn rill_fill_level(h: *mut Handle, index: u32) -> i32 {
     let Some(h) = (unsafe { handle(h) }) else {
         return 0;
     };
-    let i = match h.container(index) {
+    let i = match h.closed_container(index, "the fill level") {
         Ok(i) => i,
         Err(e) => return fail(&e),
     };
-    if !h.world.containers()[i].closed {
-        return fail(&DefError {
-            field: format!("containers[{i}]"),
-            message: "is an open outline: the fill level is measured in closed containers".into(),
-        });
-    }
     let body = measure::main_body(&h.world, 2.0 * h.world.params().spacing);
     let level = measure::fill_level(&h.world, i, &body);
     h.put([level.map_or(f64::NAN, |l| l as f64)])
@@ -743,16 +751,10 @@ pub unsafe extern "C" fn rill_liquid_volume(h: *mut Handle, index: u32) -> i32 {
     let Some(h) = (unsafe { handle(h) }) else {
         return 0;
     };
-    let i = match h.container(index) {
+    let i = match h.closed_container(index, "liquid volume") {
         Ok(i) => i,
         Err(e) => return fail(&e),
     };
-    if !h.world.containers()[i].closed {
-        return fail(&DefError {
-            field: format!("containers[{i}]"),
-            message: "is an open outline: liquid volume is measured in closed containers".into(),
-        });
-    }
     let v = measure::liquid_volume(&h.world, i);
     h.put([v as f64])
 }

@@ -249,18 +249,15 @@ pub fn fill_level(w: &World, index: usize, body: &[bool]) -> Option<Real> {
     // hull, not at the free surface (a boat covering most of the tank would
     // otherwise give the level of its bottom). Left out unless every
     // column with liquid is covered.
+    let spans: Vec<(Real, Real)> = w
+        .bodies()
+        .iter()
+        .map(|bd| crate::bodies::measure::extent(&bd.world_outline(), across))
+        .collect();
     let covered: Vec<bool> = (0..n)
         .map(|k| {
             let (a, b) = (u0 + k as Real * col, u0 + (k + 1) as Real * col);
-            w.bodies().iter().any(|bd| {
-                let (lo, hi) = bd
-                    .world_outline()
-                    .iter()
-                    .fold((Real::MAX, Real::MIN), |(l, h), p| {
-                        (l.min(p.dot(across)), h.max(p.dot(across)))
-                    });
-                lo < b && hi > a
-            })
+            spans.iter().any(|&(lo, hi)| lo < b && hi > a)
         })
         .collect();
     let open: Vec<Real> = (0..n)

@@ -6,6 +6,7 @@
 // view made before; so views are made fresh on each read and never kept.
 
 import { BODY_FLOATS } from '../protocol';
+import type { PoseMsg } from '../protocol';
 
 /** The module's exports, as crates/rill-wasm/src/lib.rs declares them
  * (pointers are byte offsets into `memory`). */
@@ -136,18 +137,6 @@ const FUNCTIONS = [
   'rill_last_error_len',
 ] as const satisfies readonly (keyof RillExports)[];
 
-/** A container's pose: where it is and where it is turning or growing to. */
-export interface ContainerPose {
-  /** Centre, m. */
-  x: number;
-  y: number;
-  /** Degrees, counter-clockwise. */
-  tilt: number;
-  scale: number;
-  targetTilt: number;
-  targetScale: number;
-  moving: boolean;
-}
 
 export interface Outlet {
   /** Centre, local frame, m. */
@@ -371,7 +360,8 @@ export class World {
   setContainerPose(index: number, tiltDeg: number, scale: number): void {
     this.ok(this.engine.call((x) => x.rill_set_container_pose(this.h, index, tiltDeg, scale)));
   }
-  containerPose(index: number): ContainerPose {
+  /** A container's pose: where it is and where it is turning or growing to. */
+  containerPose(index: number): PoseMsg {
     const [x = 0, y = 0, tilt = 0, scale = 1, targetTilt = 0, targetScale = 1, moving = 0] = this.readout((e) =>
       e.rill_container_pose(this.h, index),
     );

@@ -37,17 +37,12 @@ pub fn waterline(w: &World, k: usize) -> Option<Real> {
     let dx = w.params().spacing;
     let up = up(w);
     let across = up.perp();
-    let extent = |o: &[Vec2]| {
-        o.iter().fold((Real::MAX, Real::MIN), |(a, c), p| {
-            (a.min(p.dot(across)), c.max(p.dot(across)))
-        })
-    };
-    let (u0, u1) = extent(&b.world_outline());
+    let (u0, u1) = extent(&b.world_outline(), across);
     let others: Vec<(Real, Real)> = bodies
         .iter()
         .enumerate()
         .filter(|&(j, _)| j != k)
-        .map(|(_, o)| extent(&o.world_outline()))
+        .map(|(_, o)| extent(&o.world_outline(), across))
         .collect();
     let col = WATERLINE_COLUMN_SPACINGS * dx;
     let n = (WATERLINE_REACH_SPACINGS / WATERLINE_COLUMN_SPACINGS).round() as usize;
@@ -101,6 +96,13 @@ pub fn waterline(w: &World, k: usize) -> Option<Real> {
         levels[m / 2]
     } else {
         0.5 * (levels[m / 2 - 1] + levels[m / 2])
+    })
+}
+
+/// (least, greatest) of the points `o` along `axis`, m.
+pub fn extent(o: &[Vec2], axis: Vec2) -> (Real, Real) {
+    o.iter().fold((Real::MAX, Real::MIN), |(a, c), p| {
+        (a.min(p.dot(axis)), c.max(p.dot(axis)))
     })
 }
 
