@@ -80,8 +80,8 @@ pub fn dfsph_max_support_ratio(kernel: KernelKind) -> Real {
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum SolverMethod {
     /// Divergence-free SPH (Bender & Koschier 2015, 2017), the default:
-    /// 5–10× fewer substeps than WCSPH. At rest it keeps a velocity noise of
-    /// about 0.016·√(gH) at the default tolerance (see README).
+    /// 5–10× fewer substeps than WCSPH. Its density solve is a relaxed,
+    /// projected Jacobi iteration (see `solver/dfsph.rs`).
     #[default]
     Dfsph,
     /// Weakly compressible SPH with an equation of state (Monaghan 1994).
@@ -128,14 +128,14 @@ pub struct FluidDef {
     /// [`dfsph_max_support_ratio`].
     pub support_ratio: Real,
     /// Monaghan (1992) artificial viscosity α between liquid particles,
-    /// dimensionless: it damps the pressure waves of the weakly
-    /// compressible solver. Default 0.1 for WCSPH, 0.02 for DFSPH (which
-    /// has no pressure waves to damp); range [0, 1]. At WCSPH's earlier
-    /// 0.02 a tank at rest kept 1.6e-2 m/s of sloshing noise for 30 s
-    /// (7e-3·√(gH)); at 0.1 it settles to 1.4e-3 m/s
-    /// (`validation_hydrostatic.rs`). Its numerical viscosity α c₀ h/8
-    /// acts only between approaching particles.
-    pub artificial_viscosity: Option<Real>,
+    /// dimensionless; default 0.1, range [0, 1]. Its numerical viscosity
+    /// α c₀ h/8 acts only between approaching particles. It damps WCSPH's
+    /// pressure waves and the particle rearrangements of liquid settling
+    /// at rest: at 0.02 a WCSPH tank kept 1.6e-2 m/s of sloshing noise for
+    /// 30 s (7e-3·√(gH)), and a DFSPH tank displaced by 3 mm from the wall
+    /// lattice 5.6e-3 m/s; at 0.1 they settle to 1.4e-3 and 1.0e-3 m/s at
+    /// most (`validation_hydrostatic.rs`).
+    pub artificial_viscosity: Real,
     /// The same between liquid and wall (or body) particles. Default 0.02;
     /// range [0, 1]. Against a wall it acts as a friction that water's
     /// viscosity does not have (that is the Morris no-slip term), so it is
@@ -153,7 +153,7 @@ impl Default for FluidDef {
             viscosity: 0.001,
             kernel: KernelKind::CubicSpline,
             support_ratio: 2.4,
-            artificial_viscosity: None,
+            artificial_viscosity: 0.1,
             wall_artificial_viscosity: 0.02,
         }
     }
@@ -812,9 +812,13 @@ impl SceneDef {
                 ));
             }
         }
-        if let Some(a) = f.artificial_viscosity {
-            check_range("fluid.artificial_viscosity", a, 0.0, 1.0, "")?;
-        }
+        check_range(
+            "fluid.artificial_viscosity",
+            f.artificial_viscosity,
+            0.0,
+            1.0,
+            "",
+        )?;
         check_range(
             "fluid.wall_artificial_viscosity",
             f.wall_artificial_viscosity,

@@ -102,10 +102,7 @@ impl Params {
             support,
             h: 0.5 * support,
             viscosity: f.viscosity,
-            artificial_viscosity: f.artificial_viscosity.unwrap_or(match s.method {
-                SolverMethod::Wcsph => 0.1,
-                SolverMethod::Dfsph => 0.02,
-            }),
+            artificial_viscosity: f.artificial_viscosity,
             wall_artificial_viscosity: f.wall_artificial_viscosity,
             sound_speed,
             reference_speed: v_ref,

@@ -8,7 +8,7 @@
 //!
 //! The check: 0.4 m of water at dx = 1 cm (40 spacings, 4,800 particles),
 //! released at rest with full gravity, stays at rest within a tenth of
-//! √(2gH) = 2.8 m/s over 2 s (DFSPH's own rest noise is about 0.03 m/s rms).
+//! √(2gH) = 2.8 m/s over 2 s (measured: it sloshes at up to 0.05 m/s).
 
 use rill::{measure, BlockDef, ContainerDef, SceneDef, SolverMethod, World};
 

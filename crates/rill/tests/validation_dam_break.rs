@@ -79,9 +79,9 @@ fn check_against_martin_and_moyce(method: SolverMethod) {
         method.name(),
         list.join(", ")
     );
-    // From T = 1.98 on, the front is within validation.md's 10 %
-    // (measured: +4 to +8 %).
-    for &(t, e) in errs.iter().filter(|(t, _)| *t >= 1.98 && *t <= 3.0) {
+    // From T = 1.63 on, the front is within validation.md's 10 %
+    // (measured: +2 to +10 %).
+    for &(t, e) in errs.iter().filter(|(t, _)| *t >= 1.63 && *t <= 3.0) {
         assert!(
             e.abs() <= 0.10,
             "front at T = {t}: {:+.1} % off Martin & Moyce",
@@ -89,12 +89,13 @@ fn check_against_martin_and_moyce(method: SolverMethod) {
         );
     }
     // Earlier, SPH runs ahead of the experiment (validation.md notes it;
-    // the experiment's gate took time to open, and finer resolution runs
-    // further ahead). Measured +8 to +15 %; this bound keeps it from
-    // getting worse.
-    for &(t, e) in errs.iter().filter(|(t, _)| *t < 1.98) {
+    // the experiment's gate took time to open). It is no resolution
+    // effect: at dx = a/50 instead of a/25 the front ran further ahead,
+    // +15.0 % (WCSPH) and +16.8 % (DFSPH) at T = 1.19. Measured here +8
+    // to +13 %; this bound keeps it from getting worse.
+    for &(t, e) in errs.iter().filter(|(t, _)| *t < 1.63) {
         assert!(
-            e.abs() <= 0.16,
+            e.abs() <= 0.14,
             "front at T = {t}: {:+.1} % off Martin & Moyce",
             100.0 * e
         );
@@ -125,10 +126,10 @@ fn dfsph_dam_break_matches_martin_and_moyce() {
 }
 
 /// The issue's full criterion: 10 % at every point up to T = 3. At T =
-/// 0.84–1.83 WCSPH runs up to 11 % and DFSPH up to 15 % ahead; kept as
-/// the target.
+/// 1.19–1.43 WCSPH runs up to 11.4 % and DFSPH up to 12.7 % ahead, and
+/// more so at finer resolution; kept as the target.
 #[test]
-#[ignore = "not met yet: front up to 11 % (WCSPH) and 15 % (DFSPH) ahead of Martin & Moyce for T < 2, see issue 2 closing note"]
+#[ignore = "not met: front up to 11.4 % (WCSPH) and 12.7 % (DFSPH) ahead of Martin & Moyce for T < 1.6, further at finer resolution; see issue 2 closing note"]
 fn dam_break_front_within_ten_percent_everywhere() {
     for method in [SolverMethod::Wcsph, SolverMethod::Dfsph] {
         let r = run(method);

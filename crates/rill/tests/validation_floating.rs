@@ -211,9 +211,10 @@ fn box_of_density_1500_sinks_to_the_floor_and_stays() {
     );
     // Rests on the floor: within a tenth of a spacing of it, and stays
     // where it landed: over the last second it moves less than half a
-    // spacing along the floor. (Its speed is not a good test: DFSPH's rest
-    // noise, about 0.03 m/s in the liquid around it, jostles it at 1e-2 m/s
-    // without moving it anywhere.)
+    // spacing along the floor. (Its speed is a weaker test: while DFSPH
+    // kept a rest noise of about 0.03 m/s in the liquid around it, that
+    // jostled it at 1e-2 m/s without moving it anywhere; it now rests at
+    // about 1e-3 m/s.)
     assert!(worst_gap < 0.1 * DX, "left the floor by {worst_gap} m");
     assert!(
         x_hi - x_lo < 0.5 * DX,

@@ -14,9 +14,10 @@
 //! or not: aligned, WCSPH at its earlier α = 0.02 read 6e-4 m/s here;
 //! displaced by 1 µm, or with the neighbour lists merely summed in another
 //! order, it kept 1.2e-2 m/s for 30 s. The test must not rest on that
-//! symmetry. At WCSPH's α = 0.1 (between liquid particles) it settles to
+//! symmetry. At α = 0.1 (between liquid particles) WCSPH settles to
 //! 1.2e-3, 1.4e-3, 3.2e-4 and 1.1e-3 m/s displaced by 0, 1 µm, 0.1 mm and
-//! 3 mm.
+//! 3 mm, and DFSPH to 8.1e-4, 8.1e-4, 5.3e-4 and 1.0e-3 m/s (7.1e-4 at
+//! 1 mm).
 
 mod common;
 use rill::{measure, SolverMethod, Vec2, World};
@@ -30,6 +31,9 @@ struct Tank {
     probes: Vec<(Vec2, f64)>,
     /// Largest particle speed during the last second, m/s.
     max_speed: f32,
+    /// Largest mean and max density error (compression) of a frame during
+    /// the last second, as fractions of ρ₀.
+    density_error: (f32, f32),
 }
 
 fn tank(method: SolverMethod) -> &'static Tank {
@@ -66,9 +70,12 @@ fn tank(method: SolverMethod) -> &'static Tank {
         }
         let frames = (1.0 / def.frame_dt).round() as usize;
         let mut max_speed: f32 = 0.0;
+        let mut density_error = (0.0f32, 0.0f32);
         for _ in 0..frames {
             w.step_frame();
             max_speed = max_speed.max(measure::max_speed(&w));
+            let (mean, max) = measure::density_error(&w);
+            density_error = (density_error.0.max(mean), density_error.1.max(max));
             for (x, sum) in probes.iter_mut() {
                 *sum += measure::pressure_at(&w, *x).expect("fluid at every probe") as f64
                     / frames as f64;
@@ -79,6 +86,7 @@ fn tank(method: SolverMethod) -> &'static Tank {
             height,
             probes,
             max_speed,
+            density_error,
         }
     })
 }
@@ -143,10 +151,29 @@ fn wcsph_tank_settles() {
     check_settles(SolverMethod::Wcsph);
 }
 
+/// Met since DFSPH's density solve lets κ shrink (a relaxed, projected
+/// Jacobi iteration, `solver/dfsph.rs`) and α is 0.1 for both solvers: it
+/// settles to 8e-4 m/s (5e-4 to 1.0e-3 m/s displaced by 0, 0.1 mm, 1 mm and
+/// 3 mm). With Bender & Koschier's grow-only iteration it kept 6.3e-2 m/s.
 #[test]
-#[ignore = "not met yet: DFSPH at rest keeps ~1e-2·√(gH) noise, see issue 3 closing note"]
 fn dfsph_tank_settles() {
     check_settles(SolverMethod::Dfsph);
+}
+
+/// Issue 3's accuracy at rest: DFSPH at its default tolerance (0.1 % mean)
+/// holds the mean density error ≤ 0.1 % and the max ≤ 1 % in every frame
+/// of the last second. Measured: 0.0997 % and 0.171 % (0.62 % max with the
+/// grow-only iteration).
+#[test]
+fn dfsph_density_error_at_rest() {
+    let (mean, max) = tank(SolverMethod::Dfsph).density_error;
+    eprintln!(
+        "dfsph: density error at rest, worst frame: mean {:.4} %, max {:.3} %",
+        100.0 * mean,
+        100.0 * max
+    );
+    assert!(mean <= 1e-3, "mean density error {:.4} %", 100.0 * mean);
+    assert!(max <= 1e-2, "max density error {:.3} %", 100.0 * max);
 }
 
 #[test]

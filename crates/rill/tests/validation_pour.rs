@@ -7,8 +7,8 @@
 //! - The pressure at a probe three spacings above the floor equals
 //!   ρ g (h − y) for the measured level h within 3 %.
 //!
-//! Both read as the mean over the last simulated second, against the
-//! velocity noise DFSPH keeps at rest (README, issue 3).
+//! Both read as the mean over the last simulated second, so that the
+//! ripples left by the pour do not decide them.
 
 mod common;
 use rill::{measure, World};

@@ -16,7 +16,10 @@
 //! Both solves apply, per iteration, the stiffness κᵢ of each particle as
 //! vᵢ −= dt [Σⱼ mⱼ (κᵢ/ρᵢ + κⱼ/ρⱼ) ∇Wᵢⱼ + Σ_b Ψ_b (κᵢ/ρᵢ) ∇W_ib],
 //! a symmetric pressure force with pᵢ = κᵢ ρᵢ. Both are warm-started with
-//! half the previous substep's summed κ (see `Dfsph::solve`).
+//! half the previous substep's summed κ (see `Dfsph::solve`). The density
+//! solve is a relaxed, projected Jacobi iteration (κ may shrink, never
+//! below 0), as IISPH's (Ihmsen et al. 2014); the divergence solve is
+//! Bender & Koschier's, where κ only grows.
 
 use super::{density_rate, PressureSolver, SubstepStats};
 use crate::bodies::Part;
@@ -53,11 +56,37 @@ pub const PRESSURE_READOUT_TIME: Real = 1.0 / 60.0;
 const MIN_DENSITY_ITERATIONS: u32 = 2;
 const MIN_DIVERGENCE_ITERATIONS: u32 = 1;
 
+/// Relaxation ω of the density solve's Jacobi iteration,
+/// Δκᵢ = max(−κᵢ, ω rᵢ αᵢ/dt²), as IISPH's (Ihmsen et al. 2014, ω = ½).
+///
+/// Bender & Koschier's iteration takes ω = 1 and only lets κ grow. That
+/// converges in fewer iterations by overshooting: the overshoot expands
+/// the liquid, which their error (compression only) does not count, and
+/// is never taken back. At rest this kept an incoherent particle noise
+/// (`validation_hydrostatic.rs`: 6.3e-2 m/s max, 0.6 % max density error;
+/// still 1.1e-2 to 1.5e-2 m/s at a 0.01 % tolerance or with no warm
+/// start); relaxed and projected, 8e-4 m/s and 0.17 %. With
+/// κ allowed to shrink the iteration must be relaxed: measured in that
+/// tank it diverges from ω ≈ 0.8 and rings at 0.7. The cost is iterations:
+/// 95 per frame instead of 37 in that tank at rest, 59 instead of 46 in the
+/// 10k-particle dam-break benchmark (8 % more time per frame).
+const RELAXATION: Real = 0.5;
+
+/// Predicted density deficit, as a fraction of ρ₀, beyond which a particle
+/// is taken to be at a free surface and starts the density solve at κ = 0
+/// (its pressure is 0) instead of the warm start. Interior particles a
+/// little below ρ₀ keep theirs: zeroing the pressure of every particle
+/// momentarily expanded by 0.01 % punched pressure holes into resting
+/// liquid (2.6e-2 m/s of noise in the tank). Keeping the warm start of
+/// particles well below ρ₀ (a spray, liquid leaving a wall) gave them a
+/// stale pressure: a sunk box lifted 5 mm off the floor.
+const FREE_SURFACE_DEFICIT: Real = 0.01;
+
 /// Fraction of the last substep's κ used as the warm start. The authors'
-/// SPlisHSPlasH uses ½; measured here in the hydrostatic tank, ¾ and 0.9
-/// ring 3–10× more (a κ that only grows within a substep cannot correct
-/// an over-pressure), and a full warm start with κ allowed to shrink
-/// (projected Jacobi) diverges for relaxations above ½.
+/// SPlisHSPlasH uses ½, and so does IISPH (Ihmsen et al. 2014). Measured
+/// in the hydrostatic tank with the iteration above, 0.6 to 0.9 settled
+/// worse or not at all (1.3e-3 to 0.25 m/s) and a full warm start rang at
+/// 0.3 m/s: the carried κ acts as an integrator of the density error.
 const WARM_START: Real = 0.5;
 
 impl Dfsph {
@@ -188,14 +217,15 @@ impl Dfsph {
     }
 
     /// Residual rᵢ of the solve: predicted density error ρᵢ + dt·Dρᵢ/Dt − ρ₀
-    /// (density solve) or the density rate Dρᵢ/Dt (divergence solve), kg/m²
-    /// (per s), counting compression only: a free surface may expand.
+    /// (density solve, signed: κ ≥ 0 keeps a free surface free to expand)
+    /// or the density rate Dρᵢ/Dt (divergence solve), kg/m² (per s),
+    /// counting compression only.
     fn residuals(&mut self, sim: &Sim, dt: Real, which: Solve) {
         let rho = &sim.fluid.rho;
         let rho0 = sim.params.rest_density;
         match which {
             Solve::Density => par::map(&mut self.residual, |i| {
-                (rho[i] + dt * density_rate(sim, i) - rho0).max(0.0)
+                rho[i] + dt * density_rate(sim, i) - rho0
             }),
             Solve::Divergence => par::map(&mut self.residual, |i| density_rate(sim, i).max(0.0)),
         }
@@ -203,26 +233,33 @@ impl Dfsph {
 
     /// One of the two solves (Bender & Koschier 2017, Algorithms 2 and 3),
     /// a Jacobi iteration on the stiffness κ: each iteration sets
-    /// Δκᵢ = rᵢ αᵢ/dt² (density) or rᵢ αᵢ/dt (divergence), applies it, and
-    /// adds it to the summed κ, until the mean residual is below tolerance.
+    /// Δκᵢ = max(−κᵢ, ω rᵢ αᵢ/dt²) (density, see [`RELAXATION`]) or
+    /// rᵢ αᵢ/dt (divergence), applies it, and adds it to the summed κ,
+    /// until the mean compression is below tolerance.
     ///
     /// Warm start (2017, sec. 4.3) as in the authors' SPlisHSPlasH: half the
-    /// last substep's κ, only for particles predicted to compress. Halving
-    /// keeps the sum bounded, since iterations only ever add to it.
+    /// last substep's κ; for the divergence solve only for particles
+    /// predicted to compress, for the density solve for all but those at a
+    /// free surface (see [`FREE_SURFACE_DEFICIT`]).
     fn solve(&mut self, sim: &mut Sim, dt: Real, which: Solve) -> u32 {
         let p = &sim.params;
         let rho0 = p.rest_density;
         let max_iterations = p.max_iterations;
-        let (min_iterations, tolerance, scale) = match which {
+        // The warm start's threshold on the residual, and the relaxation.
+        let (min_iterations, tolerance, scale, keep_above, omega) = match which {
             Solve::Density => (
                 MIN_DENSITY_ITERATIONS,
                 p.density_tolerance * rho0,
                 1.0 / (dt * dt),
+                -FREE_SURFACE_DEFICIT * rho0,
+                RELAXATION,
             ),
             Solve::Divergence => (
                 MIN_DIVERGENCE_ITERATIONS,
                 p.divergence_tolerance * rho0 / dt,
                 1.0 / dt,
+                0.0,
+                1.0,
             ),
         };
         let mut kappa = core::mem::take(match which {
@@ -233,7 +270,11 @@ impl Dfsph {
         {
             let (rho, res) = (&sim.fluid.rho, &self.residual);
             par::update2(&mut self.stiffness, &mut kappa, |i, s, k| {
-                *k = if res[i] > 0.0 { WARM_START * *k } else { 0.0 };
+                *k = if res[i] > keep_above {
+                    WARM_START * *k
+                } else {
+                    0.0
+                };
                 *s = *k / rho[i];
             });
             let k: &[Real] = &kappa;
@@ -244,7 +285,7 @@ impl Dfsph {
         let mut iterations = 0;
         loop {
             self.residuals(sim, dt, which);
-            let err = par::sum_f64(self.residual.iter().map(|&r| r as f64))
+            let err = par::sum_f64(self.residual.iter().map(|&r| r.max(0.0) as f64))
                 / self.residual.len().max(1) as f64;
             if (iterations >= min_iterations && err <= tolerance as f64)
                 || iterations >= max_iterations
@@ -254,7 +295,8 @@ impl Dfsph {
             {
                 let (rho, alpha, res) = (&sim.fluid.rho, &self.alpha, &self.residual);
                 par::update2(&mut self.stiffness, &mut kappa, |i, s, k| {
-                    let dk = res[i] * alpha[i] * scale;
+                    // The divergence residual is ≥ 0, so there κ only grows.
+                    let dk = (omega * res[i] * alpha[i] * scale).max(-*k);
                     *s = dk / rho[i];
                     *k += dk;
                 });
