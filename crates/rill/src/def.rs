@@ -63,10 +63,13 @@ pub(crate) fn check_range(
 /// Largest kernel support, in spacings, at which DFSPH holds a block of
 /// liquid at rest at ρ₀: measured with a 0.5 × 0.2 m block of 1 cm
 /// spacing over 3 s (`regression_dfsph_large_support_swells.rs`). Beyond
-/// it, with 30+ neighbours, the Jacobi iteration overshoots; since κ only
-/// grows within a solve and only compression is corrected, the overshoot
-/// is never taken back and the liquid swells: the cubic spline lost 6 %
-/// of its density at 2.8, the Wendland kernel 18 % at 3.5.
+/// it, with 30+ neighbours, the Jacobi iteration of the density solve
+/// overshoots. With the grow-only iteration the overshoot was never taken
+/// back and the liquid swelled: the cubic spline lost 6 % of its density
+/// at 2.8, the Wendland kernel 18 % at 3.5. The relaxed, projected
+/// iteration that replaced it (`solver/dfsph.rs`) does not lift the limit:
+/// the cubic spline loses 1.5 % at 2.8 and 16 % at 3.0, and the Wendland
+/// block at 3.5 collapses; at 2.6 and 3.2 both hold at 1001 kg/m³.
 pub fn dfsph_max_support_ratio(kernel: KernelKind) -> Real {
     match kernel {
         KernelKind::CubicSpline => 2.6,
@@ -804,8 +807,8 @@ impl SceneDef {
                     format!(
                         "{} spacings is more than {hi} spacings, the largest the dfsph solver \
                          holds with the {} kernel: with more neighbours its Jacobi solve \
-                         overshoots and the liquid swells (use a smaller support or \
-                         \"wcsph\")",
+                         overshoots and the liquid swells or collapses (use a smaller \
+                         support or \"wcsph\")",
                         f.support_ratio,
                         f.kernel.name()
                     ),

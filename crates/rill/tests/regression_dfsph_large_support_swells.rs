@@ -6,7 +6,9 @@
 //! with the cubic spline at 2.8 spacings, 11 % at 3.0, and 18 % with the
 //! Wendland kernel at 3.5. Such supports are now refused for `dfsph`
 //! (`rill::def::dfsph_max_support_ratio`); at the largest accepted support
-//! the block holds.
+//! the block holds. The density solve's later relaxed, projected iteration
+//! still fails beyond the limit (the cubic spline loses 16 % at 3.0), so
+//! the refusal stays.
 
 use rill::def::dfsph_max_support_ratio;
 use rill::{KernelKind, World};
