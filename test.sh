@@ -12,6 +12,8 @@ if command -v rustup >/dev/null 2>&1; then
   rustup component add rustfmt clippy >/dev/null 2>&1 || true
 fi
 cargo fmt --all --check
+# The engine's modules import only those below them (docs/architecture.md).
+python3 .ci/layers.py crates/rill/src
 cargo clippy --workspace --all-targets --release -- -D warnings
 # The validation tests run whole simulations: optimised build.
 cargo test --workspace --release

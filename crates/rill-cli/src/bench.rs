@@ -9,6 +9,7 @@
 use crate::run::parse_solver;
 use crate::{load_scene, with_threads, CliError};
 use clap::Args;
+use rill::pipeline::Stage;
 use rill::{measure, World};
 use std::io::Write;
 use std::path::PathBuf;
@@ -59,6 +60,18 @@ struct Row {
     pairs_per_s: f64,
     bytes_per_particle: f64,
     guard: u64,
+    /// Mean ms per frame in each stage of the substep.
+    stage_ms: [f64; rill::pipeline::STAGES],
+    /// ns per neighbour-list entry visited (padding included) in the list
+    /// build and in the pressure passes (WCSPH's pressure, DFSPH's solves).
+    ns_per_visit_lists: f64,
+    ns_per_visit_pressure: f64,
+}
+
+/// Seconds since the first call: the stage profile's clock.
+fn clock() -> f64 {
+    static START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
+    START.get_or_init(Instant::now).elapsed().as_secs_f64()
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -129,6 +142,9 @@ pub fn bench(a: BenchArgs) -> Result<(), CliError> {
 
 fn run_variant(def: &rill::SceneDef, threads: usize, seconds: f64) -> Result<Row, CliError> {
     let mut w = World::new(def).map_err(|e| CliError::bad_input(e.to_string()))?;
+    w.set_clock(Some(clock));
+    let mut profile = rill::pipeline::Profile::default();
+    let (mut visits_lists, mut visits_pressure) = (0.0f64, 0.0f64);
     let radius = 2.5 * def.fluid.spacing;
     let nb_start = measure::median_neighbour_count(&w, radius);
     let frames = (seconds / def.frame_dt as f64).round().max(1.0) as usize;
@@ -146,7 +162,20 @@ fn run_variant(def: &rill::SceneDef, threads: usize, seconds: f64) -> Result<Row
         vit.push(s.divergence_iterations as f64);
         guard += s.guard_corrections as u64;
         let nb = w.neighbourhood();
-        pairs += (nb.fluid.index.len() + nb.boundary.index.len()) as f64 * s.substeps as f64;
+        pairs += (nb.fluid.pairs() + nb.boundary.pairs()) as f64 * s.substeps as f64;
+        // Entries each pass walks; per substep the build walks them once;
+        // a DFSPH solve of k iterations makes 2k + 3 passes (a residual and
+        // an application for the warm start and each iteration, and the
+        // final residual), a WCSPH substep one pressure pass.
+        let entries = (nb.fluid.entries() + nb.boundary.entries()) as f64;
+        profile.add(&s.profile);
+        visits_lists += entries * s.substeps as f64;
+        visits_pressure += entries
+            * if s.density_iterations + s.divergence_iterations > 0 {
+                (2 * (s.density_iterations + s.divergence_iterations) + 6 * s.substeps) as f64
+            } else {
+                s.substeps as f64
+            };
         let (mean, max) = measure::density_error(&w);
         err_sum += mean as f64;
         err_max = err_max.max(max as f64);
@@ -168,12 +197,20 @@ fn run_variant(def: &rill::SceneDef, threads: usize, seconds: f64) -> Result<Row
         pairs_per_s: pairs / total_s,
         bytes_per_particle: w.memory_bytes() as f64 / w.particle_count() as f64,
         guard,
+        stage_ms: profile.seconds.map(|t| t * 1e3 / frames as f64),
+        ns_per_visit_lists: profile.get(Stage::Lists) * 1e9 / visits_lists,
+        ns_per_visit_pressure: (profile.get(Stage::Pressure)
+            + profile.get(Stage::DensitySolve)
+            + profile.get(Stage::DivergenceSolve))
+            * 1e9
+            / visits_pressure,
     })
 }
 
 const HEADER: &str = "solver,threads,particles,sim_seconds,ms_per_frame_median,substeps_per_frame_median,\
 density_iterations_per_frame_median,divergence_iterations_per_frame_median,mean_density_error,max_density_error,\
-compression_neighbour_ratio,kernel_pairs_per_second,bytes_per_particle,guard_corrections,bodies";
+compression_neighbour_ratio,kernel_pairs_per_second,bytes_per_particle,guard_corrections,bodies,\
+ns_per_visit_lists,ns_per_visit_pressure";
 
 fn print_row(r: &Row) {
     println!(
@@ -194,6 +231,18 @@ fn print_row(r: &Row) {
         r.bytes_per_particle,
         r.guard
     );
+    let stages: Vec<String> = Stage::ALL
+        .iter()
+        .zip(r.stage_ms)
+        .filter(|(_, ms)| *ms > 0.0)
+        .map(|(s, ms)| format!("{} {ms:.2}", s.name()))
+        .collect();
+    println!(
+        "       ms/frame by stage: {}   ns per list entry: build {:.2}, pressure passes {:.2}",
+        stages.join(", "),
+        r.ns_per_visit_lists,
+        r.ns_per_visit_pressure
+    );
 }
 
 fn write_csv(path: &PathBuf, rows: &[Row]) -> Result<(), CliError> {
@@ -206,10 +255,13 @@ fn write_csv(path: &PathBuf, rows: &[Row]) -> Result<(), CliError> {
     let mut f = std::fs::File::create(path)
         .map_err(|e| CliError::io(format!("cannot write {}: {e}", path.display())))?;
     let mut text = String::from(HEADER);
+    for s in Stage::ALL {
+        text.push_str(&format!(",ms_{}", s.name()));
+    }
     text.push('\n');
     for r in rows {
         text.push_str(&format!(
-            "{},{},{},{:.4},{:.3},{},{},{},{:.6e},{:.6e},{:.4},{:.4e},{:.1},{},{}\n",
+            "{},{},{},{:.4},{:.3},{},{},{},{:.6e},{:.6e},{:.4},{:.4e},{:.1},{},{},{:.3},{:.3}",
             r.solver,
             r.threads,
             r.particles,
@@ -224,8 +276,14 @@ fn write_csv(path: &PathBuf, rows: &[Row]) -> Result<(), CliError> {
             r.pairs_per_s,
             r.bytes_per_particle,
             r.guard,
-            r.bodies
+            r.bodies,
+            r.ns_per_visit_lists,
+            r.ns_per_visit_pressure
         ));
+        for ms in r.stage_ms {
+            text.push_str(&format!(",{ms:.3}"));
+        }
+        text.push('\n');
     }
     f.write_all(text.as_bytes())
         .map_err(|e| CliError::io(format!("writing {}: {e}", path.display())))

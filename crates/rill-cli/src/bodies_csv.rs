@@ -1,7 +1,7 @@
 //! The rigid bodies' columns of `rill run`'s CSV: ten per body, after the
 //! scene's own columns.
 
-use rill::bodies::measure;
+use rill::measure::bodies as measure;
 use rill::World;
 
 /// Column names (each starting with a comma), units in the names:

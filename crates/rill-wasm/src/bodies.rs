@@ -26,7 +26,7 @@ pub unsafe extern "C" fn rill_body_count(h: *mut Handle) -> u32 {
 /// Every body's state, [`BODY_FLOATS`] f32 each: centre of mass x, y (m),
 /// angle (rad), velocity x, y (m/s), angular velocity (rad/s), submerged
 /// fraction, buoyant force (N/m), drag x, y (N/m) (see
-/// `rill::bodies::measure::BodyReadout`). Valid until the next call.
+/// `rill::measure::bodies::BodyReadout`). Valid until the next call.
 ///
 /// # Safety
 /// As for [`crate::rill_step`].
@@ -40,7 +40,7 @@ pub unsafe extern "C" fn rill_bodies(h: *mut Handle) -> *const f32 {
         let mut s = s.borrow_mut();
         s.clear();
         for k in 0..w.bodies().len() {
-            let r = rill::bodies::measure::readout(w, k).unwrap_or_default();
+            let r = rill::measure::bodies::readout(w, k).unwrap_or_default();
             s.extend_from_slice(&[
                 r.position.x,
                 r.position.y,

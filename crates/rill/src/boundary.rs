@@ -19,7 +19,7 @@
 //! particle that crossed one back on the fluid side, counting it.
 
 use crate::container::Container;
-use crate::geometry::{path_hits_segment, point_in_polygon, Segment};
+use crate::geometry::{point_in_polygon, Segment};
 use crate::grid::{permute, Grid};
 use crate::kernel::{KernelKind, SmoothingKernel};
 use crate::math::{Real, Vec2};
@@ -34,8 +34,8 @@ pub struct Boundary {
     pub v: Vec<Vec2>,
     /// Ψ_b = ρ₀ V_b in kg/m (mass per unit depth in 2D).
     pub psi: Vec<Real>,
-    /// Pressure extrapolated from the fluid (Adami et al. 2012), Pa; see
-    /// [`Boundary::extrapolate_pressure`].
+    /// Pressure extrapolated from the fluid (Adami et al. 2012), Pa (WCSPH;
+    /// see `solver::extrapolate_to_walls`).
     pub p: Vec<Real>,
     /// Position in the owning container's local frame (scale 1), m.
     pub local: Vec<Vec2>,
@@ -200,84 +200,6 @@ impl Boundary {
         crate::math::max_length(&self.v)
     }
 
-    /// Wall pressure by the generalised wall condition of Adami, Hu & Adams
-    /// (2012), "A generalized wall boundary condition for smoothed particle
-    /// hydrodynamics", J. Comput. Phys. 231, eq. (27), for walls at rest:
-    ///
-    ///   p_b = Σ_f [p_f + ρ_f (g − a_b)·(x_b − x_f)] W_bf / Σ_f W_bf
-    ///
-    /// The hydrostatic term is what lets a wall carry the weight of the
-    /// liquid beside it: with p_b = pᵢ (plain mirroring) the particles along
-    /// a vertical wall feel only half the vertical pressure gradient and
-    /// slide down it in a standing convection cell.
-    #[allow(clippy::too_many_arguments)]
-    pub fn extrapolate_pressure(
-        &mut self,
-        kernel: KernelKind,
-        support: Real,
-        fluid_grid: &Grid,
-        xf: &[Vec2],
-        pf: &[Real],
-        rhof: &[Real],
-        gravity: Vec2,
-    ) {
-        let mut p = core::mem::take(&mut self.p);
-        self.extrapolate(
-            kernel, support, fluid_grid, xf, pf, rhof, gravity, true, &mut p,
-        );
-        self.p = p;
-    }
-
-    /// `out[b]` = Σ_f [p_f + ρ_f g·(x_b − x_f)] W_bf / Σ_f W_bf (a Shepard
-    /// average of the fluid's values plus the hydrostatic term), clamped at 0
-    /// if `clamp` (pressures; not for pressure increments).
-    #[allow(clippy::too_many_arguments)]
-    pub fn extrapolate(
-        &self,
-        kernel: KernelKind,
-        support: Real,
-        fluid_grid: &Grid,
-        xf: &[Vec2],
-        pf: &[Real],
-        rhof: &[Real],
-        gravity: Vec2,
-        clamp: bool,
-        out: &mut Vec<Real>,
-    ) {
-        out.resize(self.x.len(), 0.0);
-        let r2max = support * support;
-        let x = &self.x;
-        crate::with_kernel!(kernel, support, |k| {
-            crate::par::map(out, |b| {
-                let xb = x[b];
-                let (mut num, mut den) = (0.0, 0.0);
-                fluid_grid.for_each_neighbour_range(xb, |r| {
-                    let s = r.start;
-                    for (o, xj) in xf[r].iter().enumerate() {
-                        let d = xb - *xj;
-                        let r2 = d.length_squared();
-                        if r2 < r2max {
-                            let w = k.w(r2.sqrt());
-                            let j = s + o;
-                            num += (pf[j] + rhof[j] * gravity.dot(d)) * w;
-                            den += w;
-                        }
-                    }
-                });
-                if den > 0.0 {
-                    let v = num / den;
-                    if clamp {
-                        v.max(0.0)
-                    } else {
-                        v
-                    }
-                } else {
-                    0.0
-                }
-            })
-        });
-    }
-
     pub fn len(&self) -> usize {
         self.x.len()
     }
@@ -373,121 +295,4 @@ pub(crate) fn sample_outline(
             .collect::<Vec<Real>>()
     });
     (x, psi)
-}
-
-/// Finds particles whose path crossed a wall and puts them back.
-#[derive(Clone, Debug)]
-pub struct WallGuard {
-    segments: Vec<Segment>,
-    /// Segment indices per grid cell (CSR); a segment is listed in every cell
-    /// its bounding box, grown by one cell, touches.
-    cell_start: Vec<u32>,
-    cell_segments: Vec<u32>,
-    grid: Grid,
-    /// Extra distance a put-back particle is moved past its mirror image, m.
-    offset: Real,
-}
-
-impl WallGuard {
-    pub fn new(segments: Vec<Segment>, grid: Grid, spacing: Real) -> Self {
-        let (nx, ny) = grid.dims();
-        let mut lists: Vec<Vec<u32>> = vec![Vec::new(); nx * ny];
-        for (si, s) in segments.iter().enumerate() {
-            let lo = s.a.min(s.b);
-            let hi = s.a.max(s.b);
-            let (x0, y0) = grid.coords(lo);
-            let (x1, y1) = grid.coords(hi);
-            for cy in y0.saturating_sub(1)..=(y1 + 1).min(ny - 1) {
-                for cx in x0.saturating_sub(1)..=(x1 + 1).min(nx - 1) {
-                    lists[cy * nx + cx].push(si as u32);
-                }
-            }
-        }
-        let mut cell_start = Vec::with_capacity(nx * ny + 1);
-        let mut cell_segments = Vec::new();
-        cell_start.push(0);
-        for l in &lists {
-            cell_segments.extend_from_slice(l);
-            cell_start.push(cell_segments.len() as u32);
-        }
-        WallGuard {
-            segments,
-            cell_start,
-            cell_segments,
-            grid,
-            offset: 0.05 * spacing,
-        }
-    }
-
-    pub fn segments(&self) -> &[Segment] {
-        &self.segments
-    }
-
-    /// First wall crossed on the way `p0 → p1`, as (segment, path parameter).
-    fn first_hit(&self, p0: Vec2, p1: Vec2) -> Option<(usize, Real)> {
-        let c = self.grid.cell_index(p1);
-        let near =
-            &self.cell_segments[self.cell_start[c] as usize..self.cell_start[c + 1] as usize];
-        // The cell lists are complete for moves shorter than one cell; a
-        // longer move (never under the CFL limit) checks every segment.
-        let long = (p1 - p0).length_squared() >= self.grid.cell_size() * self.grid.cell_size();
-        let all = 0..self.segments.len() as u32;
-        let candidates: &mut dyn Iterator<Item = u32> = if long {
-            &mut all.into_iter()
-        } else {
-            &mut near.iter().copied()
-        };
-        let mut best: Option<(usize, Real)> = None;
-        for si in candidates {
-            let s = &self.segments[si as usize];
-            // Only crossings from the fluid side count; a particle already on
-            // a wall's back side (e.g. outside an open outline) may move freely.
-            if s.side(p0) < 0.0 || s.side(p1) >= 0.0 {
-                continue;
-            }
-            if let Some(t) = path_hits_segment(p0, p1, s) {
-                if best.is_none_or(|(_, bt)| t < bt) {
-                    best = Some((si as usize, t));
-                }
-            }
-        }
-        best
-    }
-
-    /// Checks the move `p0 → *p1`; if it crossed a wall, moves the particle
-    /// back to the fluid side, removes its velocity into the wall and
-    /// returns true. Movement per substep is below one cell (CFL), which is
-    /// what makes the one-cell lookup complete.
-    #[inline]
-    pub fn correct(&self, p0: Vec2, p1: &mut Vec2, v: &mut Vec2) -> bool {
-        if self.segments.is_empty() {
-            return false;
-        }
-        let mut corrected = false;
-        for _ in 0..4 {
-            let Some((si, _)) = self.first_hit(p0, *p1) else {
-                return corrected;
-            };
-            let s = &self.segments[si];
-            let n = s.normal();
-            // Mirror the overshoot back into the fluid (plus a small offset),
-            // rather than projecting onto the wall: two particles that cross
-            // at different depths stay apart instead of landing on the same
-            // point, where the kernel gradient vanishes and they would stick.
-            let depth = -s.side(*p1);
-            *p1 += n * (2.0 * depth + self.offset);
-            let vn = v.dot(n);
-            if vn < 0.0 {
-                *v -= n * vn;
-            }
-            corrected = true;
-        }
-        // Still crossing after four corrections (a sharp corner): return to
-        // the start of the substep, which was on the fluid side.
-        if self.first_hit(p0, *p1).is_some() {
-            *p1 = p0;
-            *v = Vec2::ZERO;
-        }
-        true
-    }
 }

@@ -6,6 +6,9 @@
 
 use crate::math::{Real, Vec2};
 
+/// Cells per kernel support in the neighbour grid (see [`Grid::for_radius`]).
+pub const GRID_SPLIT: usize = 2;
+
 #[derive(Clone, Debug)]
 pub struct Grid {
     origin: Vec2,

@@ -5,6 +5,7 @@
 //! chosen once per pass, not once per pair.
 
 use crate::math::{Real, Vec2};
+use crate::simd::F4;
 use core::f32::consts::PI;
 
 /// Kernel choice, selected by name in scene files.
@@ -41,6 +42,10 @@ pub trait SmoothingKernel: Copy + Send + Sync {
     fn grad(&self, x: Vec2, r: Real) -> Vec2 {
         x * self.grad_factor(r)
     }
+    /// [`SmoothingKernel::w`] and [`SmoothingKernel::grad_factor`] of four
+    /// distances at once, for r < R (the neighbour build's pairs), with the
+    /// same formulas and so the same values as the scalar ones.
+    fn w_grad4(&self, r: F4) -> (F4, F4);
 }
 
 /// M4 cubic spline in 2D: σ = 10/(7π h²), q = r/h, h = R/2.
@@ -93,6 +98,21 @@ impl SmoothingKernel for CubicSpline {
             0.0
         }
     }
+    #[inline(always)]
+    fn w_grad4(&self, r: F4) -> (F4, F4) {
+        let q = r * F4::splat(self.inv_h);
+        let sigma = F4::splat(self.sigma);
+        let s = F4::splat(self.sigma * self.inv_h * self.inv_h);
+        let near = q.simd_lt(F4::splat(1.0));
+        let t = F4::splat(2.0) - q;
+        let w_near =
+            sigma * (F4::splat(1.0) - F4::splat(1.5) * q * q + F4::splat(0.75) * q * q * q);
+        let w_far = sigma * F4::splat(0.25) * t * t * t;
+        let g_near = s * (F4::splat(-3.0) + F4::splat(2.25) * q);
+        // q > 0 in the far branch; a near lane's 0/0 is discarded by the select.
+        let g_far = s * (F4::splat(-0.75) * t * t / q);
+        (near.bitselect(w_near, w_far), near.bitselect(g_near, g_far))
+    }
 }
 
 /// Wendland C2 in 2D: σ = 7/(π R²), q = r/R, W = σ (1−q)⁴ (1+4q).
@@ -139,6 +159,15 @@ impl SmoothingKernel for WendlandC2 {
         } else {
             0.0
         }
+    }
+    #[inline(always)]
+    fn w_grad4(&self, r: F4) -> (F4, F4) {
+        let q = r * F4::splat(self.inv_r);
+        let t = F4::splat(1.0) - q;
+        let t2 = t * t;
+        let w = F4::splat(self.sigma) * t2 * t2 * (F4::splat(1.0) + F4::splat(4.0) * q);
+        let g = F4::splat(self.sigma * self.inv_r * self.inv_r) * (F4::splat(-20.0) * t * t * t);
+        (w, g)
     }
 }
 

@@ -11,22 +11,27 @@ pub mod bodies;
 pub mod boundary;
 pub mod container;
 pub mod def;
+pub mod edit;
 pub mod emit;
 pub mod fluid;
 pub mod force;
 pub mod geometry;
 pub mod grid;
+pub mod guard;
 pub mod kernel;
 pub mod math;
 pub mod measure;
 pub mod neighbourhood;
 pub mod par;
+pub mod params;
+pub mod pipeline;
 pub mod sim;
+pub mod simd;
 pub mod solver;
 pub mod viscosity;
 pub mod world;
 
-pub use bodies::def::{BodyDef, BodyShapeDef};
+pub use def::body::{BodyDef, BodyShapeDef};
 pub use def::{
     BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, FluidDef, OutletDef, SceneDef,
     ShapeDef, SolverDef, SolverMethod,

@@ -1,111 +1,248 @@
-//! Neighbour lists, rebuilt once per substep: the one neighbour loop.
+//! Neighbour lists, rebuilt once per substep: the one neighbour search.
 //!
-//! Fluid particles are sorted into grid-cell order (counting sort), then two
-//! passes over the 3×3 cells of each particle build compressed (CSR) lists:
-//! the first counts neighbours and sums the SPH density, the second stores
-//! each neighbour's index and the kernel gradient ∇ᵢW(xᵢ − xⱼ). Every later
-//! pass (forces, solver iterations) walks these lists: positions do not
-//! change inside a substep, so gradients are computed once.
+//! Fluid particles are sorted into grid-cell order (counting sort, in
+//! `grid`), then one walk over the cells near each particle builds, chunk by
+//! chunk in parallel, compressed (CSR) lists of its fluid and wall
+//! neighbours: each neighbour's index and the kernel gradient ∇ᵢW(xᵢ − xⱼ)
+//! as separate x and y arrays. The same walk sums what every solver needs
+//! at the new positions: the density ρᵢ and the DFSPH factor's denominator.
+//! Positions do not change inside a substep, so every later pass (forces,
+//! solver iterations) reads gradients from the lists instead of computing
+//! kernels again.
+//!
+//! Each particle's list is padded to a multiple of [`LANES`] entries with
+//! zero gradients (fluid: the particle itself; walls: its first wall
+//! neighbour), so the loops over it run whole 4-wide vectors: a padded entry
+//! adds exactly zero to every gradient-weighted sum. [`NeighbourList::of`]
+//! yields only the real entries.
+//!
+//! The lists of wall particles (`WallList`), the transpose of the
+//! fluid–wall pairs with Shepard weights, carry the fluid's pressure to the
+//! walls (Adami et al. 2012) without a grid search per solver iteration, and
+//! only for the wall particles that have fluid near them.
 
 use crate::grid::Grid;
 use crate::kernel::{KernelKind, SmoothingKernel};
 use crate::math::{Real, Vec2};
 use crate::par::{self, Scatter};
+use crate::simd::{first_lanes, hsum, load, store, F4, LANES};
 
-/// `s[j]` for a neighbour index `j`, without a bounds check in the inner
-/// loops.
-///
-/// Neighbour indices are below the particle count of the build that made
-/// the list, and every per-particle array has that length while the lists
-/// are valid (`Sim::neighbours_valid`: anything that adds particles clears
-/// it, and the solvers rebuild before using the lists). Debug builds check.
-#[inline(always)]
-pub(crate) fn at<T: Copy>(s: &[T], j: usize) -> T {
-    debug_assert!(j < s.len(), "neighbour index {j} out of {}", s.len());
-    // SAFETY: see above.
-    unsafe { *s.get_unchecked(j) }
-}
+pub(crate) use crate::simd::at;
 
-/// Compressed neighbour lists of one kind (fluid–fluid or fluid–boundary).
+/// Compressed neighbour lists of one kind (fluid–fluid or fluid–wall).
 #[derive(Clone, Debug, Default)]
 pub struct NeighbourList {
-    /// Particle i's neighbours are entries `start[i]..start[i+1]`.
+    /// Particle i's entries are `start[i]..start[i+1]`, a multiple of
+    /// [`LANES`] long, padding included.
     pub start: Vec<u32>,
+    /// Particle i's real neighbours: the first `len[i]` entries.
+    pub len: Vec<u32>,
     /// Index of the neighbour (fluid or boundary particle).
     pub index: Vec<u32>,
-    /// ∇ᵢW(xᵢ − xⱼ) in 1/m³.
-    pub grad: Vec<Vec2>,
+    /// ∇ᵢW(xᵢ − xⱼ), x component, 1/m³.
+    pub gx: Vec<Real>,
+    /// ∇ᵢW(xᵢ − xⱼ), y component, 1/m³.
+    pub gy: Vec<Real>,
+    /// W(|xᵢ − xⱼ|), 1/m² (kept for the wall list only).
+    pub w: Vec<Real>,
 }
 
 impl NeighbourList {
+    /// Particle i's entries, padding included (for the vector loops).
     #[inline(always)]
-    pub fn range(&self, i: usize) -> core::ops::Range<usize> {
+    pub fn padded(&self, i: usize) -> core::ops::Range<usize> {
         self.start[i] as usize..self.start[i + 1] as usize
     }
-    /// Iterate `(j, ∇W_ij)` of particle i.
+    /// Particle i's real entries.
+    #[inline(always)]
+    pub fn range(&self, i: usize) -> core::ops::Range<usize> {
+        let s = self.start[i] as usize;
+        s..s + self.len[i] as usize
+    }
+    /// The gradient of entry `e`.
+    #[inline(always)]
+    pub fn grad(&self, e: usize) -> Vec2 {
+        Vec2::new(self.gx[e], self.gy[e])
+    }
+    /// Iterate `(j, ∇W_ij)` over particle i's real neighbours.
     #[inline(always)]
     pub fn of(&self, i: usize) -> impl Iterator<Item = (usize, Vec2)> + '_ {
-        let r = self.range(i);
-        self.index[r.clone()]
-            .iter()
-            .zip(self.grad[r].iter())
-            .map(|(&j, &g)| (j as usize, g))
+        self.range(i)
+            .map(move |e| (self.index[e] as usize, self.grad(e)))
+    }
+    /// Real entries, padding left out (pairs of the lists).
+    pub fn pairs(&self) -> usize {
+        self.len.iter().map(|&l| l as usize).sum()
+    }
+    /// Entries including padding (what the vector loops visit).
+    pub fn entries(&self) -> usize {
+        self.index.len()
+    }
+    fn clear(&mut self) {
+        self.start.clear();
+        self.len.clear();
+        self.index.clear();
+        self.gx.clear();
+        self.gy.clear();
+        self.w.clear();
     }
     fn bytes(&self) -> usize {
-        self.start.capacity() * 4 + self.index.capacity() * 4 + self.grad.capacity() * 8
+        (self.start.capacity()
+            + self.len.capacity()
+            + self.index.capacity()
+            + self.gx.capacity()
+            + self.gy.capacity()
+            + self.w.capacity())
+            * 4
     }
 }
 
-/// Particles per work unit of the neighbour search: fixed, so the result
-/// does not depend on the thread count.
-const CHUNK: usize = 1024;
+/// For every wall particle b, the fluid particles f near it with the
+/// Shepard weights W_bf / Σ_f W_bf: a wall value extrapolated from the
+/// fluid is Σ_f weight·value_f. Wall particles with no fluid near them
+/// (dry walls) have empty lists.
+#[derive(Clone, Debug, Default)]
+pub struct WallList {
+    /// Wall particle b's entries are `start[b]..start[b+1]`.
+    pub start: Vec<u32>,
+    /// The fluid particle of each entry.
+    pub fluid: Vec<u32>,
+    /// Its Shepard weight.
+    pub weight: Vec<Real>,
+    /// Wall particles with at least one fluid neighbour.
+    pub wet: Vec<u32>,
+    cursor: Vec<u32>,
+}
+
+impl WallList {
+    /// Wall particle b's entries.
+    #[inline(always)]
+    pub fn range(&self, b: usize) -> core::ops::Range<usize> {
+        self.start[b] as usize..self.start[b + 1] as usize
+    }
+
+    /// The transpose of `bl` (fluid → wall) for `n_walls` wall particles,
+    /// in fluid order within each wall particle's list (serial, so the
+    /// order, and every sum over it, is the same for any thread count).
+    fn build(&mut self, bl: &NeighbourList, n_walls: usize) {
+        self.start.clear();
+        self.start.resize(n_walls + 1, 0);
+        let n = bl.len.len();
+        for i in 0..n {
+            for e in bl.range(i) {
+                self.start[bl.index[e] as usize + 1] += 1;
+            }
+        }
+        for b in 0..n_walls {
+            self.start[b + 1] += self.start[b];
+        }
+        let total = self.start[n_walls] as usize;
+        self.fluid.resize(total, 0);
+        self.weight.resize(total, 0.0);
+        self.cursor.clear();
+        self.cursor.extend_from_slice(&self.start[..n_walls]);
+        for i in 0..n {
+            for e in bl.range(i) {
+                let b = bl.index[e] as usize;
+                let c = self.cursor[b] as usize;
+                self.fluid[c] = i as u32;
+                self.weight[c] = bl.w[e];
+                self.cursor[b] += 1;
+            }
+        }
+        self.wet.clear();
+        for b in 0..n_walls {
+            let r = self.range(b);
+            if r.is_empty() {
+                continue;
+            }
+            self.wet.push(b as u32);
+            let sum: Real = self.weight[r.clone()].iter().sum();
+            let inv = 1.0 / sum;
+            self.weight[r].iter_mut().for_each(|w| *w *= inv);
+        }
+    }
+
+    fn bytes(&self) -> usize {
+        (self.start.capacity()
+            + self.fluid.capacity()
+            + self.weight.capacity()
+            + self.wet.capacity()
+            + self.cursor.capacity())
+            * 4
+    }
+}
+
+/// Particles per work unit of the neighbour search and of the solver
+/// passes that reduce across particles: fixed, so results do not depend on
+/// the thread count.
+pub const CHUNK: usize = 1024;
 
 /// One work unit's lists, kept between steps so a step allocates nothing
 /// once the buffers have grown to the liquid's needs.
 #[derive(Clone, Debug, Default)]
 struct ChunkLists {
-    counts: Vec<(u32, u32)>,
-    fluid_index: Vec<u32>,
-    fluid_grad: Vec<Vec2>,
-    boundary_index: Vec<u32>,
-    boundary_grad: Vec<Vec2>,
+    fluid: NeighbourList,
+    boundary: NeighbourList,
+    /// The current particle's candidates.
+    cand: Candidates,
+}
+
+/// What the walk sums for each particle besides its lists.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Sums {
+    /// ρᵢ = Σⱼ m Wᵢⱼ + Σ_b Ψ_b W_ib (Akinci et al. 2012, eq. 6), kg/m².
+    pub rho: Real,
+    /// |Σⱼ m∇Wᵢⱼ + Σ_b Ψ_b∇W_ib|² + Σⱼ |m∇Wᵢⱼ|²: the denominator of the
+    /// DFSPH factor (Bender & Koschier 2017, eq. 11), kg²/m⁸.
+    pub factor_denominator: Real,
 }
 
 /// Scratch of the neighbour search, owned by the world, reused every step.
 #[derive(Clone, Debug)]
 pub struct Neighbourhood {
+    /// The fluid's grid (its particles are in this grid's cell order).
     pub grid: Grid,
+    /// Fluid–fluid lists.
     pub fluid: NeighbourList,
+    /// Fluid–wall lists (wall and body particles).
     pub boundary: NeighbourList,
+    /// Wall–fluid lists with Shepard weights.
+    pub wall: WallList,
+    /// Per fluid particle: the DFSPH factor's denominator (see [`Sums`]).
+    pub factor_denominator: Vec<Real>,
     chunks: Vec<ChunkLists>,
 }
 
 impl Neighbourhood {
+    /// Empty lists over `grid`.
     pub fn new(grid: Grid) -> Self {
         Neighbourhood {
             grid,
             fluid: NeighbourList::default(),
             boundary: NeighbourList::default(),
+            wall: WallList::default(),
+            factor_denominator: Vec::new(),
             chunks: Vec::new(),
         }
     }
 
+    /// Bytes held.
     pub fn bytes(&self) -> usize {
         self.fluid.bytes()
             + self.boundary.bytes()
+            + self.wall.bytes()
+            + self.factor_denominator.capacity() * 4
             + self
                 .chunks
                 .iter()
-                .map(|c| {
-                    c.counts.capacity() * 8
-                        + (c.fluid_index.capacity() + c.boundary_index.capacity()) * 4
-                        + (c.fluid_grad.capacity() + c.boundary_grad.capacity()) * 8
-                })
+                .map(|c| c.fluid.bytes() + c.boundary.bytes() + c.cand.index.capacity() * 16)
                 .sum::<usize>()
     }
 
-    /// Builds both lists for sorted fluid positions `x` and writes densities
-    /// ρᵢ = Σⱼ m Wᵢⱼ + Σ_b Ψ_b W_ib (Akinci et al. 2012, eq. 6) into `rho`.
+    /// Builds the lists for sorted fluid positions `x` and wall particles
+    /// `bx` (sorted in `bgrid`, masses `psi`), and writes densities into
+    /// `rho` and the DFSPH denominators into `factor_denominator`.
     #[allow(clippy::too_many_arguments)]
     pub fn build(
         &mut self,
@@ -119,11 +256,10 @@ impl Neighbourhood {
         rho: &mut [Real],
     ) {
         crate::with_kernel!(kernel, support, |k| self
-            .build_with(&k, x, mass, bx, bgrid, psi, rho))
+            .build_with(&k, x, mass, bx, bgrid, psi, rho));
+        self.wall.build(&self.boundary, bx.len());
     }
 
-    /// One pass over the 3×3 cells of every particle, chunk by chunk in
-    /// parallel, then the chunks' lists are concatenated.
     #[allow(clippy::too_many_arguments)]
     fn build_with<K: SmoothingKernel>(
         &mut self,
@@ -136,108 +272,248 @@ impl Neighbourhood {
         rho: &mut [Real],
     ) {
         let n = x.len();
-        let r2max = k.support() * k.support();
-        let grid = &self.grid;
-        let w0 = k.w(0.0);
         let n_chunks = n.div_ceil(CHUNK);
         self.chunks
             .resize_with(n_chunks.max(self.chunks.len()), ChunkLists::default);
-        let fill = |c: usize, buf: &mut ChunkLists, rho: &mut [Real]| {
-            buf.counts.clear();
-            buf.fluid_index.clear();
-            buf.fluid_grad.clear();
-            buf.boundary_index.clear();
-            buf.boundary_grad.clear();
-            for (o, r) in rho.iter_mut().enumerate() {
+        self.factor_denominator.resize(n, 0.0);
+        let grid = &self.grid;
+        let chunks = &mut self.chunks[..n_chunks];
+        let fill = |c: usize, buf: &mut ChunkLists, rho: &mut [Real], den: &mut [Real]| {
+            buf.fluid.clear();
+            buf.boundary.clear();
+            buf.fluid.start.push(0);
+            buf.boundary.start.push(0);
+            for (o, (r, d)) in rho.iter_mut().zip(den.iter_mut()).enumerate() {
                 let i = c * CHUNK + o;
-                let xi = x[i];
-                let (f0, b0) = (buf.fluid_index.len(), buf.boundary_index.len());
-                let mut wsum = 0.0;
-                grid.for_each_neighbour_range(xi, |range| {
-                    let s = range.start;
-                    for (q, xj) in x[range].iter().enumerate() {
-                        let d = xi - *xj;
-                        let r2 = d.length_squared();
-                        if r2 < r2max && s + q != i {
-                            let rr = r2.sqrt();
-                            wsum += k.w(rr);
-                            buf.fluid_index.push((s + q) as u32);
-                            buf.fluid_grad.push(k.grad(d, rr));
-                        }
-                    }
-                });
-                let mut bsum = 0.0;
-                bgrid.for_each_neighbour_range(xi, |range| {
-                    let s = range.start;
-                    for (q, xb) in bx[range].iter().enumerate() {
-                        let d = xi - *xb;
-                        let r2 = d.length_squared();
-                        if r2 < r2max {
-                            let rr = r2.sqrt();
-                            bsum += psi[s + q] * k.w(rr);
-                            buf.boundary_index.push((s + q) as u32);
-                            buf.boundary_grad.push(k.grad(d, rr));
-                        }
-                    }
-                });
-                buf.counts.push((
-                    (buf.fluid_index.len() - f0) as u32,
-                    (buf.boundary_index.len() - b0) as u32,
-                ));
-                *r = mass * (w0 + wsum) + bsum;
+                let s = walk(k, i, x, mass, grid, bx, bgrid, psi, buf);
+                *r = s.rho;
+                *d = s.factor_denominator;
             }
         };
-        let chunks = &mut self.chunks[..n_chunks];
         #[cfg(feature = "parallel")]
         {
             use rayon::prelude::*;
             chunks
                 .par_iter_mut()
                 .zip(rho.par_chunks_mut(CHUNK))
+                .zip(self.factor_denominator.par_chunks_mut(CHUNK))
                 .enumerate()
-                .for_each(|(c, (buf, r))| fill(c, buf, r));
+                .for_each(|(c, ((buf, r), d))| fill(c, buf, r, d));
         }
         #[cfg(not(feature = "parallel"))]
         chunks
             .iter_mut()
             .zip(rho.chunks_mut(CHUNK))
+            .zip(self.factor_denominator.chunks_mut(CHUNK))
             .enumerate()
-            .for_each(|(c, (buf, r))| fill(c, buf, r));
+            .for_each(|(c, ((buf, r), d))| fill(c, buf, r, d));
         // Offsets (serial: cheap and deterministic), then copy the chunks.
         let (fl, bl) = (&mut self.fluid, &mut self.boundary);
         fl.start.resize(n + 1, 0);
         bl.start.resize(n + 1, 0);
         let (mut sf, mut sb) = (0u32, 0u32);
-        let mut i = 0;
-        for buf in chunks.iter() {
-            for &(nf, nb) in &buf.counts {
-                fl.start[i] = sf;
-                bl.start[i] = sb;
-                sf += nf;
-                sb += nb;
-                i += 1;
+        let mut base = Vec::with_capacity(n_chunks);
+        for (c, buf) in chunks.iter().enumerate() {
+            base.push((sf, sb));
+            let m = buf.fluid.len.len();
+            for o in 0..m {
+                fl.start[c * CHUNK + o] = sf + buf.fluid.start[o];
+                bl.start[c * CHUNK + o] = sb + buf.boundary.start[o];
             }
+            sf += buf.fluid.start[m];
+            sb += buf.boundary.start[m];
         }
         fl.start[n] = sf;
         bl.start[n] = sb;
-        fl.index.resize(sf as usize, 0);
-        fl.grad.resize(sf as usize, Vec2::ZERO);
-        bl.index.resize(sb as usize, 0);
-        bl.grad.resize(sb as usize, Vec2::ZERO);
-        let (fi, fg) = (Scatter::new(&mut fl.index), Scatter::new(&mut fl.grad));
-        let (bi, bg) = (Scatter::new(&mut bl.index), Scatter::new(&mut bl.grad));
-        let (fstart, bstart) = (&fl.start, &bl.start);
+        let (sf, sb) = (sf as usize, sb as usize);
+        fl.len.resize(n, 0);
+        bl.len.resize(n, 0);
+        fl.index.resize(sf, 0);
+        fl.gx.resize(sf, 0.0);
+        fl.gy.resize(sf, 0.0);
+        bl.index.resize(sb, 0);
+        bl.gx.resize(sb, 0.0);
+        bl.gy.resize(sb, 0.0);
+        bl.w.resize(sb, 0.0);
+        fl.w.clear();
+        let (fln, fi, fgx, fgy) = (
+            Scatter::new(&mut fl.len),
+            Scatter::new(&mut fl.index),
+            Scatter::new(&mut fl.gx),
+            Scatter::new(&mut fl.gy),
+        );
+        let (bln, bi, bgx, bgy, bw) = (
+            Scatter::new(&mut bl.len),
+            Scatter::new(&mut bl.index),
+            Scatter::new(&mut bl.gx),
+            Scatter::new(&mut bl.gy),
+            Scatter::new(&mut bl.w),
+        );
         let chunks: &[ChunkLists] = chunks;
+        let base = &base;
         par::for_each_chunk(n_chunks, |c| {
             let buf = &chunks[c];
-            let (f0, b0) = (fstart[c * CHUNK] as usize, bstart[c * CHUNK] as usize);
-            // SAFETY: chunk c owns entries start[c·CHUNK]..start[(c+1)·CHUNK].
+            let (f0, b0) = (base[c].0 as usize, base[c].1 as usize);
+            // SAFETY: chunk c owns particles c·CHUNK.. and list entries
+            // from its base to the next chunk's.
             unsafe {
-                fi.copy_from(f0, &buf.fluid_index);
-                fg.copy_from(f0, &buf.fluid_grad);
-                bi.copy_from(b0, &buf.boundary_index);
-                bg.copy_from(b0, &buf.boundary_grad);
+                fln.copy_from(c * CHUNK, &buf.fluid.len);
+                fi.copy_from(f0, &buf.fluid.index);
+                fgx.copy_from(f0, &buf.fluid.gx);
+                fgy.copy_from(f0, &buf.fluid.gy);
+                bln.copy_from(c * CHUNK, &buf.boundary.len);
+                bi.copy_from(b0, &buf.boundary.index);
+                bgx.copy_from(b0, &buf.boundary.gx);
+                bgy.copy_from(b0, &buf.boundary.gy);
+                bw.copy_from(b0, &buf.boundary.w);
             }
         });
     }
+}
+
+/// Particle i's walk: appends its fluid and wall lists to `buf` and returns
+/// its sums. Candidates are written branch-free, each over the slot after
+/// the last accepted one, with the count advanced only for those within
+/// the support (about half the candidates of the 5×5 cells are, in no
+/// predictable order); then the kernel is evaluated four pairs at a time.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn walk<K: SmoothingKernel>(
+    k: &K,
+    i: usize,
+    x: &[Vec2],
+    mass: Real,
+    grid: &Grid,
+    bx: &[Vec2],
+    bgrid: &Grid,
+    psi: &[Real],
+    buf: &mut ChunkLists,
+) -> Sums {
+    let r2max = k.support() * k.support();
+    let xi = x[i];
+    let m = F4::splat(mass);
+    // Fluid neighbours.
+    let nf = candidates(grid, x, xi, r2max, Some(i), &mut buf.cand);
+    let fl = &mut buf.fluid;
+    let f0 = fl.index.len();
+    append(fl, &buf.cand, nf, i as u32);
+    let (mut wsum, mut sx, mut sy, mut sq) = (F4::ZERO, F4::ZERO, F4::ZERO, F4::ZERO);
+    let mut e = f0;
+    while e < fl.index.len() {
+        let valid = first_lanes(f0 + nf - e.min(f0 + nf));
+        let r = load(&buf.cand.r2, e - f0).sqrt();
+        let (w, f) = k.w_grad4(r);
+        let (w, f) = (w & valid, f & valid);
+        let gx = load(&fl.gx, e) * f;
+        let gy = load(&fl.gy, e) * f;
+        store(&mut fl.gx, e, gx);
+        store(&mut fl.gy, e, gy);
+        wsum += w;
+        let (mx, my) = (gx * m, gy * m);
+        sx += mx;
+        sy += my;
+        sq += mx * mx + my * my;
+        e += LANES;
+    }
+    // Wall neighbours.
+    let nb = candidates(bgrid, bx, xi, r2max, None, &mut buf.cand);
+    let bl = &mut buf.boundary;
+    let b0 = bl.index.len();
+    let pad_index = if nb > 0 { buf.cand.index[0] } else { 0 };
+    append(bl, &buf.cand, nb, pad_index);
+    bl.w.resize(bl.index.len(), 0.0);
+    let (mut bsum, mut bsx, mut bsy) = (F4::ZERO, F4::ZERO, F4::ZERO);
+    let mut e = b0;
+    while e < bl.index.len() {
+        let valid = first_lanes(b0 + nb - e.min(b0 + nb));
+        let r = load(&buf.cand.r2, e - b0).sqrt();
+        let (w, f) = k.w_grad4(r);
+        let (w, f) = (w & valid, f & valid);
+        let gx = load(&bl.gx, e) * f;
+        let gy = load(&bl.gy, e) * f;
+        store(&mut bl.gx, e, gx);
+        store(&mut bl.gy, e, gy);
+        store(&mut bl.w, e, w);
+        let ps = crate::simd::gather(psi, crate::simd::indices(&bl.index, e));
+        bsum += ps * w;
+        bsx += ps * gx;
+        bsy += ps * gy;
+        e += LANES;
+    }
+    let (tx, ty) = (hsum(sx) + hsum(bsx), hsum(sy) + hsum(bsy));
+    Sums {
+        rho: mass * (k.w(0.0) + hsum(wsum)) + hsum(bsum),
+        factor_denominator: tx * tx + ty * ty + hsum(sq),
+    }
+}
+
+/// The candidates of one walk: index, offset xᵢ − xⱼ, squared distance.
+#[derive(Clone, Debug, Default)]
+struct Candidates {
+    index: Vec<u32>,
+    dx: Vec<Real>,
+    dy: Vec<Real>,
+    r2: Vec<Real>,
+}
+
+/// Collects the points of `pts` (sorted in `grid`) within √`r2max` of `xi`
+/// into `c`, leaving out `skip`; returns how many.
+#[inline(always)]
+fn candidates(
+    grid: &Grid,
+    pts: &[Vec2],
+    xi: Vec2,
+    r2max: Real,
+    skip: Option<usize>,
+    c: &mut Candidates,
+) -> usize {
+    let skip = skip.unwrap_or(usize::MAX);
+    let mut n = 0;
+    grid.for_each_neighbour_range(xi, |range| {
+        let need = n + range.len() + LANES;
+        if c.index.len() < need {
+            let grow = need.max(2 * c.index.len());
+            c.index.resize(grow, 0);
+            c.dx.resize(grow, 0.0);
+            c.dy.resize(grow, 0.0);
+            c.r2.resize(grow, 0.0);
+        }
+        let s = range.start;
+        let (ci, cx, cy, cr) = (
+            &mut c.index[..],
+            &mut c.dx[..],
+            &mut c.dy[..],
+            &mut c.r2[..],
+        );
+        for (q, xj) in pts[range].iter().enumerate() {
+            let d = xi - *xj;
+            let r2 = d.length_squared();
+            ci[n] = (s + q) as u32;
+            cx[n] = d.x;
+            cy[n] = d.y;
+            cr[n] = r2;
+            n += ((r2 < r2max) & (s + q != skip)) as usize;
+        }
+    });
+    // Padding: zero offsets and distances (masked out by the walk).
+    for k in n..n.div_ceil(LANES) * LANES {
+        c.dx[k] = 0.0;
+        c.dy[k] = 0.0;
+        c.r2[k] = 0.0;
+    }
+    n
+}
+
+/// Appends the first `n` candidates to `l`, padded to a multiple of
+/// [`LANES`] with entries of index `pad_index` and zero offset, with the
+/// offsets in the gradient slots (the walk turns them into gradients).
+#[inline(always)]
+fn append(l: &mut NeighbourList, c: &Candidates, n: usize, pad_index: u32) {
+    let padded = n.div_ceil(LANES) * LANES;
+    l.index.extend_from_slice(&c.index[..n]);
+    l.index.extend(core::iter::repeat_n(pad_index, padded - n));
+    l.gx.extend_from_slice(&c.dx[..padded]);
+    l.gy.extend_from_slice(&c.dy[..padded]);
+    l.len.push(n as u32);
+    l.start.push(l.index.len() as u32);
 }

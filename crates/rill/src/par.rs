@@ -125,3 +125,27 @@ impl<'a, T> Scatter<'a, T> {
         unsafe { self.ptr.add(i).write(v) }
     }
 }
+
+/// `f(first, &mut out[first..first + chunk])` for consecutive chunks of
+/// `chunk` elements, in parallel; returns the sum of the chunks' results,
+/// added in chunk order, so the same whatever the thread count.
+#[inline]
+pub fn update_chunks_sum<T: Send, F: Fn(usize, &mut [T]) -> f64 + Sync + Send>(
+    out: &mut [T],
+    chunk: usize,
+    f: F,
+) -> f64 {
+    #[cfg(feature = "parallel")]
+    let parts: Vec<f64> = out
+        .par_chunks_mut(chunk)
+        .enumerate()
+        .map(|(c, s)| f(c * chunk, s))
+        .collect();
+    #[cfg(not(feature = "parallel"))]
+    let parts: Vec<f64> = out
+        .chunks_mut(chunk)
+        .enumerate()
+        .map(|(c, s)| f(c * chunk, s))
+        .collect();
+    parts.iter().fold(0.0, |a, b| a + b)
+}

@@ -1,125 +1,18 @@
-//! The simulation state shared by every solver, and the stages they compose.
-//!
-//! A pressure solver's `substep` is written as the paper's algorithm in
-//! terms of these stages: find neighbours (and densities), accumulate
-//! non-pressure accelerations, choose the time step, advect with the wall
-//! guard.
+//! The simulation state shared by every solver, and the stages that
+//! `pipeline` composes into a substep: sort and find neighbours (and
+//! densities), accumulate non-pressure accelerations, choose the time step,
+//! advect with the wall guard.
 
 use crate::bodies::Bodies;
 use crate::boundary::Boundary;
 use crate::container::{Container, Pose, RESAMPLE_DRIFT};
-use crate::def::{EquationOfState, SceneDef, SolverMethod};
 use crate::fluid::Fluid;
-use crate::force::NonPressureForce;
 use crate::grid::{permute, Grid};
-use crate::kernel::KernelKind;
 use crate::math::{Real, Vec2};
 use crate::neighbourhood::Neighbourhood;
 use crate::par;
+pub use crate::params::Params;
 use core::sync::atomic::{AtomicU32, Ordering};
-
-/// Constants derived from the scene, in SI units.
-#[derive(Clone, Debug)]
-pub struct Params {
-    /// Particle spacing dx, m.
-    pub spacing: Real,
-    /// Rest density ρ₀, kg/m³ (kg/m² per unit depth in 2D).
-    pub rest_density: Real,
-    /// Particle mass m = ρ₀ dx² scaled so a lattice at rest sums to ρ₀, kg/m.
-    pub mass: Real,
-    pub kernel: KernelKind,
-    /// Support radius R, m.
-    pub support: Real,
-    /// Smoothing length h = R/2, m (the length in the time-step limits).
-    pub h: Real,
-    /// Dynamic viscosity μ, Pa·s.
-    pub viscosity: Real,
-    /// Monaghan artificial viscosity α between liquid particles.
-    pub artificial_viscosity: Real,
-    /// Monaghan artificial viscosity α between liquid and wall particles.
-    pub wall_artificial_viscosity: Real,
-    /// Numerical sound speed c₀, m/s.
-    pub sound_speed: Real,
-    /// Reference speed of the flow, m/s: free fall over the tallest block,
-    /// or from the highest nozzle to the lowest floor plus its exit speed.
-    pub reference_speed: Real,
-    pub gravity: Vec2,
-    pub method: SolverMethod,
-    pub eos: EquationOfState,
-    pub cfl: Real,
-    pub max_dt: Real,
-    pub density_tolerance: Real,
-    pub divergence_tolerance: Real,
-    pub max_iterations: u32,
-}
-
-impl Params {
-    pub fn from_def(def: &SceneDef) -> Params {
-        let f = &def.fluid;
-        let s = &def.solver;
-        let dx = f.spacing;
-        let support = f.support_ratio * dx;
-        let gravity = Vec2::new(def.gravity[0], def.gravity[1]);
-        // Reference speed of the flow: free fall over the tallest block, or
-        // from the highest nozzle to the lowest floor plus its exit speed.
-        let g = gravity.length().max(0.1);
-        let height = def
-            .blocks
-            .iter()
-            .map(|b| b.max[1] - b.min[1])
-            .fold(0.0, Real::max)
-            .max(10.0 * dx);
-        let floor = def
-            .containers
-            .iter()
-            .flat_map(|c| c.vertices().into_iter().map(|p| p.y))
-            .fold(Real::MAX, Real::min);
-        let v_pour = def
-            .emitters
-            .iter()
-            .map(|e| (2.0 * g * (e.position[1] - floor).max(0.0)).sqrt() + e.speed)
-            .fold(0.0, Real::max);
-        let v_ref = (2.0 * g * height).sqrt().max(v_pour);
-        let sound_speed = s.sound_speed.unwrap_or(10.0 * v_ref);
-        // Mass so that the interior of the initial lattice is at ρ₀ exactly
-        // (the lattice sum of the kernel is 1 only up to quadrature error).
-        let lattice_sum = crate::with_kernel!(f.kernel, support, |k| {
-            use crate::kernel::SmoothingKernel;
-            let n = f.support_ratio.ceil() as i32;
-            let mut sum = 0.0;
-            for i in -n..=n {
-                for j in -n..=n {
-                    sum += k.w(Vec2::new(i as Real * dx, j as Real * dx).length());
-                }
-            }
-            sum
-        });
-        Params {
-            spacing: dx,
-            rest_density: f.rest_density,
-            mass: f.rest_density / lattice_sum,
-            kernel: f.kernel,
-            support,
-            h: 0.5 * support,
-            viscosity: f.viscosity,
-            artificial_viscosity: f.artificial_viscosity,
-            wall_artificial_viscosity: f.wall_artificial_viscosity,
-            sound_speed,
-            reference_speed: v_ref,
-            gravity,
-            method: s.method,
-            eos: s.eos,
-            cfl: s.cfl.unwrap_or(match s.method {
-                SolverMethod::Wcsph => 0.25,
-                SolverMethod::Dfsph => 0.4,
-            }),
-            max_dt: s.max_dt,
-            density_tolerance: s.density_tolerance,
-            divergence_tolerance: s.divergence_tolerance,
-            max_iterations: s.max_iterations,
-        }
-    }
-}
 
 /// State and scratch shared by the solvers.
 pub struct Sim {
@@ -134,7 +27,6 @@ pub struct Sim {
     /// Where the wall lattice is anchored (it continues the fluid blocks'
     /// lattice), m.
     pub lattice_origin: Vec2,
-    pub forces: Vec<Box<dyn NonPressureForce>>,
     /// Non-pressure accelerations of the current substep, m/s².
     pub acc: Vec<Vec2>,
     /// Are `nb` and `fluid.rho` valid for the current positions?
@@ -175,7 +67,6 @@ impl Sim {
             containers,
             bodies: Bodies::default(),
             lattice_origin,
-            forces: Vec::new(),
             acc: Vec::with_capacity(cap),
             neighbours_valid: false,
             guard_corrections: AtomicU32::new(0),
@@ -220,7 +111,7 @@ impl Sim {
             glo.min(lo),
             ghi.max(hi),
             self.params.support,
-            crate::world::GRID_SPLIT,
+            crate::grid::GRID_SPLIT,
         );
         self.nb.grid = grid.clone();
         self.boundary.set_grid(grid);
@@ -281,20 +172,29 @@ impl Sim {
     }
 
     /// Stage: sort particles into cell order (also reordering the solver's
-    /// own per-particle arrays `extra`), build neighbour lists, sum densities.
+    /// own per-particle arrays `extra`, which are resized to the new count).
     ///
     /// Particles outside the domain (the grid's box: the containers plus two
     /// supports) are dropped here, and counted in `removed`: liquid that
     /// left through an outlet or over a rim and fell away.
-    pub fn find_neighbours(&mut self, extra: &mut [&mut Vec<Real>]) {
+    pub fn sort_particles(&mut self, extra: &mut [&mut Vec<Real>]) {
+        let n = self.fluid.len();
         self.removed += self.nb.grid.sort_inside(&self.fluid.x) as u64;
         let order = &self.nb.grid.order;
         self.fluid.permute(order);
         for a in extra.iter_mut() {
+            a.resize(n, 0.0);
             permute(a, &mut self.scratch, order);
         }
+        self.neighbours_valid = false;
+    }
+
+    /// Stage: neighbour lists and densities for the sorted particles, and
+    /// the fluid–body pairs among them.
+    pub fn build_lists(&mut self) {
         let p = &self.params;
         let b = &self.boundary;
+        self.fluid.rho.resize(self.fluid.x.len(), 0.0);
         self.nb.build(
             p.kernel,
             p.support,
@@ -309,17 +209,10 @@ impl Sim {
         self.neighbours_valid = true;
     }
 
-    /// Stage: `acc` = gravity + every non-pressure force.
-    pub fn non_pressure_accelerations(&mut self) {
-        let g = self.params.gravity;
-        self.acc.clear();
-        self.acc.resize(self.fluid.len(), g);
-        let mut acc = core::mem::take(&mut self.acc);
-        for f in &self.forces {
-            f.accumulate(self, &mut acc);
-        }
-        self.acc = acc;
-        crate::bodies::react_non_pressure(self);
+    /// Both stages: [`Sim::sort_particles`] then [`Sim::build_lists`].
+    pub fn find_neighbours(&mut self, extra: &mut [&mut Vec<Real>]) {
+        self.sort_particles(extra);
+        self.build_lists();
     }
 
     /// Largest speed of a particle or a moving wall, m/s: what the CFL

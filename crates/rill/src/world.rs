@@ -5,6 +5,7 @@ use crate::container::Container;
 use crate::def::{DefError, EmitterDef, SceneDef, SolverMethod};
 use crate::emit::{self, Emitter};
 use crate::fluid::Fluid;
+use crate::force::NonPressureForce;
 use crate::geometry::Segment;
 use crate::grid::Grid;
 use crate::math::{Real, Vec2};
@@ -12,7 +13,7 @@ use crate::sim::{Params, Sim};
 use crate::solver::dfsph::Dfsph;
 use crate::solver::wcsph::Wcsph;
 use crate::solver::PressureSolver;
-use crate::viscosity::{monaghan1992::Monaghan1992, morris1997::Morris1997};
+use crate::viscosity::Viscosity;
 
 /// What one frame did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -28,6 +29,9 @@ pub struct FrameStats {
     pub divergence_iterations: u32,
     /// Particles the wall guard put back on the fluid side.
     pub guard_corrections: u32,
+    /// Wall-clock time per stage of the substep, summed over the frame
+    /// (zero without a clock, see [`World::set_clock`]).
+    pub profile: crate::pipeline::Profile,
 }
 
 /// Radius of a burst or push: (0, 10] m.
@@ -60,8 +64,7 @@ pub struct Flow {
     pub particle_volume: Real,
 }
 
-/// Cells per kernel support in the neighbour grid (see `Grid::for_radius`).
-pub const GRID_SPLIT: usize = 2;
+pub use crate::grid::GRID_SPLIT;
 
 /// The window of the flow rates, s.
 pub const FLOW_WINDOW: f64 = 0.5;
@@ -78,6 +81,10 @@ pub struct World {
     added: u64,
     /// (time, added, removed) at the end of recent frames, oldest first.
     flow_log: std::collections::VecDeque<(f64, u64, u64)>,
+    /// The embedder's clock for the stage profile, if any.
+    clock: Option<crate::pipeline::Clock>,
+    /// The non-pressure forces, in the order they are summed.
+    forces: Vec<Box<dyn NonPressureForce>>,
 }
 
 impl World {
@@ -117,13 +124,12 @@ impl World {
         }
         let solver: Box<dyn PressureSolver> = match params.method {
             SolverMethod::Dfsph => Box::new(Dfsph::default()),
-            SolverMethod::Wcsph => Box::new(Wcsph),
+            SolverMethod::Wcsph => Box::new(Wcsph::default()),
         };
         let mut sim = Sim::new(params, fluid, containers, origin, grid);
         sim.bodies = bodies;
         sim.bodies.append_particles(&mut sim.boundary);
-        sim.forces.push(Box::new(Morris1997));
-        sim.forces.push(Box::new(Monaghan1992));
+
         sim.find_neighbours(&mut []);
         Ok(World {
             sim,
@@ -135,6 +141,8 @@ impl World {
             last: FrameStats::default(),
             added: 0,
             flow_log: std::collections::VecDeque::with_capacity(64),
+            clock: None,
+            forces: vec![Box::new(Viscosity)],
         })
     }
 
@@ -154,7 +162,14 @@ impl World {
         while remaining > 0.0 {
             self.sim.params.gravity = self.gravity_now();
             self.sim.plan_wall_motion();
-            let s = self.solver.substep(&mut self.sim, remaining);
+            let s = crate::pipeline::substep(
+                &mut self.sim,
+                self.solver.as_mut(),
+                &self.forces,
+                remaining,
+                self.clock,
+                &mut stats.profile,
+            );
             stats.substeps += 1;
             stats.dt_min = stats.dt_min.min(s.dt);
             stats.dt_max = stats.dt_max.max(s.dt);
@@ -297,7 +312,15 @@ impl World {
     /// from this, not from the last substep taken: a piece slightly longer
     /// than one stable substep is split into two half-length ones.
     pub fn stable_dt(&self) -> Real {
-        self.solver.stable_dt(&self.sim)
+        crate::pipeline::stable_dt(&self.sim, self.solver.as_ref())
+    }
+
+    /// Gives the world a monotonic clock (seconds) so that every frame's
+    /// [`FrameStats::profile`] records the time spent in each stage of the
+    /// substep. The engine has no clock of its own (it runs where there is
+    /// none, as in WebAssembly without imports); `None` turns timing off.
+    pub fn set_clock(&mut self, clock: Option<crate::pipeline::Clock>) {
+        self.clock = clock;
     }
 
     /// Liquid in and out.
@@ -329,7 +352,7 @@ impl World {
     /// [`crate::bodies::add_body`] for what is refused. Returns its index.
     pub fn add_body(&mut self, body: crate::BodyDef) -> Result<usize, DefError> {
         let field = format!("bodies[{}]", self.sim.bodies.len());
-        let k = crate::bodies::add_body(&mut self.sim, &body, &field)?;
+        let k = crate::edit::add_body(&mut self.sim, &body, &field)?;
         self.def.bodies.push(body);
         Ok(k)
     }
@@ -341,17 +364,17 @@ impl World {
     /// [`crate::bodies::Drag`]). Call again as the pointer moves; refused,
     /// changing nothing, for a bad index or coordinate.
     pub fn drag_body(&mut self, k: usize, grab_local: Vec2, target: Vec2) -> Result<(), DefError> {
-        crate::bodies::drag_body(&mut self.sim, k, grab_local, target)
+        crate::edit::drag_body(&mut self.sim, k, grab_local, target)
     }
 
     /// Lets go of body `k` (it keeps its velocity: a drag can throw it).
     pub fn release_body(&mut self, k: usize) -> Result<(), DefError> {
-        crate::bodies::release_body(&mut self.sim, k)
+        crate::edit::release_body(&mut self.sim, k)
     }
 
     /// Removes every body.
     pub fn clear_bodies(&mut self) {
-        crate::bodies::clear_bodies(&mut self.sim);
+        crate::edit::clear_bodies(&mut self.sim);
         self.def.bodies.clear();
     }
 
@@ -389,7 +412,11 @@ impl World {
         d.validate(&field, self.sim.params.spacing)?;
         let c = &self.sim.containers[index];
         if c.closed {
-            let volume = crate::measure::liquid_volume(self, index);
+            // The liquid inside, m² per metre of depth (as
+            // `measure::liquid_volume`, which reads a world from above).
+            let dx = self.sim.params.spacing;
+            let inside = self.sim.fluid.x.iter().filter(|&&p| c.contains(p)).count();
+            let volume = inside as Real * dx * dx;
             let area = c.area() / (c.pose.scale * c.pose.scale) * scale * scale;
             // The liquid needs its area plus a margin for the wall layer and
             // compression.

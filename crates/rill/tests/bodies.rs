@@ -2,7 +2,7 @@
 //! lets no liquid into it, the liquid's momentum change balances the
 //! body's, bad definitions are refused with the field named.
 
-use rill::bodies::measure;
+use rill::measure::bodies as measure;
 use rill::{BlockDef, BodyDef, BodyShapeDef, ContainerDef, SceneDef, SolverMethod, World};
 
 fn tank(dx: f32, width: f32, height: f32, depth: f32) -> SceneDef {

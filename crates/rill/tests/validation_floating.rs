@@ -19,7 +19,7 @@
 //! started at a draft of half its height, lets it settle, and averages the
 //! readouts over the last second.
 
-use rill::bodies::measure;
+use rill::measure::bodies as measure;
 use rill::{BlockDef, BodyDef, ContainerDef, SceneDef, SolverMethod, World};
 
 const DX: f32 = 0.01;

@@ -3,8 +3,8 @@
 //! gravity, the liquid's forces (given to it as impulses) and contacts with
 //! the container walls and each other.
 
-use crate::bodies::def::BodyDef;
 use crate::container::Pose;
+use crate::def::body::BodyDef;
 use crate::geometry::Segment;
 use crate::math::{Real, Vec2};
 

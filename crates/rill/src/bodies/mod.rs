@@ -38,22 +38,21 @@
 //! The liquid's momentum plus the bodies' is conserved but for what walls
 //! and contacts exchange with them.
 
-pub mod def;
 pub mod engine;
-pub mod measure;
 #[cfg(feature = "rapier")]
 mod rapier;
 
-use crate::boundary::{sample_outline, Boundary, Outline, WallGuard};
+use crate::boundary::{sample_outline, Boundary, Outline};
 use crate::container::Container;
+use crate::def::body::BodyDef;
 use crate::def::DefError;
 use crate::geometry::{point_in_polygon, Segment};
 use crate::grid::Grid;
+use crate::guard::WallGuard;
 use crate::math::{Real, Vec2};
 use crate::neighbourhood::Neighbourhood;
 use crate::par::Scatter;
-use crate::sim::{Params, Sim};
-use def::BodyDef;
+use crate::params::Params;
 use engine::{BodyState, MassProperties, RigidEngine};
 
 /// Set in [`Boundary::owner`] for a body's particles: owner = `BODY_OWNER | k`.
@@ -70,7 +69,7 @@ pub enum Part {
 
 /// Force (or impulse) sums, f64.
 #[derive(Clone, Copy, Debug, Default)]
-struct Acc {
+pub(crate) struct Acc {
     pressure: [f64; 2],
     viscous: [f64; 2],
     torque: f64,
@@ -202,7 +201,7 @@ pub struct Body {
 }
 
 impl Body {
-    fn new(def: &BodyDef, p: &Params) -> Body {
+    pub(crate) fn new(def: &BodyDef, p: &Params) -> Body {
         let dx = p.spacing;
         let outline = def.local_outline(dx);
         let n = outline.len();
@@ -329,7 +328,7 @@ pub struct Bodies {
     pairs: Vec<(u32, u32)>,
     /// Explicit forces of the current substep so far (viscosity; WCSPH's
     /// pressure), integrated into the velocities by [`predict`].
-    now: Vec<Acc>,
+    pub(crate) now: Vec<Acc>,
     /// Impulses of the current frame, and its length so far, s.
     frame: Vec<Acc>,
     frame_time: f64,
@@ -411,7 +410,7 @@ impl Bodies {
     }
 
     /// Adds a body while the world runs (see [`add_body`]).
-    fn add(
+    pub(crate) fn add(
         &mut self,
         d: &BodyDef,
         p: &Params,
@@ -476,7 +475,7 @@ impl Bodies {
             return;
         }
         let bl = &nb.boundary;
-        let n = bl.start.len().saturating_sub(1);
+        let n = bl.len.len();
         for i in 0..n {
             for e in bl.range(i) {
                 if b.owner[bl.index[e] as usize] & BODY_OWNER != 0 {
@@ -534,7 +533,7 @@ impl Bodies {
         }
     }
 
-    fn react_into(
+    pub(crate) fn react_into(
         &self,
         out: &mut [Acc],
         nb: &Neighbourhood,
@@ -547,7 +546,7 @@ impl Bodies {
         for &(i, e) in &self.pairs {
             let (i, e) = (i as usize, e as usize);
             let bi = bl.index[e] as usize;
-            let f = pair(i, bi, bl.grad[e]) * -mass;
+            let f = pair(i, bi, bl.grad(e)) * -mass;
             let k = (b.owner[bi] & !BODY_OWNER) as usize;
             out[k].add(part, f, b.x[bi] - self.list[k].state.position);
         }
@@ -555,7 +554,7 @@ impl Bodies {
 
     /// The bodies' velocity prediction of a substep of `dt`, as the fluid's
     /// v* = v + dt·a: gravity and the explicit forces so far.
-    fn predict(&mut self, dt: Real, gravity: Vec2) {
+    pub fn predict(&mut self, dt: Real, gravity: Vec2) {
         for k in 0..self.list.len() {
             let a = core::mem::take(&mut self.now[k]);
             self.frame[k].add_scaled(&a, dt as f64);
@@ -651,16 +650,6 @@ impl Bodies {
     }
 }
 
-/// Stage: the bodies' velocity prediction for a substep of `dt` (gravity
-/// and the explicit forces), next to the fluid's v* = v + dt·a.
-pub fn predict(sim: &mut Sim, dt: Real) {
-    if sim.bodies.is_empty() {
-        return;
-    }
-    sim.bodies.predict(dt, sim.params.gravity);
-    sim.bodies.refresh_velocities(&mut sim.boundary);
-}
-
 /// The bodies' wall guard during one move of the fluid.
 pub struct BodyGuard<'a> {
     list: &'a [Body],
@@ -699,86 +688,6 @@ impl BodyGuard<'_> {
         unsafe { hits.write(i, hit) };
         hit.0 != 0
     }
-}
-
-/// Adds the reaction of every non-pressure force's boundary terms (see
-/// [`crate::force::NonPressureForce::boundary_acceleration`]) to the bodies.
-pub fn react_non_pressure(sim: &mut Sim) {
-    if sim.bodies.is_empty() {
-        return;
-    }
-    let mut now = core::mem::take(&mut sim.bodies.now);
-    let s: &Sim = sim;
-    for f in &s.forces {
-        s.bodies.react_into(
-            &mut now,
-            &s.nb,
-            &s.boundary,
-            s.fluid.mass,
-            Part::Viscous,
-            |i, b, g| f.boundary_acceleration(s, i, b, g),
-        );
-    }
-    sim.bodies.now = now;
-}
-
-/// Adds the body `d` to a running world; `field` names it in errors
-/// (`bodies[5]`). Refused, changing nothing, unless it is valid, wholly
-/// inside a closed container at its current pose, clear of the other
-/// bodies, and clear of the liquid by half a spacing (drop it above the
-/// surface: a body that appeared inside the liquid would have to push it
-/// away at once). Returns the body's index.
-pub fn add_body(sim: &mut Sim, d: &BodyDef, field: &str) -> Result<usize, DefError> {
-    let dx = sim.params.spacing;
-    d.validate(field, dx)?;
-    if sim.bodies.len() >= def::MAX_BODIES {
-        return Err(DefError {
-            field: field.into(),
-            message: format!(
-                "there are already {} bodies, the most allowed",
-                def::MAX_BODIES
-            ),
-        });
-    }
-    let outline = d.world_outline(dx);
-    let inside = sim.containers.iter().filter(|c| c.closed).any(|c| {
-        outline.iter().all(|&p| c.contains(p))
-            && !c
-                .world_outline()
-                .iter()
-                .any(|&q| point_in_polygon(q, &outline))
-    });
-    let refuse = |message: String| {
-        Err(DefError {
-            field: format!("{field}.position"),
-            message,
-        })
-    };
-    if !inside {
-        return refuse("the body is not wholly inside a closed container".into());
-    }
-    for (j, o) in sim.bodies.list.iter().enumerate() {
-        let other = o.world_outline();
-        if outline.iter().any(|&q| point_in_polygon(q, &other))
-            || other.iter().any(|&q| point_in_polygon(q, &outline))
-        {
-            return refuse(format!("the body overlaps bodies[{j}]"));
-        }
-    }
-    let probe = Body::new(d, &sim.params);
-    let wet = sim.fluid.x.iter().filter(|&&p| {
-        (p - probe.state.position).length() <= probe.radius + dx
-            && (probe.contains(p) || probe.outline_distance(p) < 0.5 * dx)
-    });
-    let n = wet.count();
-    if n > 0 {
-        return refuse(format!("the body would cover {n} particles of liquid"));
-    }
-    let k = sim
-        .bodies
-        .add(d, &sim.params, &sim.containers, &mut sim.boundary)?;
-    sim.neighbours_valid = false;
-    Ok(k)
 }
 
 /// Natural frequency of a drag's spring, Hz: the grabbed point follows the
@@ -874,68 +783,4 @@ fn pull(b: &mut Body, dt: Real) {
     st.velocity.x += (p[0] * inv_m) as Real;
     st.velocity.y += (p[1] * inv_m) as Real;
     st.omega += (inv_i * (rx * p[1] - ry * p[0])) as Real;
-}
-
-/// Body `k` of `sim`, or an error naming it if there is none.
-fn body_field(sim: &Sim, k: usize) -> Result<String, DefError> {
-    let n = sim.bodies.len();
-    if k < n {
-        Ok(format!("bodies[{k}]"))
-    } else {
-        Err(DefError {
-            field: format!("bodies[{k}]"),
-            message: format!("there are only {n} bodies"),
-        })
-    }
-}
-
-/// Starts or moves a drag of body `k` (see [`Drag`]): its point
-/// `grab_local` (body frame, m, within the body's extent) is pulled
-/// towards `target` (world, m) from the next substep on. Refused, changing
-/// nothing, for a bad index or a coordinate that is not finite or out of
-/// range.
-pub fn drag_body(sim: &mut Sim, k: usize, grab_local: Vec2, target: Vec2) -> Result<(), DefError> {
-    let field = body_field(sim, k)?;
-    let b = &sim.bodies.list[k];
-    for (a, v) in [("x", grab_local.x), ("y", grab_local.y)] {
-        crate::def::check_range(
-            &format!("{field}.drag.grab_local.{a}"),
-            v,
-            -b.radius,
-            b.radius,
-            "m",
-        )?;
-    }
-    if grab_local.length() > b.radius {
-        return Err(DefError {
-            field: format!("{field}.drag.grab_local"),
-            message: format!(
-                "({}, {}) m is farther than {} m (the body's extent) from its centre",
-                grab_local.x, grab_local.y, b.radius
-            ),
-        });
-    }
-    for (a, v) in [("x", target.x), ("y", target.y)] {
-        crate::def::check_range(&format!("{field}.drag.target.{a}"), v, -1e4, 1e4, "m")?;
-    }
-    sim.bodies.list[k].drag = Some(Drag { grab_local, target });
-    Ok(())
-}
-
-/// Ends the drag of body `k`, if any: it goes on with the velocity it has
-/// (a drag that moved it throws it). Refused for a bad index.
-pub fn release_body(sim: &mut Sim, k: usize) -> Result<(), DefError> {
-    body_field(sim, k)?;
-    sim.bodies.list[k].drag = None;
-    Ok(())
-}
-
-/// Removes every body (and the rigid-body engine with them); the walls are
-/// sampled anew without the bodies' particles.
-pub fn clear_bodies(sim: &mut Sim) {
-    if sim.bodies.is_empty() {
-        return;
-    }
-    sim.bodies = Bodies::default();
-    sim.resample_walls();
 }

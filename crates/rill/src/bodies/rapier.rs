@@ -11,9 +11,9 @@
 //! container's pose each step, so bodies rest on floors, slide down ramps
 //! and are pushed by tilting walls.
 
-use super::def::{is_convex, triangulate, BodyDef, BodyShapeDef};
 use super::engine::{BodyState, MassProperties, RigidEngine};
 use crate::container::Pose;
+use crate::def::body::{is_convex, triangulate, BodyDef, BodyShapeDef};
 use crate::geometry::Segment;
 use crate::math::{Real, Vec2};
 use rapier2d::prelude as r;

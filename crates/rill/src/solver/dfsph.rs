@@ -2,7 +2,8 @@
 //! particle hydrodynamics", SCA; and (2017) IEEE TVCG 23(3), with Akinci et
 //! al. (2012) boundaries.
 //!
-//! Per substep (Bender & Koschier 2017, Algorithm 1):
+//! Per substep (Bender & Koschier 2017, Algorithm 1; the pipeline runs
+//! these stages, the solver supplies 4, 6's factors and 7):
 //! 1. non-pressure accelerations,
 //! 2. time step from the CFL condition dt ≤ λ·dx/v_max,
 //! 3. predict velocities v* = v + dt a,
@@ -21,10 +22,10 @@
 //! below 0), as IISPH's (Ihmsen et al. 2014); the divergence solve is
 //! Bender & Koschier's, where κ only grows.
 
-use super::{density_rate, PressureSolver, SubstepStats};
+use super::{density_rate, extrapolate_to_walls, pressure_gradient, PressureSolver};
 use crate::bodies::Part;
 use crate::math::{Real, Vec2};
-use crate::neighbourhood::at;
+use crate::neighbourhood::CHUNK;
 use crate::par;
 use crate::sim::Sim;
 
@@ -38,10 +39,6 @@ pub struct Dfsph {
     kappa_v: Vec<Real>,
     /// Per-iteration κᵢ/ρᵢ.
     stiffness: Vec<Real>,
-    /// Per-iteration residual: predicted density or density rate.
-    residual: Vec<Real>,
-    /// Per-iteration pressure applied to each fluid particle, κ·ρ, Pa.
-    dp: Vec<Real>,
     /// Per-iteration stiffness p_b/ρ₀² of each wall particle.
     wall: Vec<Real>,
 }
@@ -96,8 +93,6 @@ impl Dfsph {
             &mut self.kappa,
             &mut self.kappa_v,
             &mut self.stiffness,
-            &mut self.residual,
-            &mut self.dp,
         ] {
             a.resize(n, 0.0);
         }
@@ -127,54 +122,30 @@ impl Dfsph {
         }
     }
 
-    /// Stage 6: neighbours, densities, factors.
-    fn find_neighbours_and_factors(&mut self, sim: &mut Sim) {
-        self.resize(sim.len());
-        sim.find_neighbours(&mut [&mut self.kappa, &mut self.kappa_v]);
-        // Particles that left the domain were dropped by the search.
+    /// The factors αᵢ at the current neighbour lists.
+    fn factors(&mut self, sim: &Sim) {
         self.resize(sim.len());
         let m = sim.fluid.mass;
         let floor = 0.25 * lattice_denominator(&sim.params, m);
-        let psi = &sim.boundary.psi;
-        let (fl, bl, rho) = (&sim.nb.fluid, &sim.nb.boundary, &sim.fluid.rho);
-        par::map(&mut self.alpha, |i| {
-            let mut sum = Vec2::ZERO;
-            let mut sum_sq = 0.0;
-            for (_, g) in fl.of(i) {
-                let mg = g * m;
-                sum += mg;
-                sum_sq += mg.length_squared();
-            }
-            let mut bsum = Vec2::ZERO;
-            for (b, g) in bl.of(i) {
-                bsum += g * psi[b];
-            }
-            let denom = (sum + bsum).length_squared() + sum_sq;
-            // Few fluid neighbours and wall gradients that nearly cancel (a
-            // droplet in a corner) make the denominator tiny and the step
-            // αᵢ enormous; bound it by a quarter of the full-lattice value.
-            rho[i] / denom.max(floor)
-        });
+        let (den, rho) = (&sim.nb.factor_denominator, &sim.fluid.rho);
+        // The denominator was summed by the neighbour search. Few fluid
+        // neighbours and wall gradients that nearly cancel (a droplet in a
+        // corner) make it tiny and the step αᵢ enormous; bound it by a
+        // quarter of the full-lattice value.
+        par::map(&mut self.alpha, |i| rho[i] / den[i].max(floor));
     }
 
     /// vᵢ −= dt [Σⱼ mⱼ (sᵢ + sⱼ) ∇Wᵢⱼ + Σ_b Ψ_b (sᵢ + s_b) ∇W_ib], with
-    /// s = κ/ρ for the fluid and s_b = p_b/ρ₀² for wall particles, whose
-    /// pressure p_b is extrapolated from the fluid (see `wall_stiffness`).
-    fn apply_stiffness(sim: &mut Sim, s: &[Real], sb: &[Real], dt: Real) {
+    /// s = Δκ/ρ for the fluid and s_b = p_b/ρ₀² for wall particles, whose
+    /// pressure p_b is extrapolated from the fluid (see `wall_stiffness`);
+    /// and κᵢ += Δκᵢ = sᵢρᵢ (the iteration's update, committed here, with
+    /// the velocities it moves).
+    fn apply_stiffness(sim: &mut Sim, s: &[Real], sb: &[Real], kappa: &mut [Real], dt: Real) {
         let m = sim.fluid.mass;
-        let psi = &sim.boundary.psi;
-        let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
-        par::update(&mut sim.fluid.v, |i, v| {
-            let si = s[i];
-            let mut f = Vec2::ZERO;
-            for (j, g) in fl.of(i) {
-                f += g * (si + at(s, j));
-            }
-            let mut b = Vec2::ZERO;
-            for (k, g) in bl.of(i) {
-                b += g * (at(psi, k) * (si + at(sb, k)));
-            }
-            *v -= (f * m + b) * dt;
+        let (nb, psi, rho) = (&sim.nb, &sim.boundary.psi, &sim.fluid.rho);
+        par::update2(&mut sim.fluid.v, kappa, |i, v, k| {
+            *k += s[i] * rho[i];
+            *v -= pressure_gradient(nb, s, sb, m, psi, i) * dt;
         });
         // The boundary term's reaction on rigid bodies, which move at once.
         if !sim.bodies.is_empty() {
@@ -191,51 +162,74 @@ impl Dfsph {
         }
     }
 
-    /// Wall stiffness s_b = p_b/ρ₀² from the pressure `dp` just applied to
-    /// the fluid, by the generalised wall condition of Adami et al. (2012)
-    /// (`Boundary::extrapolate`). The hydrostatic term ρ g·(x_b − x_f) is
-    /// part of the total pressure of the density solve, so it is added once,
-    /// with the warm start; later iterations extrapolate their increments.
-    /// Without it the particles along a vertical wall get half the vertical
-    /// pressure gradient and slide down the wall.
+    /// Wall stiffness s_b = p_b/ρ₀² from the pressure increment sᵢρᵢ² just
+    /// computed for the fluid, by the generalised wall condition of Adami et
+    /// al. (2012) (`super::extrapolate_to_walls`). The hydrostatic term
+    /// ρ g·(x_b − x_f) is part of the total pressure of the density solve,
+    /// so it is added once, with the warm start; later iterations
+    /// extrapolate their increments. Without it the particles along a
+    /// vertical wall get half the vertical pressure gradient and slide down
+    /// the wall.
     fn wall_stiffness(&mut self, sim: &Sim, hydrostatic: bool) {
         let p = &sim.params;
         let g = if hydrostatic { p.gravity } else { Vec2::ZERO };
-        sim.boundary.extrapolate(
-            p.kernel,
-            p.support,
-            &sim.nb.grid,
+        let (s, rho) = (&self.stiffness, &sim.fluid.rho);
+        extrapolate_to_walls(
+            &sim.nb,
             &sim.fluid.x,
-            &self.dp,
-            &sim.fluid.rho,
+            rho,
+            &sim.boundary.x,
             g,
             hydrostatic,
+            1.0 / (p.rest_density * p.rest_density),
+            |f| s[f] * rho[f] * rho[f],
             &mut self.wall,
         );
-        let inv = 1.0 / (p.rest_density * p.rest_density);
-        self.wall.iter_mut().for_each(|s| *s *= inv);
     }
 
-    /// Residual rᵢ of the solve: predicted density error ρᵢ + dt·Dρᵢ/Dt − ρ₀
-    /// (density solve, signed: κ ≥ 0 keeps a free surface free to expand)
-    /// or the density rate Dρᵢ/Dt (divergence solve), kg/m² (per s),
-    /// counting compression only.
-    fn residuals(&mut self, sim: &Sim, dt: Real, which: Solve) {
-        let rho = &sim.fluid.rho;
+    /// One fused pass of the Jacobi iteration: each particle's residual rᵢ,
+    /// the predicted density error ρᵢ + dt·Dρᵢ/Dt − ρ₀ (density solve,
+    /// signed: κ ≥ 0 keeps a free surface free to expand) or the density
+    /// rate Dρᵢ/Dt (divergence solve, compression only), kg/m² (per s); the
+    /// update it asks for, sᵢ = Δκᵢ/ρᵢ with Δκᵢ = `update(i, rᵢ)`; and the
+    /// mean compression, mean(max(rᵢ, 0)), summed chunk by chunk in a fixed
+    /// order. The update is committed only if the caller applies it.
+    fn residual_pass(
+        stiffness: &mut [Real],
+        sim: &Sim,
+        dt: Real,
+        which: Solve,
+        update: impl Fn(usize, Real) -> Real + Sync + Send,
+    ) -> f64 {
+        let (rho, v, m) = (&sim.fluid.rho, &sim.fluid.v, sim.fluid.mass);
+        let (bv, psi, nb) = (&sim.boundary.v, &sim.boundary.psi, &sim.nb);
         let rho0 = sim.params.rest_density;
-        match which {
-            Solve::Density => par::map(&mut self.residual, |i| {
-                rho[i] + dt * density_rate(sim, i) - rho0
-            }),
-            Solve::Divergence => par::map(&mut self.residual, |i| density_rate(sim, i).max(0.0)),
-        }
+        let n = sim.len();
+        let sum = par::update_chunks_sum(stiffness, CHUNK, |first, out| {
+            let mut err = 0.0f64;
+            for (o, s) in out.iter_mut().enumerate() {
+                let i = first + o;
+                let rate = density_rate(nb, v, m, bv, psi, i);
+                let r = match which {
+                    Solve::Density => rho[i] + dt * rate - rho0,
+                    Solve::Divergence => rate.max(0.0),
+                };
+                err += r.max(0.0) as f64;
+                *s = update(i, r) / rho[i];
+            }
+            err
+        });
+        sum / n.max(1) as f64
     }
 
     /// One of the two solves (Bender & Koschier 2017, Algorithms 2 and 3),
     /// a Jacobi iteration on the stiffness κ: each iteration sets
     /// Δκᵢ = max(−κᵢ, ω rᵢ αᵢ/dt²) (density, see [`RELAXATION`]) or
     /// rᵢ αᵢ/dt (divergence), applies it, and adds it to the summed κ,
-    /// until the mean compression is below tolerance.
+    /// until the mean compression is below tolerance. Per iteration: one
+    /// pass over the lists for the residuals, the update and the error
+    /// (`residual_pass`), one over the wet walls, one over the lists to
+    /// apply it.
     ///
     /// Warm start (2017, sec. 4.3) as in the authors' SPlisHSPlasH: half the
     /// last substep's κ; for the divergence solve only for particles
@@ -266,45 +260,37 @@ impl Dfsph {
             Solve::Density => &mut self.kappa,
             Solve::Divergence => &mut self.kappa_v,
         });
-        self.residuals(sim, dt, which);
+        // Warm start: κ is set to the kept part of the last substep's, as
+        // an update from 0 that the first application commits.
         {
-            let (rho, res) = (&sim.fluid.rho, &self.residual);
-            par::update2(&mut self.stiffness, &mut kappa, |i, s, k| {
-                *k = if res[i] > keep_above {
-                    WARM_START * *k
+            let k: &[Real] = &kappa;
+            Self::residual_pass(&mut self.stiffness, sim, dt, which, |i, r| {
+                if r > keep_above {
+                    WARM_START * k[i]
                 } else {
                     0.0
-                };
-                *s = *k / rho[i];
+                }
             });
-            let k: &[Real] = &kappa;
-            par::map(&mut self.dp, |i| k[i] * rho[i]);
         }
+        kappa.iter_mut().for_each(|k| *k = 0.0);
         self.wall_stiffness(sim, matches!(which, Solve::Density));
-        Self::apply_stiffness(sim, &self.stiffness, &self.wall, dt);
+        Self::apply_stiffness(sim, &self.stiffness, &self.wall, &mut kappa, dt);
         let mut iterations = 0;
         loop {
-            self.residuals(sim, dt, which);
-            let err = par::sum_f64(self.residual.iter().map(|&r| r.max(0.0) as f64))
-                / self.residual.len().max(1) as f64;
+            let err = {
+                let (alpha, k) = (&self.alpha, &kappa);
+                // The divergence residual is ≥ 0, so there κ only grows.
+                Self::residual_pass(&mut self.stiffness, sim, dt, which, |i, r| {
+                    (omega * r * alpha[i] * scale).max(-k[i])
+                })
+            };
             if (iterations >= min_iterations && err <= tolerance as f64)
                 || iterations >= max_iterations
             {
                 break;
             }
-            {
-                let (rho, alpha, res) = (&sim.fluid.rho, &self.alpha, &self.residual);
-                par::update2(&mut self.stiffness, &mut kappa, |i, s, k| {
-                    // The divergence residual is ≥ 0, so there κ only grows.
-                    let dk = (omega * res[i] * alpha[i] * scale).max(-*k);
-                    *s = dk / rho[i];
-                    *k += dk;
-                });
-                let st = &self.stiffness;
-                par::map(&mut self.dp, |i| st[i] * rho[i] * rho[i]);
-            }
             self.wall_stiffness(sim, false);
-            Self::apply_stiffness(sim, &self.stiffness, &self.wall, dt);
+            Self::apply_stiffness(sim, &self.stiffness, &self.wall, &mut kappa, dt);
             iterations += 1;
         }
         *match which {
@@ -344,49 +330,49 @@ impl PressureSolver for Dfsph {
         "dfsph"
     }
 
-    fn substep(&mut self, sim: &mut Sim, remaining: Real) -> SubstepStats {
-        if !sim.neighbours_valid || self.alpha.len() != sim.len() {
-            self.find_neighbours_and_factors(sim);
-        }
-        // 1. non-pressure accelerations
-        sim.non_pressure_accelerations();
-        // 2. time step
-        let dt = sim.substep_length(Self::cfl_limit(sim), sim.params.gravity.length(), remaining);
-        // 3. predict velocities
-        let acc = &sim.acc;
-        par::update(&mut sim.fluid.v, |i, v| *v += acc[i] * dt);
-        crate::bodies::predict(sim, dt);
-        // 4. constant-density solve
-        let density_iterations = self.solve(sim, dt, Solve::Density);
-        // 5. advect
-        sim.advect(dt);
-        // 6. neighbours, densities, factors
-        self.find_neighbours_and_factors(sim);
-        // 7. divergence solve
-        let divergence_iterations = self.solve(sim, dt, Solve::Divergence);
-        // Pressure for readouts and probes: both solves applied a pressure
-        // acceleration of the same form in this substep, so the pressure
-        // that acted is p = (κ + κᵥ) ρ. It rings from substep to substep
-        // (the half warm start), so the readout is its running mean over
-        // `PRESSURE_READOUT_TIME` of simulated time, however the caller
-        // cuts time into steps. The last substep alone read the bottom of
-        // a poured tank 3.5 % low and made up a lateral pressure gradient
-        // of 50 % across it (`validation_pour.rs`); the app, which steps a
-        // substep at a time when it runs behind, read 20 % low.
+    fn per_particle(&mut self) -> Vec<&mut Vec<Real>> {
+        vec![&mut self.kappa, &mut self.kappa_v]
+    }
+
+    fn is_current(&self, sim: &Sim) -> bool {
+        self.alpha.len() == sim.len()
+    }
+
+    /// Stage 6 (of Bender & Koschier's algorithm): the factors αᵢ.
+    fn after_neighbours(&mut self, sim: &Sim) {
+        self.factors(sim);
+    }
+
+    fn limits(&self, sim: &Sim) -> (Real, Real) {
+        // The force limit is for body forces, gravity (see `cfl_limit`).
+        (Self::cfl_limit(sim), sim.params.gravity.length())
+    }
+
+    /// Stage 4: the constant-density solve.
+    fn correct_density(&mut self, sim: &mut Sim, dt: Real) -> u32 {
+        self.solve(sim, dt, Solve::Density)
+    }
+
+    /// Stage 7: the divergence solve.
+    fn correct_divergence(&mut self, sim: &mut Sim, dt: Real) -> u32 {
+        self.solve(sim, dt, Solve::Divergence)
+    }
+
+    /// Pressure for readouts and probes: both solves applied a pressure
+    /// acceleration of the same form in this substep, so the pressure
+    /// that acted is p = (κ + κᵥ) ρ. It rings from substep to substep
+    /// (the half warm start), so the readout is its running mean over
+    /// `PRESSURE_READOUT_TIME` of simulated time, however the caller
+    /// cuts time into steps. The last substep alone read the bottom of
+    /// a poured tank 3.5 % low and made up a lateral pressure gradient
+    /// of 50 % across it (`validation_pour.rs`); the app, which steps a
+    /// substep at a time when it runs behind, read 20 % low.
+    fn readout(&mut self, sim: &mut Sim, dt: Real) {
         let (kappa, kappa_v, rho) = (&self.kappa, &self.kappa_v, &sim.fluid.rho);
         let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp();
         par::update(&mut sim.fluid.p, |i, p| {
             *p += a * ((kappa[i] + kappa_v[i]) * rho[i] - *p)
         });
-        SubstepStats {
-            dt,
-            density_iterations,
-            divergence_iterations,
-        }
-    }
-
-    fn stable_dt(&self, sim: &Sim) -> Real {
-        sim.stability_limit(Self::cfl_limit(sim), sim.params.gravity.length())
     }
 
     fn bytes(&self) -> usize {
@@ -394,6 +380,6 @@ impl PressureSolver for Dfsph {
             + self.kappa.capacity()
             + self.kappa_v.capacity()
             + self.stiffness.capacity()
-            + self.residual.capacity())
+            + self.wall.capacity())
     }
 }

@@ -3,9 +3,10 @@
 pub mod dfsph;
 pub mod wcsph;
 
-use crate::math::Real;
-use crate::neighbourhood::at;
+use crate::math::{Real, Vec2};
+use crate::neighbourhood::{at, Neighbourhood};
 use crate::sim::Sim;
+use crate::simd::{gather, gather2, hsum, indices, load, F4, LANES};
 
 /// What one substep did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -18,17 +19,41 @@ pub struct SubstepStats {
     pub divergence_iterations: u32,
 }
 
-/// A pressure solver advances the whole fluid by one substep.
+/// A pressure solver: the pressure stages of the substep in
+/// [`crate::pipeline`], which calls them in this order.
 pub trait PressureSolver: Send + Sync {
     /// The name used in scene files (`"solver": {"method": ...}`).
     fn name(&self) -> &'static str;
-    /// Advances by one substep no longer than `remaining` seconds (the rest
-    /// of the frame), chosen by the solver's stability limits.
-    fn substep(&mut self, sim: &mut Sim, remaining: Real) -> SubstepStats;
-    /// The substep this solver would take now if the frame allowed it, s:
-    /// its stability limit for the current state (accelerations from the
-    /// last substep where the limit needs them).
-    fn stable_dt(&self, sim: &Sim) -> Real;
+    /// The solver's per-particle arrays, which follow the particles when
+    /// they are sorted (and are resized with them).
+    fn per_particle(&mut self) -> Vec<&mut Vec<Real>> {
+        Vec::new()
+    }
+    /// Are the solver's per-particle quantities valid for the current
+    /// neighbour lists? (False forces a neighbour search.)
+    fn is_current(&self, _sim: &Sim) -> bool {
+        true
+    }
+    /// After each neighbour search: per-particle factors.
+    fn after_neighbours(&mut self, _sim: &Sim) {}
+    /// Before the time step: an explicit pressure acceleration added to
+    /// `sim.acc`.
+    fn explicit_pressure(&mut self, _sim: &mut Sim) {}
+    /// The solver's CFL limit on the substep, s, and the acceleration it
+    /// integrates explicitly, m/s² (see `Sim::substep_length`).
+    fn limits(&self, sim: &Sim) -> (Real, Real);
+    /// After the prediction v* = v + dt·a: corrects v* towards rest density;
+    /// returns its iterations.
+    fn correct_density(&mut self, _sim: &mut Sim, _dt: Real) -> u32 {
+        0
+    }
+    /// After the neighbour search at the new positions: corrects v towards
+    /// zero divergence; returns its iterations.
+    fn correct_divergence(&mut self, _sim: &mut Sim, _dt: Real) -> u32 {
+        0
+    }
+    /// At the end of the substep: the pressure readout `sim.fluid.p`.
+    fn readout(&mut self, _sim: &mut Sim, _dt: Real) {}
     /// Bytes held in per-particle arrays.
     fn bytes(&self) -> usize;
 }
@@ -37,17 +62,120 @@ pub trait PressureSolver: Send + Sync {
 /// Dρᵢ/Dt = Σⱼ mⱼ (vᵢ − vⱼ)·∇Wᵢⱼ + Σ_b Ψ_b (vᵢ − v_b)·∇W_ib, kg/(m²·s)
 /// (the SPH continuity equation with Akinci boundaries).
 #[inline(always)]
-pub(crate) fn density_rate(sim: &Sim, i: usize) -> Real {
-    let v = &sim.fluid.v;
+pub(crate) fn density_rate(
+    nb: &Neighbourhood,
+    v: &[Vec2],
+    mass: Real,
+    bv: &[Vec2],
+    psi: &[Real],
+    i: usize,
+) -> Real {
     let vi = v[i];
-    let mut s = 0.0;
-    for (j, g) in sim.nb.fluid.of(i) {
-        s += (vi - at(v, j)).dot(g);
+    let (vix, viy) = (F4::splat(vi.x), F4::splat(vi.y));
+    let fl = &nb.fluid;
+    let mut s = F4::ZERO;
+    let r = fl.padded(i);
+    let mut e = r.start;
+    while e < r.end {
+        let j = indices(&fl.index, e);
+        let (vjx, vjy) = gather2(v, j);
+        s += (vix - vjx) * load(&fl.gx, e) + (viy - vjy) * load(&fl.gy, e);
+        e += LANES;
     }
-    let mut sb = 0.0;
-    let (bv, psi) = (&sim.boundary.v, &sim.boundary.psi);
-    for (b, g) in sim.nb.boundary.of(i) {
-        sb += at(psi, b) * (vi - at(bv, b)).dot(g);
+    let bl = &nb.boundary;
+    let mut sb = F4::ZERO;
+    let r = bl.padded(i);
+    let mut e = r.start;
+    while e < r.end {
+        let b = indices(&bl.index, e);
+        let (vbx, vby) = gather2(bv, b);
+        sb += gather(psi, b) * ((vix - vbx) * load(&bl.gx, e) + (viy - vby) * load(&bl.gy, e));
+        e += LANES;
     }
-    sim.fluid.mass * s + sb
+    mass * hsum(s) + hsum(sb)
+}
+
+/// The pressure-gradient term of particle i:
+/// Σⱼ mⱼ (sᵢ + sⱼ) ∇Wᵢⱼ + Σ_b Ψ_b (sᵢ + s_b) ∇W_ib, with s = p/ρ² of the
+/// fluid (`s`) and of the wall particles (`sb`), in m/s² (the symmetric
+/// SPH pressure force per unit mass, with a minus sign left to the caller).
+#[inline(always)]
+pub(crate) fn pressure_gradient(
+    nb: &Neighbourhood,
+    s: &[Real],
+    sb: &[Real],
+    mass: Real,
+    psi: &[Real],
+    i: usize,
+) -> Vec2 {
+    let si = F4::splat(s[i]);
+    let fl = &nb.fluid;
+    let (mut fx, mut fy) = (F4::ZERO, F4::ZERO);
+    let r = fl.padded(i);
+    let mut e = r.start;
+    while e < r.end {
+        let c = si + gather(s, indices(&fl.index, e));
+        fx += load(&fl.gx, e) * c;
+        fy += load(&fl.gy, e) * c;
+        e += LANES;
+    }
+    let bl = &nb.boundary;
+    let (mut bx, mut by) = (F4::ZERO, F4::ZERO);
+    let r = bl.padded(i);
+    let mut e = r.start;
+    while e < r.end {
+        let b = indices(&bl.index, e);
+        let c = gather(psi, b) * (si + gather(sb, b));
+        bx += load(&bl.gx, e) * c;
+        by += load(&bl.gy, e) * c;
+        e += LANES;
+    }
+    Vec2::new(hsum(fx) * mass + hsum(bx), hsum(fy) * mass + hsum(by))
+}
+
+/// Wall values extrapolated from the fluid, by the generalised wall
+/// condition of Adami, Hu & Adams (2012), "A generalized wall boundary
+/// condition for smoothed particle hydrodynamics", J. Comput. Phys. 231,
+/// eq. (27), for walls at rest:
+///
+///   out_b = scale · Σ_f [p_f + ρ_f g·(x_b − x_f)] W_bf / Σ_f W_bf
+///
+/// over the wall lists (wet wall particles only; dry ones get 0), with
+/// `p_f` = `pf(f)`; clamped at 0 if `clamp` (pressures, not increments).
+/// The hydrostatic term is what lets a wall carry the weight of the liquid
+/// beside it: with p_b = pᵢ (plain mirroring) the particles along a vertical
+/// wall feel only half the vertical pressure gradient and slide down it.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn extrapolate_to_walls(
+    nb: &Neighbourhood,
+    x: &[Vec2],
+    rho: &[Real],
+    bx: &[Vec2],
+    gravity: Vec2,
+    clamp: bool,
+    scale: Real,
+    pf: impl Fn(usize) -> Real + Sync + Send,
+    out: &mut Vec<Real>,
+) {
+    out.clear();
+    out.resize(bx.len(), 0.0);
+    let wl = &nb.wall;
+    let hydro = gravity != Vec2::ZERO;
+    let o = crate::par::Scatter::new(out);
+    crate::par::for_each(wl.wet.len(), |k| {
+        let b = wl.wet[k] as usize;
+        let xb = bx[b];
+        let mut sum: Real = 0.0;
+        for e in wl.range(b) {
+            let f = at(&wl.fluid, e) as usize;
+            let mut p = pf(f);
+            if hydro {
+                p += at(rho, f) * gravity.dot(xb - at(x, f));
+            }
+            sum += at(&wl.weight, e) * p;
+        }
+        let v = if clamp { sum.max(0.0) } else { sum };
+        // SAFETY: each wet wall particle is listed once.
+        unsafe { o.write(b, v * scale) };
+    });
 }

@@ -2,26 +2,31 @@
 //! with SPH", J. Comput. Phys. 110; Becker & Teschner 2007 for the Tait
 //! form in graphics), with Akinci et al. (2012) boundaries.
 //!
-//! Per substep:
+//! Its stages in the substep (`pipeline`), after the non-pressure
+//! accelerations (gravity, viscosity):
 //! 1. pressure from the equation of state,
-//! 2. non-pressure accelerations (gravity, viscosity),
-//! 3. symmetric pressure accelerations
+//! 2. symmetric pressure accelerations
 //!    aᵢ −= Σⱼ mⱼ (pᵢ/ρᵢ² + pⱼ/ρⱼ²) ∇Wᵢⱼ + Σ_b Ψ_b (pᵢ/ρᵢ² + p_b/ρ₀²) ∇W_ib,
 //!    with wall pressures p_b extrapolated from the fluid (Adami et al. 2012),
-//! 4. time step from the acoustic CFL limit dt ≤ λ h/(c₀ + v_max),
-//! 5. symplectic Euler: v += dt a, then x += dt v,
-//! 6. neighbours and densities at the new positions.
+//! 3. the time step from the acoustic CFL limit dt ≤ λ h/(c₀ + v_max);
+//!
+//! then the pipeline integrates by symplectic Euler, v += dt a, then
+//! x += dt v, and finds neighbours and densities at the new positions.
 
-use super::{PressureSolver, SubstepStats};
+use super::{extrapolate_to_walls, pressure_gradient, PressureSolver};
 use crate::bodies::Part;
 use crate::def::EquationOfState;
-use crate::math::{max_length, Real, Vec2};
-use crate::neighbourhood::at;
+use crate::math::{max_length, Real};
 use crate::par;
 use crate::sim::Sim;
 
 #[derive(Default)]
-pub struct Wcsph;
+pub struct Wcsph {
+    /// pᵢ/ρᵢ² of each fluid particle, Pa·m⁴/kg².
+    s: Vec<Real>,
+    /// p_b/ρ₀² of each wall particle.
+    sb: Vec<Real>,
+}
 
 impl Wcsph {
     /// Pressure from density, Pa. Negative pressures are set to zero: at a
@@ -44,49 +49,45 @@ impl Wcsph {
         }
     }
 
-    fn add_pressure_accelerations(sim: &mut Sim) {
+    fn add_pressure_accelerations(&mut self, sim: &mut Sim) {
         let prm = &sim.params;
-        sim.boundary.extrapolate_pressure(
-            prm.kernel,
-            prm.support,
-            &sim.nb.grid,
-            &sim.fluid.x,
-            &sim.fluid.p,
-            &sim.fluid.rho,
-            prm.gravity,
-        );
-        let (p, rho, m) = (&sim.fluid.p, &sim.fluid.rho, sim.fluid.mass);
-        let (psi, pb) = (&sim.boundary.psi, &sim.boundary.p);
         let rho0 = prm.rest_density;
-        let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
+        {
+            let (p, rho) = (&sim.fluid.p, &sim.fluid.rho);
+            let mut pb = core::mem::take(&mut sim.boundary.p);
+            extrapolate_to_walls(
+                &sim.nb,
+                &sim.fluid.x,
+                rho,
+                &sim.boundary.x,
+                prm.gravity,
+                true,
+                1.0,
+                |f| p[f],
+                &mut pb,
+            );
+            sim.boundary.p = pb;
+            self.s.resize(sim.fluid.len(), 0.0);
+            par::map(&mut self.s, |i| p[i] / (rho[i] * rho[i]));
+            self.sb.resize(sim.boundary.len(), 0.0);
+            let pb = &sim.boundary.p;
+            par::map(&mut self.sb, |b| pb[b] / (rho0 * rho0));
+        }
+        let m = sim.fluid.mass;
+        let (nb, psi, s, sb) = (&sim.nb, &sim.boundary.psi, &self.s, &self.sb);
         par::update(&mut sim.acc, |i, a| {
-            let pi = p[i] / (rho[i] * rho[i]);
-            let mut s = Vec2::ZERO;
-            for (j, g) in fl.of(i) {
-                let rj = at(rho, j);
-                s += g * (pi + at(p, j) / (rj * rj));
-            }
-            let mut sb = Vec2::ZERO;
-            for (b, g) in bl.of(i) {
-                sb += g * (at(psi, b) * (pi + at(pb, b) / (rho0 * rho0)));
-            }
-            *a -= s * m + sb;
+            *a -= pressure_gradient(nb, s, sb, m, psi, i);
         });
         // The boundary term's reaction on rigid bodies.
         if !sim.bodies.is_empty() {
-            let (p, rho, psi, pb) = (
-                &sim.fluid.p,
-                &sim.fluid.rho,
-                &sim.boundary.psi,
-                &sim.boundary.p,
-            );
+            let psi = &sim.boundary.psi;
             sim.bodies.react(
                 &sim.nb,
                 &sim.boundary,
                 m,
                 Part::Pressure,
                 None,
-                |i, b, g| g * -(psi[b] * (p[i] / (rho[i] * rho[i]) + pb[b] / (rho0 * rho0))),
+                |i, b, g| g * -(psi[b] * (s[i] + sb[b])),
             );
         }
     }
@@ -97,38 +98,17 @@ impl PressureSolver for Wcsph {
         "wcsph"
     }
 
-    fn substep(&mut self, sim: &mut Sim, remaining: Real) -> SubstepStats {
-        if !sim.neighbours_valid {
-            sim.find_neighbours(&mut []);
-        }
+    fn explicit_pressure(&mut self, sim: &mut Sim) {
         Self::equation_of_state(sim);
-        sim.non_pressure_accelerations();
-        Self::add_pressure_accelerations(sim);
-        let (h, c0, cfl) = (sim.params.h, sim.params.sound_speed, sim.params.cfl);
-        let dt = sim.substep_length(
-            cfl * h / (c0 + sim.max_speed()),
-            max_length(&sim.acc),
-            remaining,
-        );
-        let acc = &sim.acc;
-        par::update(&mut sim.fluid.v, |i, v| *v += acc[i] * dt);
-        crate::bodies::predict(sim, dt);
-        sim.advect(dt);
-        sim.find_neighbours(&mut []);
-        SubstepStats {
-            dt,
-            density_iterations: 0,
-            divergence_iterations: 0,
-        }
+        self.add_pressure_accelerations(sim);
     }
 
-    fn stable_dt(&self, sim: &Sim) -> Real {
+    fn limits(&self, sim: &Sim) -> (Real, Real) {
         let (h, c0, cfl) = (sim.params.h, sim.params.sound_speed, sim.params.cfl);
-        let a_max = max_length(&sim.acc).max(sim.params.gravity.length());
-        sim.stability_limit(cfl * h / (c0 + sim.max_speed()), a_max)
+        (cfl * h / (c0 + sim.max_speed()), max_length(&sim.acc))
     }
 
     fn bytes(&self) -> usize {
-        0
+        4 * (self.s.capacity() + self.sb.capacity())
     }
 }

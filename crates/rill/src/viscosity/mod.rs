@@ -1,4 +1,115 @@
-//! Viscosity models.
+//! Viscosity: the laminar (physical) viscosity of Morris et al. (1997) and
+//! the artificial viscosity of Monaghan (1992), in one pass over the
+//! neighbour lists (both read the same offsets, velocities and densities).
 
 pub mod monaghan1992;
 pub mod morris1997;
+
+use crate::force::NonPressureForce;
+use crate::math::Vec2;
+use crate::par;
+use crate::sim::Sim;
+use crate::simd::{gather, gather2, hsum, indices, load, F4, LANES};
+
+/// Morris 1997 + Monaghan 1992, fused.
+pub struct Viscosity;
+
+impl NonPressureForce for Viscosity {
+    fn name(&self) -> &'static str {
+        "morris1997+monaghan1992"
+    }
+
+    fn accumulate(&self, sim: &Sim, acc: &mut [Vec2]) {
+        let p = &sim.params;
+        if p.viscosity == 0.0 && p.artificial_viscosity == 0.0 && p.wall_artificial_viscosity == 0.0
+        {
+            return;
+        }
+        let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
+        let (bx, bv, psi) = (&sim.boundary.x, &sim.boundary.v, &sim.boundary.psi);
+        let m = F4::splat(sim.fluid.mass);
+        let k = F4::splat(p.artificial_viscosity * p.sound_speed * p.h);
+        let kw = F4::splat(p.wall_artificial_viscosity * p.sound_speed * p.h);
+        let eta2 = F4::splat(0.01 * p.h * p.h);
+        let rho0 = F4::splat(p.rest_density);
+        let half = F4::splat(0.5);
+        let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
+        par::update(acc, |i, a| {
+            let (xi, vi, ri) = (x[i], v[i], rho[i]);
+            let (xix, xiy, vix, viy) = (
+                F4::splat(xi.x),
+                F4::splat(xi.y),
+                F4::splat(vi.x),
+                F4::splat(vi.y),
+            );
+            let rhoi = F4::splat(ri);
+            // Morris: Σ (vᵢ − vⱼ) mⱼ/ρⱼ (d·g)/(|d|² + η²), times 2μ/ρᵢ below.
+            let (mut lx, mut ly) = (F4::ZERO, F4::ZERO);
+            // Monaghan: −Σ mⱼ Πᵢⱼ ∇W (branch-free: receding pairs add 0).
+            let (mut ax, mut ay) = (F4::ZERO, F4::ZERO);
+            let mut e = fl.padded(i).start;
+            let end = fl.padded(i).end;
+            while e < end {
+                let j = indices(&fl.index, e);
+                let (gx, gy) = (load(&fl.gx, e), load(&fl.gy, e));
+                let (xjx, xjy) = gather2(x, j);
+                let (vjx, vjy) = gather2(v, j);
+                let rj = gather(rho, j);
+                let (dx, dy) = (xix - xjx, xiy - xjy);
+                let (ux, uy) = (vix - vjx, viy - vjy);
+                let r2e = dx * dx + dy * dy + eta2;
+                let c = m / rj * (dx * gx + dy * gy) / r2e;
+                lx += ux * c;
+                ly += uy * c;
+                let vd = (ux * dx + uy * dy).min(F4::ZERO);
+                let pi = k * vd / (r2e * half * (rhoi + rj));
+                // −mⱼ Πᵢⱼ with Πᵢⱼ = −k·vd/(…): + m·pi.
+                ax += gx * (m * pi);
+                ay += gy * (m * pi);
+                e += LANES;
+            }
+            let mut e = bl.padded(i).start;
+            let end = bl.padded(i).end;
+            while e < end {
+                let b = indices(&bl.index, e);
+                let (gx, gy) = (load(&bl.gx, e), load(&bl.gy, e));
+                let (xbx, xby) = gather2(bx, b);
+                let (vbx, vby) = gather2(bv, b);
+                let ps = gather(psi, b);
+                let (dx, dy) = (xix - xbx, xiy - xby);
+                let (ux, uy) = (vix - vbx, viy - vby);
+                let r2e = dx * dx + dy * dy + eta2;
+                let c = ps / rho0 * (dx * gx + dy * gy) / r2e;
+                lx += ux * c;
+                ly += uy * c;
+                let vd = (ux * dx + uy * dy).min(F4::ZERO);
+                let pi = kw * vd / (r2e * half * (rhoi + rho0));
+                ax += gx * (ps * pi);
+                ay += gy * (ps * pi);
+                e += LANES;
+            }
+            let f = 2.0 * p.viscosity / ri;
+            *a += Vec2::new(hsum(lx) * f + hsum(ax), hsum(ly) * f + hsum(ay));
+        });
+    }
+
+    /// The boundary term of the loop above for the one pair (i, b).
+    fn boundary_acceleration(&self, sim: &Sim, i: usize, b: usize, g: Vec2) -> Vec2 {
+        let p = &sim.params;
+        let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
+        let bd = &sim.boundary;
+        let d = x[i] - bd.x[b];
+        let u = v[i] - bd.v[b];
+        let eta2 = 0.01 * p.h * p.h;
+        let (rho0, psi) = (p.rest_density, bd.psi[b]);
+        let mut a = Vec2::ZERO;
+        if p.viscosity != 0.0 {
+            a += morris1997::pair(2.0 * p.viscosity, eta2, rho[i], psi, rho0, d, u, g);
+        }
+        if p.wall_artificial_viscosity != 0.0 {
+            let kw = p.wall_artificial_viscosity * p.sound_speed * p.h;
+            a += monaghan1992::pair(kw, eta2, rho[i], psi, rho0, d, u, g);
+        }
+        a
+    }
+}

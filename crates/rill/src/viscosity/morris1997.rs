@@ -6,60 +6,27 @@
 //! a consistent SPH estimate of (1/ρ) ∇·(μ∇v) = ν∇²v in any dimension, with
 //! μ the dynamic viscosity in Pa·s. Walls are no-slip: boundary particles
 //! enter with their own velocity and density ρ₀ (mass Ψ_b).
+//!
+//! The pass over the neighbour lists is fused with the artificial viscosity
+//! in [`super::Viscosity`]; this is the term of one pair.
 
-use crate::force::NonPressureForce;
-use crate::math::Vec2;
-use crate::neighbourhood::at;
-use crate::par;
-use crate::sim::Sim;
+use crate::math::{Real, Vec2};
 
-pub struct Morris1997;
-
-impl NonPressureForce for Morris1997 {
-    fn name(&self) -> &'static str {
-        "morris1997"
-    }
-
-    fn accumulate(&self, sim: &Sim, acc: &mut [Vec2]) {
-        let p = &sim.params;
-        if p.viscosity == 0.0 {
-            return;
-        }
-        let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
-        let (bx, bv, psi) = (&sim.boundary.x, &sim.boundary.v, &sim.boundary.psi);
-        let m = sim.fluid.mass;
-        let two_mu = 2.0 * p.viscosity;
-        let eta2 = 0.01 * p.h * p.h;
-        let rho0 = p.rest_density;
-        let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
-        par::update(acc, |i, a| {
-            let (xi, vi) = (x[i], v[i]);
-            let mut s = Vec2::ZERO;
-            for (j, g) in fl.of(i) {
-                let d = xi - at(x, j);
-                s += (vi - at(v, j)) * (m / at(rho, j) * d.dot(g) / (d.length_squared() + eta2));
-            }
-            for (b, g) in bl.of(i) {
-                let d = xi - at(bx, b);
-                s +=
-                    (vi - at(bv, b)) * (at(psi, b) / rho0 * d.dot(g) / (d.length_squared() + eta2));
-            }
-            *a += s * (two_mu / rho[i]);
-        });
-    }
-
-    /// The boundary term of the loop above for the one pair (i, b).
-    fn boundary_acceleration(&self, sim: &Sim, i: usize, b: usize, g: Vec2) -> Vec2 {
-        let p = &sim.params;
-        if p.viscosity == 0.0 {
-            return Vec2::ZERO;
-        }
-        let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
-        let bd = &sim.boundary;
-        let d = x[i] - bd.x[b];
-        let eta2 = 0.01 * p.h * p.h;
-        (v[i] - bd.v[b])
-            * (bd.psi[b] / p.rest_density * d.dot(g) / (d.length_squared() + eta2))
-            * (2.0 * p.viscosity / rho[i])
-    }
+/// The acceleration of particle i (density `rho_i`) from one neighbour of
+/// mass `m_j` and density `rho_j` at offset `d` = xᵢ − xⱼ with relative
+/// velocity `v` = vᵢ − vⱼ and kernel gradient `g`; `two_mu` = 2μ, Pa·s;
+/// `eta2` = 0.01 h², m². In m/s².
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn pair(
+    two_mu: Real,
+    eta2: Real,
+    rho_i: Real,
+    m_j: Real,
+    rho_j: Real,
+    d: Vec2,
+    v: Vec2,
+    g: Vec2,
+) -> Vec2 {
+    v * (m_j / rho_j * d.dot(g) / (d.length_squared() + eta2) * (two_mu / rho_i))
 }

@@ -5,10 +5,13 @@
 //! building a world, so bad input is refused with the field's path and the
 //! reason, never clamped.
 
-pub use crate::bodies::def::{BodyDef, BodyShapeDef};
+pub mod body;
+pub mod shape;
+
 use crate::geometry::outline_segments;
 use crate::kernel::KernelKind;
 use crate::math::{Real, Vec2};
+pub use body::{BodyDef, BodyShapeDef};
 
 #[cfg(feature = "serde")]
 use serde::{Deserialize, Serialize};
@@ -362,7 +365,7 @@ impl ContainerDef {
     pub fn local_outline(&self) -> Vec<Vec2> {
         match &self.shape {
             Some(s) => {
-                let mut v = crate::container::preset_outline(s);
+                let mut v = shape::preset_outline(s);
                 if !self.closed {
                     // Presets end with the lid's two corners (top right, top
                     // left); without the lid the polyline runs from the top
@@ -379,8 +382,8 @@ impl ContainerDef {
         self.outline.iter().map(|p| Vec2::new(p[0], p[1])).collect()
     }
     /// The starting pose.
-    pub fn pose(&self) -> crate::container::Pose {
-        crate::container::Pose {
+    pub fn pose(&self) -> shape::Pose {
+        shape::Pose {
             position: Vec2::new(self.position[0], self.position[1]),
             angle: self.tilt_deg.to_radians(),
             scale: self.scale,
@@ -391,7 +394,7 @@ impl ContainerDef {
         let mut o = self
             .shape
             .as_ref()
-            .map(crate::container::preset_outlets)
+            .map(shape::preset_outlets)
             .unwrap_or_default();
         o.extend(self.outlets.iter().cloned());
         o
@@ -519,8 +522,8 @@ impl ContainerDef {
         check_range(
             &format!("{field}.scale"),
             self.scale,
-            crate::container::MIN_SCALE,
-            crate::container::MAX_SCALE,
+            shape::MIN_SCALE,
+            shape::MAX_SCALE,
             "",
         )?;
         check_range(
@@ -740,7 +743,7 @@ pub fn check_grid_size(
     support: Real,
     spacing: Real,
 ) -> Result<(), DefError> {
-    let cell = support / crate::world::GRID_SPLIT as Real;
+    let cell = support / crate::grid::GRID_SPLIT as Real;
     let cells = ((hi.x - lo.x) / cell + 10.0) as f64 * ((hi.y - lo.y) / cell + 10.0) as f64;
     if cells > MAX_GRID_CELLS as f64 {
         return Err(err(
@@ -915,7 +918,7 @@ impl SceneDef {
                 ));
             }
         }
-        crate::bodies::def::validate_bodies(self)?;
+        body::validate_bodies(self)?;
         let n = self.initial_particles();
         if n > MAX_PARTICLES as u64 {
             return Err(err(

@@ -1,7 +1,7 @@
 //! Scene definitions of rigid bodies: plain data with documented units,
 //! defaults and ranges, checked by [`BodyDef::validate`].
 
-use crate::def::{check_range, err, DefError};
+use super::{check_range, err, DefError};
 use crate::geometry::{outline_segments, signed_area};
 use crate::math::{Real, Vec2};
 

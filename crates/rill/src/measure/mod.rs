@@ -1,6 +1,8 @@
 //! Measurements of a world's state, for the runner, benchmarks and tests.
 //! None of these change the simulation.
 
+pub mod bodies;
+
 use crate::grid::Grid;
 use crate::kernel::SmoothingKernel;
 use crate::math::{Real, Vec2};
@@ -252,7 +254,7 @@ pub fn fill_level(w: &World, index: usize, body: &[bool]) -> Option<Real> {
     let spans: Vec<(Real, Real)> = w
         .bodies()
         .iter()
-        .map(|bd| crate::bodies::measure::extent(&bd.world_outline(), across))
+        .map(|bd| bodies::extent(&bd.world_outline(), across))
         .collect();
     let covered: Vec<bool> = (0..n)
         .map(|k| {

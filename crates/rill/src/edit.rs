@@ -1,0 +1,133 @@
+//! Edits of a running world's rigid bodies: add, drag, release, clear
+//! (the app's Bodies tool). Above the state they change, so the state
+//! modules need not know the whole simulation.
+
+use crate::bodies::{Bodies, Body, Drag};
+use crate::def::body::{self as def, BodyDef};
+use crate::def::DefError;
+use crate::geometry::point_in_polygon;
+use crate::math::Vec2;
+use crate::sim::Sim;
+
+/// Adds the body `d` to a running world; `field` names it in errors
+/// (`bodies[5]`). Refused, changing nothing, unless it is valid, wholly
+/// inside a closed container at its current pose, clear of the other
+/// bodies, and clear of the liquid by half a spacing (drop it above the
+/// surface: a body that appeared inside the liquid would have to push it
+/// away at once). Returns the body's index.
+pub fn add_body(sim: &mut Sim, d: &BodyDef, field: &str) -> Result<usize, DefError> {
+    let dx = sim.params.spacing;
+    d.validate(field, dx)?;
+    if sim.bodies.len() >= def::MAX_BODIES {
+        return Err(DefError {
+            field: field.into(),
+            message: format!(
+                "there are already {} bodies, the most allowed",
+                def::MAX_BODIES
+            ),
+        });
+    }
+    let outline = d.world_outline(dx);
+    let inside = sim.containers.iter().filter(|c| c.closed).any(|c| {
+        outline.iter().all(|&p| c.contains(p))
+            && !c
+                .world_outline()
+                .iter()
+                .any(|&q| point_in_polygon(q, &outline))
+    });
+    let refuse = |message: String| {
+        Err(DefError {
+            field: format!("{field}.position"),
+            message,
+        })
+    };
+    if !inside {
+        return refuse("the body is not wholly inside a closed container".into());
+    }
+    for (j, o) in sim.bodies.list.iter().enumerate() {
+        let other = o.world_outline();
+        if outline.iter().any(|&q| point_in_polygon(q, &other))
+            || other.iter().any(|&q| point_in_polygon(q, &outline))
+        {
+            return refuse(format!("the body overlaps bodies[{j}]"));
+        }
+    }
+    let probe = Body::new(d, &sim.params);
+    let wet = sim.fluid.x.iter().filter(|&&p| {
+        (p - probe.state.position).length() <= probe.radius + dx
+            && (probe.contains(p) || probe.outline_distance(p) < 0.5 * dx)
+    });
+    let n = wet.count();
+    if n > 0 {
+        return refuse(format!("the body would cover {n} particles of liquid"));
+    }
+    let k = sim
+        .bodies
+        .add(d, &sim.params, &sim.containers, &mut sim.boundary)?;
+    sim.neighbours_valid = false;
+    Ok(k)
+}
+
+/// Body `k` of `sim`, or an error naming it if there is none.
+fn body_field(sim: &Sim, k: usize) -> Result<String, DefError> {
+    let n = sim.bodies.len();
+    if k < n {
+        Ok(format!("bodies[{k}]"))
+    } else {
+        Err(DefError {
+            field: format!("bodies[{k}]"),
+            message: format!("there are only {n} bodies"),
+        })
+    }
+}
+
+/// Starts or moves a drag of body `k` (see [`Drag`]): its point
+/// `grab_local` (body frame, m, within the body's extent) is pulled
+/// towards `target` (world, m) from the next substep on. Refused, changing
+/// nothing, for a bad index or a coordinate that is not finite or out of
+/// range.
+pub fn drag_body(sim: &mut Sim, k: usize, grab_local: Vec2, target: Vec2) -> Result<(), DefError> {
+    let field = body_field(sim, k)?;
+    let b = &sim.bodies.list[k];
+    for (a, v) in [("x", grab_local.x), ("y", grab_local.y)] {
+        crate::def::check_range(
+            &format!("{field}.drag.grab_local.{a}"),
+            v,
+            -b.radius,
+            b.radius,
+            "m",
+        )?;
+    }
+    if grab_local.length() > b.radius {
+        return Err(DefError {
+            field: format!("{field}.drag.grab_local"),
+            message: format!(
+                "({}, {}) m is farther than {} m (the body's extent) from its centre",
+                grab_local.x, grab_local.y, b.radius
+            ),
+        });
+    }
+    for (a, v) in [("x", target.x), ("y", target.y)] {
+        crate::def::check_range(&format!("{field}.drag.target.{a}"), v, -1e4, 1e4, "m")?;
+    }
+    sim.bodies.list[k].drag = Some(Drag { grab_local, target });
+    Ok(())
+}
+
+/// Ends the drag of body `k`, if any: it goes on with the velocity it has
+/// (a drag that moved it throws it). Refused for a bad index.
+pub fn release_body(sim: &mut Sim, k: usize) -> Result<(), DefError> {
+    body_field(sim, k)?;
+    sim.bodies.list[k].drag = None;
+    Ok(())
+}
+
+/// Removes every body (and the rigid-body engine with them); the walls are
+/// sampled anew without the bodies' particles.
+pub fn clear_bodies(sim: &mut Sim) {
+    if sim.bodies.is_empty() {
+        return;
+    }
+    sim.bodies = Bodies::default();
+    sim.resample_walls();
+}

@@ -1,0 +1,108 @@
+//! Constants of a simulation derived from its scene, in SI units.
+
+use crate::def::{EquationOfState, SceneDef, SolverMethod};
+use crate::kernel::KernelKind;
+use crate::math::{Real, Vec2};
+
+/// Constants derived from the scene, in SI units.
+#[derive(Clone, Debug)]
+pub struct Params {
+    /// Particle spacing dx, m.
+    pub spacing: Real,
+    /// Rest density ρ₀, kg/m³ (kg/m² per unit depth in 2D).
+    pub rest_density: Real,
+    /// Particle mass m = ρ₀ dx² scaled so a lattice at rest sums to ρ₀, kg/m.
+    pub mass: Real,
+    pub kernel: KernelKind,
+    /// Support radius R, m.
+    pub support: Real,
+    /// Smoothing length h = R/2, m (the length in the time-step limits).
+    pub h: Real,
+    /// Dynamic viscosity μ, Pa·s.
+    pub viscosity: Real,
+    /// Monaghan artificial viscosity α between liquid particles.
+    pub artificial_viscosity: Real,
+    /// Monaghan artificial viscosity α between liquid and wall particles.
+    pub wall_artificial_viscosity: Real,
+    /// Numerical sound speed c₀, m/s.
+    pub sound_speed: Real,
+    /// Reference speed of the flow, m/s: free fall over the tallest block,
+    /// or from the highest nozzle to the lowest floor plus its exit speed.
+    pub reference_speed: Real,
+    pub gravity: Vec2,
+    pub method: SolverMethod,
+    pub eos: EquationOfState,
+    pub cfl: Real,
+    pub max_dt: Real,
+    pub density_tolerance: Real,
+    pub divergence_tolerance: Real,
+    pub max_iterations: u32,
+}
+
+impl Params {
+    pub fn from_def(def: &SceneDef) -> Params {
+        let f = &def.fluid;
+        let s = &def.solver;
+        let dx = f.spacing;
+        let support = f.support_ratio * dx;
+        let gravity = Vec2::new(def.gravity[0], def.gravity[1]);
+        // Reference speed of the flow: free fall over the tallest block, or
+        // from the highest nozzle to the lowest floor plus its exit speed.
+        let g = gravity.length().max(0.1);
+        let height = def
+            .blocks
+            .iter()
+            .map(|b| b.max[1] - b.min[1])
+            .fold(0.0, Real::max)
+            .max(10.0 * dx);
+        let floor = def
+            .containers
+            .iter()
+            .flat_map(|c| c.vertices().into_iter().map(|p| p.y))
+            .fold(Real::MAX, Real::min);
+        let v_pour = def
+            .emitters
+            .iter()
+            .map(|e| (2.0 * g * (e.position[1] - floor).max(0.0)).sqrt() + e.speed)
+            .fold(0.0, Real::max);
+        let v_ref = (2.0 * g * height).sqrt().max(v_pour);
+        let sound_speed = s.sound_speed.unwrap_or(10.0 * v_ref);
+        // Mass so that the interior of the initial lattice is at ρ₀ exactly
+        // (the lattice sum of the kernel is 1 only up to quadrature error).
+        let lattice_sum = crate::with_kernel!(f.kernel, support, |k| {
+            use crate::kernel::SmoothingKernel;
+            let n = f.support_ratio.ceil() as i32;
+            let mut sum = 0.0;
+            for i in -n..=n {
+                for j in -n..=n {
+                    sum += k.w(Vec2::new(i as Real * dx, j as Real * dx).length());
+                }
+            }
+            sum
+        });
+        Params {
+            spacing: dx,
+            rest_density: f.rest_density,
+            mass: f.rest_density / lattice_sum,
+            kernel: f.kernel,
+            support,
+            h: 0.5 * support,
+            viscosity: f.viscosity,
+            artificial_viscosity: f.artificial_viscosity,
+            wall_artificial_viscosity: f.wall_artificial_viscosity,
+            sound_speed,
+            reference_speed: v_ref,
+            gravity,
+            method: s.method,
+            eos: s.eos,
+            cfl: s.cfl.unwrap_or(match s.method {
+                SolverMethod::Wcsph => 0.25,
+                SolverMethod::Dfsph => 0.4,
+            }),
+            max_dt: s.max_dt,
+            density_tolerance: s.density_tolerance,
+            divergence_tolerance: s.divergence_tolerance,
+            max_iterations: s.max_iterations,
+        }
+    }
+}

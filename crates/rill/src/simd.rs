@@ -1,0 +1,112 @@
+//! Four-lane vectors for the neighbour loops, over the `wide` crate: SSE on
+//! x86-64, SIMD128 in WebAssembly (built with `+simd128`), scalar elsewhere.
+//!
+//! Neighbour lists are padded to a multiple of [`LANES`] entries per
+//! particle (see `neighbourhood`), so every loop over a particle's list runs
+//! whole vectors with no scalar tail. Sums are reduced lane by lane in a
+//! fixed order ([`hsum`]), so a particle's result depends only on its list,
+//! never on the thread count. No fused multiply-add is used: `a*b + c` is
+//! rounded twice on every target alike.
+
+pub use wide::f32x4 as F4;
+
+/// Lanes per vector.
+pub const LANES: usize = 4;
+
+/// `s[k..k+4]` as a vector.
+///
+/// Callers pass `k` from a padded neighbour range, whose every group of
+/// four lies inside the list's arrays; debug builds check.
+#[inline(always)]
+pub fn load(s: &[f32], k: usize) -> F4 {
+    debug_assert!(k + LANES <= s.len(), "load {k}+4 out of {}", s.len());
+    // SAFETY: see above.
+    unsafe {
+        F4::new([
+            *s.get_unchecked(k),
+            *s.get_unchecked(k + 1),
+            *s.get_unchecked(k + 2),
+            *s.get_unchecked(k + 3),
+        ])
+    }
+}
+
+/// Stores `v` at `s[k..k+4]` (same contract as [`load`]).
+#[inline(always)]
+pub fn store(s: &mut [f32], k: usize, v: F4) {
+    debug_assert!(k + LANES <= s.len(), "store {k}+4 out of {}", s.len());
+    let a = v.to_array();
+    // SAFETY: see `load`.
+    unsafe {
+        *s.get_unchecked_mut(k) = a[0];
+        *s.get_unchecked_mut(k + 1) = a[1];
+        *s.get_unchecked_mut(k + 2) = a[2];
+        *s.get_unchecked_mut(k + 3) = a[3];
+    }
+}
+
+/// The four neighbour indices `idx[k..k+4]`.
+#[inline(always)]
+pub fn indices(idx: &[u32], k: usize) -> [usize; 4] {
+    debug_assert!(k + LANES <= idx.len());
+    // SAFETY: see `load`.
+    unsafe {
+        [
+            *idx.get_unchecked(k) as usize,
+            *idx.get_unchecked(k + 1) as usize,
+            *idx.get_unchecked(k + 2) as usize,
+            *idx.get_unchecked(k + 3) as usize,
+        ]
+    }
+}
+
+/// `s[j]` for a neighbour index `j`, without a bounds check in the inner
+/// loops.
+///
+/// Neighbour indices are below the particle count of the build that made
+/// the list, and every per-particle array has that length while the lists
+/// are valid (anything that adds or removes particles invalidates them, and
+/// the pipeline rebuilds before using them). Debug builds check.
+#[inline(always)]
+pub fn at<T: Copy>(s: &[T], j: usize) -> T {
+    debug_assert!(j < s.len(), "neighbour index {j} out of {}", s.len());
+    // SAFETY: see above.
+    unsafe { *s.get_unchecked(j) }
+}
+
+/// `[s[j0], s[j1], s[j2], s[j3]]` (see [`at`]).
+#[inline(always)]
+pub fn gather(s: &[f32], j: [usize; 4]) -> F4 {
+    F4::new([at(s, j[0]), at(s, j[1]), at(s, j[2]), at(s, j[3])])
+}
+
+/// The x and y components of four gathered 2D vectors.
+#[inline(always)]
+pub fn gather2(s: &[crate::math::Vec2], j: [usize; 4]) -> (F4, F4) {
+    let a = at(s, j[0]);
+    let b = at(s, j[1]);
+    let c = at(s, j[2]);
+    let d = at(s, j[3]);
+    (F4::new([a.x, b.x, c.x, d.x]), F4::new([a.y, b.y, c.y, d.y]))
+}
+
+/// Sum of the lanes, in a fixed order: (l0 + l1) + (l2 + l3).
+#[inline(always)]
+pub fn hsum(v: F4) -> f32 {
+    let a = v.to_array();
+    (a[0] + a[1]) + (a[2] + a[3])
+}
+
+/// Lanes `< n` set (all ones), the rest clear: the valid entries of a
+/// group of four of which `n` are real.
+#[inline(always)]
+pub fn first_lanes(n: usize) -> F4 {
+    const ON: f32 = f32::from_bits(u32::MAX);
+    match n {
+        0 => F4::splat(0.0),
+        1 => F4::new([ON, 0.0, 0.0, 0.0]),
+        2 => F4::new([ON, ON, 0.0, 0.0]),
+        3 => F4::new([ON, ON, ON, 0.0]),
+        _ => F4::new([ON, ON, ON, ON]),
+    }
+}
