@@ -9,6 +9,37 @@ use crate::math::{Real, Vec2};
 /// Cells per kernel support in the neighbour grid (see [`Grid::for_radius`]).
 pub const GRID_SPLIT: usize = 2;
 
+/// Most cells searched on each side of a point's own (`Grid::for_radius`'s
+/// `split`).
+pub const MAX_REACH: usize = 3;
+
+/// Slot ranges of the rows around a point (see [`Grid::neighbour_ranges`]).
+#[derive(Clone, Copy, Debug)]
+pub struct RowRanges {
+    /// (start, end) slots of each row.
+    pub ranges: [(u32, u32); 2 * MAX_REACH + 1],
+    /// How many of `ranges` are used.
+    pub len: usize,
+}
+
+impl RowRanges {
+    /// The used ranges.
+    #[inline(always)]
+    pub fn iter(&self) -> impl Iterator<Item = core::ops::Range<usize>> + '_ {
+        self.ranges[..self.len]
+            .iter()
+            .map(|&(s, e)| s as usize..e as usize)
+    }
+    /// Slots in all of them.
+    #[inline(always)]
+    pub fn total(&self) -> usize {
+        self.ranges[..self.len]
+            .iter()
+            .map(|&(s, e)| (e - s) as usize)
+            .sum()
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Grid {
     origin: Vec2,
@@ -52,7 +83,7 @@ impl Grid {
     /// visit fewer far-away candidates: (2·split+1)²/split² cells of
     /// radius² against 9 for `split` = 1 (6.25 for 2).
     pub fn for_radius(min: Vec2, max: Vec2, radius: Real, split: usize) -> Self {
-        let split = split.max(1);
+        let split = split.clamp(1, MAX_REACH);
         let mut g = Grid::new(min, max, radius / split as Real);
         g.reach = split;
         g
@@ -145,10 +176,16 @@ impl Grid {
         dropped
     }
 
-    /// Calls `f(range)` for the contiguous slot ranges (one per row) that
-    /// cover the cells within `reach` of `p`'s (3×3 for reach 1).
+    /// The contiguous slot ranges (one per row, empty ones left out) that
+    /// cover the cells within `reach` of `p`'s, as [`Grid::for_each_neighbour_range`]
+    /// visits them: a fixed array, so a caller's loop over them keeps its
+    /// counters in registers. `reach` is at most [`MAX_REACH`].
     #[inline(always)]
-    pub fn for_each_neighbour_range(&self, p: Vec2, mut f: impl FnMut(core::ops::Range<usize>)) {
+    pub fn neighbour_ranges(&self, p: Vec2) -> RowRanges {
+        let mut out = RowRanges {
+            ranges: [(0, 0); 2 * MAX_REACH + 1],
+            len: 0,
+        };
         let (cx, cy) = self.coords(p);
         let r = self.reach;
         let x0 = cx.saturating_sub(r);
@@ -157,12 +194,21 @@ impl Grid {
         let y1 = (cy + r).min(self.ny - 1);
         for y in y0..=y1 {
             let row = y * self.nx;
-            let s = self.cell_start[row + x0] as usize;
-            let e = self.cell_start[row + x1 + 1] as usize;
+            let s = self.cell_start[row + x0];
+            let e = self.cell_start[row + x1 + 1];
             if s < e {
-                f(s..e);
+                out.ranges[out.len] = (s, e);
+                out.len += 1;
             }
         }
+        out
+    }
+
+    /// Calls `f(range)` for the contiguous slot ranges (one per row) that
+    /// cover the cells within `reach` of `p`'s (3×3 for reach 1).
+    #[inline(always)]
+    pub fn for_each_neighbour_range(&self, p: Vec2, f: impl FnMut(core::ops::Range<usize>)) {
+        self.neighbour_ranges(p).iter().for_each(f);
     }
 }
 

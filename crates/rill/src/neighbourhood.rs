@@ -21,11 +21,11 @@
 //! walls (Adami et al. 2012) without a grid search per solver iteration, and
 //! only for the wall particles that have fluid near them.
 
-use crate::grid::Grid;
+use crate::grid::{Grid, RowRanges};
 use crate::kernel::{KernelKind, SmoothingKernel};
 use crate::math::{Real, Vec2};
 use crate::par::{self, Scatter};
-use crate::simd::{first_lanes, hsum, load, store, F4, LANES};
+use crate::simd::{first_lanes, gather, gather2, hsum, indices, load, store, F4, LANES};
 
 pub(crate) use crate::simd::at;
 
@@ -78,13 +78,16 @@ impl NeighbourList {
     pub fn entries(&self) -> usize {
         self.index.len()
     }
+    /// End of the last particle's entries (a chunk's lists are built in
+    /// arrays that may be longer).
+    #[inline(always)]
+    fn end(&self) -> usize {
+        self.start.last().map_or(0, |&e| e as usize)
+    }
+    /// Empties the lists but keeps the arrays' sizes (see `candidates`).
     fn clear(&mut self) {
         self.start.clear();
         self.len.clear();
-        self.index.clear();
-        self.gx.clear();
-        self.gy.clear();
-        self.w.clear();
     }
     fn bytes(&self) -> usize {
         (self.start.capacity()
@@ -184,8 +187,8 @@ pub const CHUNK: usize = 1024;
 struct ChunkLists {
     fluid: NeighbourList,
     boundary: NeighbourList,
-    /// The current particle's candidates.
-    cand: Candidates,
+    /// Squared distances of the current particle's candidates.
+    r2: Vec<Real>,
 }
 
 /// What the walk sums for each particle besides its lists.
@@ -236,7 +239,7 @@ impl Neighbourhood {
             + self
                 .chunks
                 .iter()
-                .map(|c| c.fluid.bytes() + c.boundary.bytes() + c.cand.index.capacity() * 16)
+                .map(|c| c.fluid.bytes() + c.boundary.bytes() + c.r2.capacity() * 4)
                 .sum::<usize>()
     }
 
@@ -283,9 +286,13 @@ impl Neighbourhood {
             buf.boundary.clear();
             buf.fluid.start.push(0);
             buf.boundary.start.push(0);
+            // Particles are in cell order: consecutive ones mostly share a
+            // cell, and with it the rows to search.
+            let mut rows = Rows::default();
             for (o, (r, d)) in rho.iter_mut().zip(den.iter_mut()).enumerate() {
                 let i = c * CHUNK + o;
-                let s = walk(k, i, x, mass, grid, bx, bgrid, psi, buf);
+                rows.update(grid, bgrid, x[i]);
+                let s = walk(k, i, x, mass, &rows, bx, psi, buf);
                 *r = s.rho;
                 *d = s.factor_denominator;
             }
@@ -354,18 +361,19 @@ impl Neighbourhood {
         par::for_each_chunk(n_chunks, |c| {
             let buf = &chunks[c];
             let (f0, b0) = (base[c].0 as usize, base[c].1 as usize);
+            let (fe, be) = (buf.fluid.end(), buf.boundary.end());
             // SAFETY: chunk c owns particles c·CHUNK.. and list entries
             // from its base to the next chunk's.
             unsafe {
                 fln.copy_from(c * CHUNK, &buf.fluid.len);
-                fi.copy_from(f0, &buf.fluid.index);
-                fgx.copy_from(f0, &buf.fluid.gx);
-                fgy.copy_from(f0, &buf.fluid.gy);
+                fi.copy_from(f0, &buf.fluid.index[..fe]);
+                fgx.copy_from(f0, &buf.fluid.gx[..fe]);
+                fgy.copy_from(f0, &buf.fluid.gy[..fe]);
                 bln.copy_from(c * CHUNK, &buf.boundary.len);
-                bi.copy_from(b0, &buf.boundary.index);
-                bgx.copy_from(b0, &buf.boundary.gx);
-                bgy.copy_from(b0, &buf.boundary.gy);
-                bw.copy_from(b0, &buf.boundary.w);
+                bi.copy_from(b0, &buf.boundary.index[..be]);
+                bgx.copy_from(b0, &buf.boundary.gx[..be]);
+                bgy.copy_from(b0, &buf.boundary.gy[..be]);
+                bw.copy_from(b0, &buf.boundary.w[..be]);
             }
         });
     }
@@ -383,29 +391,30 @@ fn walk<K: SmoothingKernel>(
     i: usize,
     x: &[Vec2],
     mass: Real,
-    grid: &Grid,
+    rows: &Rows,
     bx: &[Vec2],
-    bgrid: &Grid,
     psi: &[Real],
     buf: &mut ChunkLists,
 ) -> Sums {
     let r2max = k.support() * k.support();
     let xi = x[i];
+    let (xix, xiy) = (F4::splat(xi.x), F4::splat(xi.y));
     let m = F4::splat(mass);
     // Fluid neighbours.
-    let nf = candidates(grid, x, xi, r2max, Some(i), &mut buf.cand);
     let fl = &mut buf.fluid;
-    let f0 = fl.index.len();
-    append(fl, &buf.cand, nf, i as u32);
+    let f0 = fl.end();
+    let nf = candidates(&rows.fluid, x, xi, r2max, Some(i), fl, &mut buf.r2);
+    let f1 = fl.end();
     let (mut wsum, mut sx, mut sy, mut sq) = (F4::ZERO, F4::ZERO, F4::ZERO, F4::ZERO);
     let mut e = f0;
-    while e < fl.index.len() {
+    while e < f1 {
         let valid = first_lanes(f0 + nf - e.min(f0 + nf));
-        let r = load(&buf.cand.r2, e - f0).sqrt();
+        let r = load(&buf.r2, e - f0).sqrt();
         let (w, f) = k.w_grad4(r);
         let (w, f) = (w & valid, f & valid);
-        let gx = load(&fl.gx, e) * f;
-        let gy = load(&fl.gy, e) * f;
+        let (xjx, xjy) = gather2(x, indices(&fl.index, e));
+        let gx = (xix - xjx) * f;
+        let gy = (xiy - xjy) * f;
         store(&mut fl.gx, e, gx);
         store(&mut fl.gy, e, gy);
         wsum += w;
@@ -416,25 +425,25 @@ fn walk<K: SmoothingKernel>(
         e += LANES;
     }
     // Wall neighbours.
-    let nb = candidates(bgrid, bx, xi, r2max, None, &mut buf.cand);
     let bl = &mut buf.boundary;
-    let b0 = bl.index.len();
-    let pad_index = if nb > 0 { buf.cand.index[0] } else { 0 };
-    append(bl, &buf.cand, nb, pad_index);
-    bl.w.resize(bl.index.len(), 0.0);
+    let b0 = bl.end();
+    let nb = candidates(&rows.boundary, bx, xi, r2max, None, bl, &mut buf.r2);
+    let b1 = bl.end();
     let (mut bsum, mut bsx, mut bsy) = (F4::ZERO, F4::ZERO, F4::ZERO);
     let mut e = b0;
-    while e < bl.index.len() {
+    while e < b1 {
         let valid = first_lanes(b0 + nb - e.min(b0 + nb));
-        let r = load(&buf.cand.r2, e - b0).sqrt();
+        let r = load(&buf.r2, e - b0).sqrt();
         let (w, f) = k.w_grad4(r);
         let (w, f) = (w & valid, f & valid);
-        let gx = load(&bl.gx, e) * f;
-        let gy = load(&bl.gy, e) * f;
+        let b = indices(&bl.index, e);
+        let (xbx, xby) = gather2(bx, b);
+        let gx = (xix - xbx) * f;
+        let gy = (xiy - xby) * f;
         store(&mut bl.gx, e, gx);
         store(&mut bl.gy, e, gy);
         store(&mut bl.w, e, w);
-        let ps = crate::simd::gather(psi, crate::simd::indices(&bl.index, e));
+        let ps = gather(psi, b);
         bsum += ps * w;
         bsx += ps * gx;
         bsy += ps * gy;
@@ -447,73 +456,104 @@ fn walk<K: SmoothingKernel>(
     }
 }
 
-/// The candidates of one walk: index, offset xᵢ − xⱼ, squared distance.
-#[derive(Clone, Debug, Default)]
-struct Candidates {
-    index: Vec<u32>,
-    dx: Vec<Real>,
-    dy: Vec<Real>,
-    r2: Vec<Real>,
+/// The rows of the fluid's and the walls' grids around the current cell.
+#[derive(Clone, Copy, Debug)]
+struct Rows {
+    cell: (usize, usize),
+    fluid: RowRanges,
+    boundary: RowRanges,
 }
 
-/// Collects the points of `pts` (sorted in `grid`) within √`r2max` of `xi`
-/// into `c`, leaving out `skip`; returns how many.
+impl Default for Rows {
+    fn default() -> Self {
+        let empty = RowRanges {
+            ranges: Default::default(),
+            len: 0,
+        };
+        Rows {
+            cell: (usize::MAX, usize::MAX),
+            fluid: empty,
+            boundary: empty,
+        }
+    }
+}
+
+impl Rows {
+    /// The rows for a particle at `p`, searched anew when its cell (in
+    /// either grid) differs from the last one's.
+    #[inline(always)]
+    fn update(&mut self, grid: &Grid, bgrid: &Grid, p: Vec2) {
+        let cell = (grid.cell_index(p), bgrid.cell_index(p));
+        if cell != self.cell {
+            self.cell = cell;
+            self.fluid = grid.neighbour_ranges(p);
+            self.boundary = bgrid.neighbour_ranges(p);
+        }
+    }
+}
+
+/// Appends to `l` the points of `pts` within √`r2max` of `xi` (in the
+/// grid rows `rows`), leaving out `skip`, as a list entry: the indices,
+/// with their squared distances in `r2` (from 0) and room for the
+/// gradients, which the walk computes. Pads the entry to a multiple of
+/// [`LANES`] with the first neighbour's index (or `skip`'s, for the fluid).
+/// Returns the real count.
+///
+/// Candidates are written branch-free, each over the slot after the last
+/// accepted one, with the count advanced only for those within the support
+/// (about half of the 5×5 cells' candidates are, in no predictable order).
 #[inline(always)]
 fn candidates(
-    grid: &Grid,
+    rows: &RowRanges,
     pts: &[Vec2],
     xi: Vec2,
     r2max: Real,
     skip: Option<usize>,
-    c: &mut Candidates,
+    l: &mut NeighbourList,
+    r2: &mut Vec<Real>,
 ) -> usize {
-    let skip = skip.unwrap_or(usize::MAX);
-    let mut n = 0;
-    grid.for_each_neighbour_range(xi, |range| {
-        let need = n + range.len() + LANES;
-        if c.index.len() < need {
-            let grow = need.max(2 * c.index.len());
-            c.index.resize(grow, 0);
-            c.dx.resize(grow, 0.0);
-            c.dy.resize(grow, 0.0);
-            c.r2.resize(grow, 0.0);
+    let with_w = skip.is_none();
+    let skip_i = skip.unwrap_or(usize::MAX);
+    let need = rows.total() + LANES;
+    let base = l.end();
+    if l.index.len() < base + need {
+        // Grows rarely: the arrays keep their size from chunk to chunk and
+        // from step to step, and are cut to the lists' end only when copied.
+        let grow = 2 * (base + need);
+        l.index.resize(grow, 0);
+        l.gx.resize(grow, 0.0);
+        l.gy.resize(grow, 0.0);
+        if with_w {
+            l.w.resize(grow, 0.0);
         }
+    }
+    if r2.len() < need {
+        r2.resize(2 * need, 0.0);
+    }
+    let (ci, cr) = (&mut l.index[base..base + need], &mut r2[..need]);
+    // n stays below `need`: it grows by at most one per candidate.
+    let mut n = 0;
+    for range in rows.iter() {
         let s = range.start;
-        let (ci, cx, cy, cr) = (
-            &mut c.index[..],
-            &mut c.dx[..],
-            &mut c.dy[..],
-            &mut c.r2[..],
-        );
         for (q, xj) in pts[range].iter().enumerate() {
             let d = xi - *xj;
-            let r2 = d.length_squared();
+            let d2 = d.length_squared();
             ci[n] = (s + q) as u32;
-            cx[n] = d.x;
-            cy[n] = d.y;
-            cr[n] = r2;
-            n += ((r2 < r2max) & (s + q != skip)) as usize;
+            cr[n] = d2;
+            n += ((d2 < r2max) & (s + q != skip_i)) as usize;
         }
-    });
-    // Padding: zero offsets and distances (masked out by the walk).
-    for k in n..n.div_ceil(LANES) * LANES {
-        c.dx[k] = 0.0;
-        c.dy[k] = 0.0;
-        c.r2[k] = 0.0;
     }
-    n
-}
-
-/// Appends the first `n` candidates to `l`, padded to a multiple of
-/// [`LANES`] with entries of index `pad_index` and zero offset, with the
-/// offsets in the gradient slots (the walk turns them into gradients).
-#[inline(always)]
-fn append(l: &mut NeighbourList, c: &Candidates, n: usize, pad_index: u32) {
     let padded = n.div_ceil(LANES) * LANES;
-    l.index.extend_from_slice(&c.index[..n]);
-    l.index.extend(core::iter::repeat_n(pad_index, padded - n));
-    l.gx.extend_from_slice(&c.dx[..padded]);
-    l.gy.extend_from_slice(&c.dy[..padded]);
+    let pad_index = match skip {
+        Some(i) => i as u32,
+        None if n > 0 => ci[0],
+        None => 0,
+    };
+    for k in n..padded {
+        ci[k] = pad_index;
+        cr[k] = 0.0;
+    }
     l.len.push(n as u32);
-    l.start.push(l.index.len() as u32);
+    l.start.push((base + padded) as u32);
+    n
 }

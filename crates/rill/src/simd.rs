@@ -80,14 +80,61 @@ pub fn gather(s: &[f32], j: [usize; 4]) -> F4 {
     F4::new([at(s, j[0]), at(s, j[1]), at(s, j[2]), at(s, j[3])])
 }
 
-/// The x and y components of four gathered 2D vectors.
+/// The x and y components of four gathered 2D vectors (see [`at`]).
+///
+/// Each `Vec2` is loaded whole (64 bits) and the four are deinterleaved
+/// with two shuffles: a quarter of the instructions of gathering eight
+/// scalars, and the loop that reads neighbours' positions and velocities
+/// spent most of its time building vectors.
 #[inline(always)]
 pub fn gather2(s: &[crate::math::Vec2], j: [usize; 4]) -> (F4, F4) {
-    let a = at(s, j[0]);
-    let b = at(s, j[1]);
-    let c = at(s, j[2]);
-    let d = at(s, j[3]);
-    (F4::new([a.x, b.x, c.x, d.x]), F4::new([a.y, b.y, c.y, d.y]))
+    debug_assert!(j.iter().all(|&k| k < s.len()), "gather2 out of {}", s.len());
+    #[cfg(target_arch = "x86_64")]
+    {
+        use core::arch::x86_64::*;
+        // SAFETY: the indices are in bounds (see `at`); SSE2 is part of
+        // x86-64; the loads need no alignment; `F4` is a 16-byte `__m128`.
+        unsafe {
+            let p = s.as_ptr();
+            let l = |k: usize| _mm_loadl_epi64(p.add(k) as *const __m128i);
+            let a = _mm_castsi128_ps(_mm_unpacklo_epi64(l(j[0]), l(j[1])));
+            let b = _mm_castsi128_ps(_mm_unpacklo_epi64(l(j[2]), l(j[3])));
+            let x = _mm_shuffle_ps::<0b10_00_10_00>(a, b);
+            let y = _mm_shuffle_ps::<0b11_01_11_01>(a, b);
+            (
+                core::mem::transmute::<__m128, F4>(x),
+                core::mem::transmute::<__m128, F4>(y),
+            )
+        }
+    }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        use core::arch::wasm32::*;
+        // SAFETY: as above; `F4` is a 16-byte `v128` here.
+        unsafe {
+            let p = s.as_ptr();
+            let l = |k: usize| v128_load64_zero(p.add(k) as *const u64);
+            let a = i64x2_shuffle::<0, 2>(l(j[0]), l(j[1]));
+            let b = i64x2_shuffle::<0, 2>(l(j[2]), l(j[3]));
+            let x = i32x4_shuffle::<0, 2, 4, 6>(a, b);
+            let y = i32x4_shuffle::<1, 3, 5, 7>(a, b);
+            (
+                core::mem::transmute::<v128, F4>(x),
+                core::mem::transmute::<v128, F4>(y),
+            )
+        }
+    }
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
+    {
+        let a = at(s, j[0]);
+        let b = at(s, j[1]);
+        let c = at(s, j[2]);
+        let d = at(s, j[3]);
+        (F4::new([a.x, b.x, c.x, d.x]), F4::new([a.y, b.y, c.y, d.y]))
+    }
 }
 
 /// Sum of the lanes, in a fixed order: (l0 + l1) + (l2 + l3).
