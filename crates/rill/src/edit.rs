@@ -2,7 +2,7 @@
 //! (the app's Bodies tool). Above the state they change, so the state
 //! modules need not know the whole simulation.
 
-use crate::bodies::{Bodies, Body, Drag};
+use crate::bodies::{Body, Drag};
 use crate::def::body::{self as def, BodyDef};
 use crate::def::DefError;
 use crate::geometry::point_in_polygon;
@@ -128,6 +128,6 @@ pub fn clear_bodies(sim: &mut Sim) {
     if sim.bodies.is_empty() {
         return;
     }
-    sim.bodies = Bodies::default();
+    sim.bodies = sim.bodies.emptied();
     sim.resample_walls();
 }

@@ -137,11 +137,37 @@ pub fn gather2(s: &[crate::math::Vec2], j: [usize; 4]) -> (F4, F4) {
     }
 }
 
-/// Sum of the lanes, in a fixed order: (l0 + l1) + (l2 + l3).
+/// Sum of the lanes, in a fixed order on every target:
+/// (l0 + l2) + (l1 + l3), by two shuffles and two adds (going through
+/// memory cost a store-to-load stall per sum).
 #[inline(always)]
 pub fn hsum(v: F4) -> f32 {
-    let a = v.to_array();
-    (a[0] + a[1]) + (a[2] + a[3])
+    #[cfg(target_arch = "x86_64")]
+    {
+        use core::arch::x86_64::*;
+        // SAFETY: SSE is part of x86-64; `F4` is a 16-byte `__m128`.
+        unsafe {
+            let v = core::mem::transmute::<F4, __m128>(v);
+            let s = _mm_add_ps(v, _mm_movehl_ps(v, v));
+            _mm_cvtss_f32(_mm_add_ss(s, _mm_shuffle_ps::<0b01>(s, s)))
+        }
+    }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        use core::arch::wasm32::*;
+        // SAFETY: `F4` is a 16-byte `v128` here.
+        let v = unsafe { core::mem::transmute::<F4, v128>(v) };
+        let s = f32x4_add(v, i32x4_shuffle::<2, 3, 2, 3>(v, v));
+        f32x4_extract_lane::<0>(s) + f32x4_extract_lane::<1>(s)
+    }
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
+    {
+        let a = v.to_array();
+        (a[0] + a[2]) + (a[1] + a[3])
+    }
 }
 
 /// Lanes `< n` set (all ones), the rest clear: the valid entries of a

@@ -69,6 +69,33 @@ pub use crate::grid::GRID_SPLIT;
 /// The window of the flow rates, s.
 pub const FLOW_WINDOW: f64 = 0.5;
 
+/// Builds a [`World`] (see [`World::builder`]).
+pub struct WorldBuilder<'a> {
+    def: &'a SceneDef,
+    engine: crate::bodies::engine::EngineFactory,
+    clock: Option<crate::pipeline::Clock>,
+}
+
+impl WorldBuilder<'_> {
+    /// The rigid-body engine for the world's bodies (default: the build's,
+    /// rapier2d with the `rapier` feature); a factory returning `None`
+    /// makes scenes with bodies refused.
+    pub fn rigid_engine(mut self, factory: crate::bodies::engine::EngineFactory) -> Self {
+        self.engine = factory;
+        self
+    }
+    /// A monotonic clock in seconds for the stage profile (see
+    /// [`World::set_clock`]).
+    pub fn clock(mut self, clock: crate::pipeline::Clock) -> Self {
+        self.clock = Some(clock);
+        self
+    }
+    /// The world, or which field of the scene is wrong.
+    pub fn build(self) -> Result<World, DefError> {
+        World::build(self.def, self.engine, self.clock)
+    }
+}
+
 /// A fluid simulation.
 pub struct World {
     sim: Sim,
@@ -88,8 +115,27 @@ pub struct World {
 }
 
 impl World {
-    /// Builds a world, or says which field of `def` is wrong.
+    /// Builds a world with the build's rigid-body engine and no clock, or
+    /// says which field of `def` is wrong (`World::builder(def).build()`).
     pub fn new(def: &SceneDef) -> Result<World, DefError> {
+        World::builder(def).build()
+    }
+
+    /// A builder for a world of `def`, to give it a rigid-body engine of the
+    /// embedder's or a clock for the stage profile.
+    pub fn builder(def: &SceneDef) -> WorldBuilder<'_> {
+        WorldBuilder {
+            def,
+            engine: crate::bodies::engine::default_engine,
+            clock: None,
+        }
+    }
+
+    fn build(
+        def: &SceneDef,
+        engine: crate::bodies::engine::EngineFactory,
+        clock: Option<crate::pipeline::Clock>,
+    ) -> Result<World, DefError> {
         def.validate()?;
         let params = Params::from_def(def);
         let dx = params.spacing;
@@ -114,7 +160,7 @@ impl World {
             .unwrap_or(lo);
         let n0 = def.initial_particles() as usize;
         let capacity = def.max_particles.map(|m| m as usize).unwrap_or(n0).max(n0);
-        let bodies = crate::bodies::Bodies::new(&def.bodies, &params, &containers)?;
+        let bodies = crate::bodies::Bodies::new(&def.bodies, &params, &containers, engine)?;
         let mut fluid = Fluid::with_capacity(capacity, params.mass);
         for b in &def.blocks {
             // A body displaces the blocks' liquid it covers.
@@ -141,7 +187,7 @@ impl World {
             last: FrameStats::default(),
             added: 0,
             flow_log: std::collections::VecDeque::with_capacity(64),
-            clock: None,
+            clock,
             forces: vec![Box::new(Viscosity)],
         })
     }

@@ -65,7 +65,13 @@ pub trait RigidEngine: Send + Sync {
     fn state(&self, k: usize) -> BodyState;
 }
 
-/// The engine of this build, if it has one.
+/// Makes the rigid-body engine of a world for a particle spacing (m), or
+/// `None` where there is none: given to `World::builder(..).rigid_engine`,
+/// and called when the first body is added.
+pub type EngineFactory = fn(spacing: Real) -> Option<Box<dyn RigidEngine>>;
+
+/// The engine of this build (rapier2d with the `rapier` feature), if it
+/// has one: the default [`EngineFactory`].
 pub fn default_engine(spacing: Real) -> Option<Box<dyn RigidEngine>> {
     #[cfg(feature = "rapier")]
     {

@@ -53,7 +53,7 @@ use crate::math::{Real, Vec2};
 use crate::neighbourhood::Neighbourhood;
 use crate::par::Scatter;
 use crate::params::Params;
-use engine::{BodyState, MassProperties, RigidEngine};
+use engine::{BodyState, EngineFactory, MassProperties, RigidEngine};
 
 /// Set in [`Boundary::owner`] for a body's particles: owner = `BODY_OWNER | k`.
 pub const BODY_OWNER: u16 = 0x8000;
@@ -323,6 +323,9 @@ type Hit = (u16, Vec2, Vec2);
 pub struct Bodies {
     pub list: Vec<Body>,
     engine: Option<Box<dyn RigidEngine>>,
+    /// Makes the engine when the first body comes (the build's default
+    /// where unset).
+    factory: Option<EngineFactory>,
     /// (fluid particle, entry of `nb.boundary`) of every fluid–body pair,
     /// in particle order.
     pairs: Vec<(u32, u32)>,
@@ -341,11 +344,19 @@ pub struct Bodies {
 impl Bodies {
     /// The bodies of `defs` (validated), with the containers' walls given to
     /// the engine; refused if this build has no rigid-body engine.
-    pub fn new(defs: &[BodyDef], p: &Params, containers: &[Container]) -> Result<Bodies, DefError> {
+    pub fn new(
+        defs: &[BodyDef],
+        p: &Params,
+        containers: &[Container],
+        factory: EngineFactory,
+    ) -> Result<Bodies, DefError> {
         if defs.is_empty() {
-            return Ok(Bodies::default());
+            return Ok(Bodies {
+                factory: Some(factory),
+                ..Bodies::default()
+            });
         }
-        let Some(mut engine) = engine::default_engine(p.spacing) else {
+        let Some(mut engine) = factory(p.spacing) else {
             return Err(DefError {
                 field: "bodies".into(),
                 message: "this build of rill has no rigid-body engine (cargo feature `rapier`)"
@@ -365,6 +376,7 @@ impl Bodies {
         Ok(Bodies {
             list,
             engine: Some(engine),
+            factory: Some(factory),
             now: vec![Acc::default(); n],
             frame: vec![Acc::default(); n],
             ..Bodies::default()
@@ -373,6 +385,14 @@ impl Bodies {
 
     pub fn len(&self) -> usize {
         self.list.len()
+    }
+
+    /// No bodies, with the same engine factory.
+    pub fn emptied(&self) -> Bodies {
+        Bodies {
+            factory: self.factory,
+            ..Bodies::default()
+        }
     }
     pub fn is_empty(&self) -> bool {
         self.list.is_empty()
@@ -418,7 +438,8 @@ impl Bodies {
         b: &mut Boundary,
     ) -> Result<usize, DefError> {
         if self.engine.is_none() {
-            *self = Bodies::new(core::slice::from_ref(d), p, containers)?;
+            let factory = self.factory.unwrap_or(engine::default_engine);
+            *self = Bodies::new(core::slice::from_ref(d), p, containers, factory)?;
         } else {
             let mut body = Body::new(d, p);
             if let Some(e) = self.engine.as_mut() {
