@@ -1,7 +1,7 @@
 //! Non-pressure forces: one trait, one module per published method.
 
 use crate::math::Vec2;
-use crate::sim::Sim;
+use crate::sim::StepContext;
 
 /// A force that does not depend on the pressure solve (viscosity, surface
 /// tension, user forces). Adds accelerations (m/s²) to `acc`.
@@ -9,13 +9,14 @@ pub trait NonPressureForce: Send + Sync {
     /// The name used in scene files and reports.
     fn name(&self) -> &'static str;
     /// `acc[i] += aᵢ` for every fluid particle, from the neighbour lists in
-    /// `sim.nb` (valid for the current positions).
-    fn accumulate(&self, sim: &Sim, acc: &mut [Vec2]);
+    /// `sim.nb` (valid for the current positions); `sim.acc` is not to be
+    /// read (the accelerations being summed are `acc`).
+    fn accumulate(&self, sim: &StepContext, acc: &mut [Vec2]);
     /// The acceleration `accumulate` gives fluid particle i from boundary
     /// particle b alone (its boundary term; g = ∇ᵢW_ib), m/s². Rigid bodies
     /// take its reaction, −mᵢ times it, so a force with a boundary term
     /// must give it here for momentum to be conserved. Default: none.
-    fn boundary_acceleration(&self, _sim: &Sim, _i: usize, _b: usize, _g: Vec2) -> Vec2 {
+    fn boundary_acceleration(&self, _sim: &StepContext, _i: usize, _b: usize, _g: Vec2) -> Vec2 {
         Vec2::ZERO
     }
 }

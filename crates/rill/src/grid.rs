@@ -215,10 +215,14 @@ impl Grid {
 /// Gathers `v` into the order of `order` using `scratch`, without allocating
 /// once both have reached capacity. An `order` shorter than `v` drops the
 /// entries it does not name.
-pub fn permute<T: Copy>(v: &mut Vec<T>, scratch: &mut Vec<T>, order: &[u32]) {
+pub fn permute<T: Copy + Send + Sync + Default>(v: &mut Vec<T>, scratch: &mut Vec<T>, order: &[u32]) {
     debug_assert!(order.len() <= v.len());
     scratch.clear();
-    scratch.extend(order.iter().map(|&o| v[o as usize]));
+    scratch.resize(order.len(), T::default());
+    let src: &[T] = v;
+    // A gather: each slot reads its own source, so in parallel it is the
+    // same for any thread count.
+    crate::par::map(scratch, |k| src[order[k] as usize]);
     core::mem::swap(v, scratch);
 }
 

@@ -21,11 +21,11 @@
 //!  9 readout     solver.readout                  (pressure for probes)
 //! ```
 
-use crate::bodies::Part;
+use crate::bodies::{Coupling, NoCoupling, Part};
 use crate::force::NonPressureForce;
 use crate::math::Real;
 use crate::par;
-use crate::sim::Sim;
+use crate::sim::{Sim, StepContext};
 use crate::solver::{PressureSolver, SubstepStats};
 
 /// The stages of a substep, as timed in [`Profile`].
@@ -136,7 +136,7 @@ fn neighbours(sim: &mut Sim, solver: &mut dyn PressureSolver, t: &mut Timer) {
     sim.sort_particles(&mut solver.per_particle());
     t.end(Stage::Sort);
     sim.build_lists();
-    solver.after_neighbours(sim);
+    solver.after_neighbours(&sim.context());
     t.end(Stage::Lists);
 }
 
@@ -148,26 +148,31 @@ fn non_pressure_accelerations(sim: &mut Sim, forces: &[Box<dyn NonPressureForce>
     let mut acc = core::mem::take(&mut sim.acc);
     acc.clear();
     acc.resize(sim.fluid.len(), g);
-    for f in forces {
-        f.accumulate(sim, &mut acc);
+    let mut bodies = core::mem::take(&mut sim.bodies);
+    {
+        let mut none = NoCoupling;
+        let ctx = StepContext {
+            coupling: &mut none,
+            ..sim.context()
+        };
+        for f in forces {
+            f.accumulate(&ctx, &mut acc);
+        }
+        if bodies.is_active() {
+            for f in forces {
+                bodies.react_pairs(
+                    ctx.nb,
+                    ctx.boundary,
+                    ctx.fluid.mass,
+                    Part::Viscous,
+                    None,
+                    |i, b, g| f.boundary_acceleration(&ctx, i, b, g),
+                );
+            }
+        }
     }
+    sim.bodies = bodies;
     sim.acc = acc;
-    if sim.bodies.is_empty() {
-        return;
-    }
-    let mut now = core::mem::take(&mut sim.bodies.now);
-    let s: &Sim = sim;
-    for f in forces {
-        s.bodies.react_into(
-            &mut now,
-            &s.nb,
-            &s.boundary,
-            s.fluid.mass,
-            Part::Viscous,
-            |i, b, g| f.boundary_acceleration(s, i, b, g),
-        );
-    }
-    sim.bodies.now = now;
 }
 
 /// Advances `sim` by one substep no longer than `remaining` seconds.
@@ -184,17 +189,17 @@ pub fn substep(
         profile,
         last: clock.map(|c| c()).unwrap_or(0.0),
     };
-    if !sim.neighbours_valid || !solver.is_current(sim) {
+    if !sim.neighbours_valid || !solver.is_current(&sim.context()) {
         neighbours(sim, solver, &mut t);
     }
     // 1. non-pressure accelerations
     non_pressure_accelerations(sim, forces);
     t.end(Stage::Forces);
     // 2. explicit pressure
-    solver.explicit_pressure(sim);
+    solver.explicit_pressure(&mut sim.context());
     t.end(Stage::Pressure);
     // 3. time step, 4. predict velocities
-    let (velocity_limit, max_accel) = solver.limits(sim);
+    let (velocity_limit, max_accel) = solver.limits(&sim.params, sim.max_speed(), &sim.acc);
     let dt = sim.substep_length(velocity_limit, max_accel, remaining);
     let acc = &sim.acc;
     par::update(&mut sim.fluid.v, |i, v| *v += acc[i] * dt);
@@ -204,7 +209,7 @@ pub fn substep(
     }
     t.end(Stage::Predict);
     // 5. density solve on the predicted velocities
-    let density_iterations = solver.correct_density(sim, dt);
+    let density_iterations = solver.correct_density(&mut sim.context(), dt);
     t.end(Stage::DensitySolve);
     // 6. advect
     sim.advect(dt);
@@ -212,10 +217,10 @@ pub fn substep(
     // 7. neighbours at the new positions
     neighbours(sim, solver, &mut t);
     // 8. divergence solve
-    let divergence_iterations = solver.correct_divergence(sim, dt);
+    let divergence_iterations = solver.correct_divergence(&mut sim.context(), dt);
     t.end(Stage::DivergenceSolve);
     // 9. readouts
-    solver.readout(sim, dt);
+    solver.readout(&mut sim.context(), dt);
     t.end(Stage::Readout);
     SubstepStats {
         dt,
@@ -226,6 +231,6 @@ pub fn substep(
 
 /// The substep the solver would take now if the frame allowed it, s.
 pub fn stable_dt(sim: &Sim, solver: &dyn PressureSolver) -> Real {
-    let (v, a) = solver.limits(sim);
+    let (v, a) = solver.limits(&sim.params, sim.max_speed(), &sim.acc);
     sim.stability_limit(v, a.max(sim.params.gravity.length()))
 }

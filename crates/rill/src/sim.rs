@@ -3,7 +3,7 @@
 //! densities), accumulate non-pressure accelerations, choose the time step,
 //! advect with the wall guard.
 
-use crate::bodies::Bodies;
+use crate::bodies::{Bodies, Coupling};
 use crate::boundary::Boundary;
 use crate::container::{Container, Pose, RESAMPLE_DRIFT};
 use crate::fluid::Fluid;
@@ -14,6 +14,34 @@ use crate::par;
 pub use crate::params::Params;
 use core::sync::atomic::{AtomicU32, Ordering};
 
+/// What a stage of a force or a solver sees: borrowed parts of the state
+/// (parameters, particles, walls, neighbour lists, the rigid coupling),
+/// not the whole simulation (`Sim::context`).
+pub struct StepContext<'a> {
+    /// Constants of the scene.
+    pub params: &'a Params,
+    /// The fluid particles.
+    pub fluid: &'a mut Fluid,
+    /// Wall and body particles.
+    pub boundary: &'a mut Boundary,
+    /// Neighbour lists, valid for the current positions.
+    pub nb: &'a Neighbourhood,
+    /// Accelerations of the current substep, m/s².
+    pub acc: &'a mut Vec<Vec2>,
+    /// The reaction on rigid bodies.
+    pub coupling: &'a mut dyn Coupling,
+}
+
+impl StepContext<'_> {
+    /// Fluid particles.
+    pub fn len(&self) -> usize {
+        self.fluid.len()
+    }
+    /// No fluid particles?
+    pub fn is_empty(&self) -> bool {
+        self.fluid.is_empty()
+    }
+}
 /// State and scratch shared by the solvers.
 pub struct Sim {
     pub params: Params,
@@ -162,6 +190,18 @@ impl Sim {
         );
         self.bodies.append_particles(&mut self.boundary);
         self.neighbours_valid = false;
+    }
+
+    /// The parts a force's or a solver's stage sees.
+    pub fn context(&mut self) -> StepContext<'_> {
+        StepContext {
+            params: &self.params,
+            fluid: &mut self.fluid,
+            boundary: &mut self.boundary,
+            nb: &self.nb,
+            acc: &mut self.acc,
+            coupling: &mut self.bodies,
+        }
     }
 
     pub fn len(&self) -> usize {

@@ -138,8 +138,8 @@ pub fn gather2(s: &[crate::math::Vec2], j: [usize; 4]) -> (F4, F4) {
 }
 
 /// Sum of the lanes, in a fixed order on every target:
-/// (l0 + l2) + (l1 + l3), by two shuffles and two adds (going through
-/// memory cost a store-to-load stall per sum).
+/// (l0 + l1) + (l2 + l3), by a shuffle and two adds (going through memory
+/// cost a store-to-load stall per sum).
 #[inline(always)]
 pub fn hsum(v: F4) -> f32 {
     #[cfg(target_arch = "x86_64")]
@@ -148,8 +148,9 @@ pub fn hsum(v: F4) -> f32 {
         // SAFETY: SSE is part of x86-64; `F4` is a 16-byte `__m128`.
         unsafe {
             let v = core::mem::transmute::<F4, __m128>(v);
-            let s = _mm_add_ps(v, _mm_movehl_ps(v, v));
-            _mm_cvtss_f32(_mm_add_ss(s, _mm_shuffle_ps::<0b01>(s, s)))
+            // [l0 + l1, l1 + l0, l2 + l3, l3 + l2]
+            let s = _mm_add_ps(v, _mm_shuffle_ps::<0b10_11_00_01>(v, v));
+            _mm_cvtss_f32(_mm_add_ss(s, _mm_movehl_ps(s, s)))
         }
     }
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
@@ -157,8 +158,8 @@ pub fn hsum(v: F4) -> f32 {
         use core::arch::wasm32::*;
         // SAFETY: `F4` is a 16-byte `v128` here.
         let v = unsafe { core::mem::transmute::<F4, v128>(v) };
-        let s = f32x4_add(v, i32x4_shuffle::<2, 3, 2, 3>(v, v));
-        f32x4_extract_lane::<0>(s) + f32x4_extract_lane::<1>(s)
+        let s = f32x4_add(v, i32x4_shuffle::<1, 0, 3, 2>(v, v));
+        f32x4_extract_lane::<0>(s) + f32x4_extract_lane::<2>(s)
     }
     #[cfg(not(any(
         target_arch = "x86_64",
@@ -166,7 +167,7 @@ pub fn hsum(v: F4) -> f32 {
     )))]
     {
         let a = v.to_array();
-        (a[0] + a[2]) + (a[1] + a[3])
+        (a[0] + a[1]) + (a[2] + a[3])
     }
 }
 

@@ -315,6 +315,74 @@ fn bounds(v: &[Vec2]) -> (Vec2, Vec2) {
     )
 }
 
+/// What the solvers and forces see of the rigid coupling: the reaction of
+/// their boundary terms on whatever the boundary particles belong to.
+/// [`NoCoupling`] is the no-op; [`Bodies`] is the two-way coupling with a
+/// [`RigidEngine`] (itself a no-op while there are no bodies).
+pub trait Coupling: Send + Sync {
+    /// Is anything coupled? (Passes skip building their reaction if not.)
+    fn is_active(&self) -> bool;
+    /// The reaction of one pass: `pair(i, b, ∇W_ib)` is the acceleration
+    /// the pass gave fluid particle i (of `mass` kg/m) from boundary
+    /// particle b, m/s²; what b belongs to takes −mᵢ times it. With `dt`
+    /// the pass changed velocities (a solver iteration), and the reaction
+    /// is an impulse applied at once; without, a force integrated at the
+    /// next prediction.
+    #[allow(clippy::too_many_arguments)]
+    fn react(
+        &mut self,
+        nb: &Neighbourhood,
+        boundary: &Boundary,
+        mass: Real,
+        part: Part,
+        dt: Option<Real>,
+        pair: &dyn Fn(usize, usize, Vec2) -> Vec2,
+    );
+    /// Gives the coupled boundary particles the velocities of what they
+    /// belong to (after an impulse).
+    fn refresh_velocities(&self, boundary: &mut Boundary);
+}
+
+/// No coupling: walls only.
+pub struct NoCoupling;
+
+impl Coupling for NoCoupling {
+    fn is_active(&self) -> bool {
+        false
+    }
+    fn react(
+        &mut self,
+        _: &Neighbourhood,
+        _: &Boundary,
+        _: Real,
+        _: Part,
+        _: Option<Real>,
+        _: &dyn Fn(usize, usize, Vec2) -> Vec2,
+    ) {
+    }
+    fn refresh_velocities(&self, _: &mut Boundary) {}
+}
+
+impl Coupling for Bodies {
+    fn is_active(&self) -> bool {
+        !self.list.is_empty()
+    }
+    fn react(
+        &mut self,
+        nb: &Neighbourhood,
+        boundary: &Boundary,
+        mass: Real,
+        part: Part,
+        dt: Option<Real>,
+        pair: &dyn Fn(usize, usize, Vec2) -> Vec2,
+    ) {
+        self.react_pairs(nb, boundary, mass, part, dt, pair);
+    }
+    fn refresh_velocities(&self, boundary: &mut Boundary) {
+        Bodies::refresh_velocities(self, boundary);
+    }
+}
+
 /// A guard correction: (body + 1, or 0 for none; velocity change; where).
 type Hit = (u16, Vec2, Vec2);
 
@@ -517,7 +585,7 @@ impl Bodies {
     /// "Interlinked SPH pressure solvers for strong fluid-rigid coupling",
     /// ACM TOG 38(1)); call [`Bodies::refresh_velocities`] after. Without,
     /// the reaction is a force that [`predict`] integrates.
-    pub fn react(
+    pub fn react_pairs(
         &mut self,
         nb: &Neighbourhood,
         b: &Boundary,

@@ -27,7 +27,7 @@ use crate::bodies::Part;
 use crate::math::{Real, Vec2};
 use crate::neighbourhood::CHUNK;
 use crate::par;
-use crate::sim::Sim;
+use crate::sim::{Params, StepContext};
 
 #[derive(Default)]
 pub struct Dfsph {
@@ -107,9 +107,7 @@ impl Dfsph {
     /// limit (see `substep`) is for body forces, gravity: the viscous
     /// accelerations, which spike at impacts, are dissipative and held by
     /// the viscous limit, and pressure is implicit here.
-    fn cfl_limit(sim: &Sim) -> Real {
-        let p = &sim.params;
-        let v_max = sim.max_speed();
+    fn cfl_limit(p: &Params, v_max: Real) -> Real {
         let rest = if p.reference_speed > 0.0 {
             p.spacing / p.reference_speed
         } else {
@@ -123,10 +121,10 @@ impl Dfsph {
     }
 
     /// The factors αᵢ at the current neighbour lists.
-    fn factors(&mut self, sim: &Sim) {
+    fn factors(&mut self, sim: &StepContext) {
         self.resize(sim.len());
         let m = sim.fluid.mass;
-        let floor = 0.25 * lattice_denominator(&sim.params, m);
+        let floor = 0.25 * lattice_denominator(sim.params, m);
         let (den, rho) = (&sim.nb.factor_denominator, &sim.fluid.rho);
         // The denominator was summed by the neighbour search. Few fluid
         // neighbours and wall gradients that nearly cancel (a droplet in a
@@ -140,7 +138,13 @@ impl Dfsph {
     /// pressure p_b is extrapolated from the fluid (see `wall_stiffness`);
     /// and κᵢ += Δκᵢ = sᵢρᵢ (the iteration's update, committed here, with
     /// the velocities it moves).
-    fn apply_stiffness(sim: &mut Sim, s: &[Real], sb: &[Real], kappa: &mut [Real], dt: Real) {
+    fn apply_stiffness(
+        sim: &mut StepContext,
+        s: &[Real],
+        sb: &[Real],
+        kappa: &mut [Real],
+        dt: Real,
+    ) {
         let m = sim.fluid.mass;
         let (nb, psi, rho) = (&sim.nb, &sim.boundary.psi, &sim.fluid.rho);
         par::update2(&mut sim.fluid.v, kappa, |i, v, k| {
@@ -148,17 +152,17 @@ impl Dfsph {
             *v -= pressure_gradient(nb, s, sb, m, psi, i) * dt;
         });
         // The boundary term's reaction on rigid bodies, which move at once.
-        if !sim.bodies.is_empty() {
+        if sim.coupling.is_active() {
             let psi = &sim.boundary.psi;
-            sim.bodies.react(
-                &sim.nb,
-                &sim.boundary,
+            sim.coupling.react(
+                sim.nb,
+                sim.boundary,
                 m,
                 Part::Pressure,
                 Some(dt),
-                |i, k, g| g * -(psi[k] * (s[i] + sb[k])),
+                &|i, k, g| g * -(psi[k] * (s[i] + sb[k])),
             );
-            sim.bodies.refresh_velocities(&mut sim.boundary);
+            sim.coupling.refresh_velocities(sim.boundary);
         }
     }
 
@@ -170,12 +174,12 @@ impl Dfsph {
     /// extrapolate their increments. Without it the particles along a
     /// vertical wall get half the vertical pressure gradient and slide down
     /// the wall.
-    fn wall_stiffness(&mut self, sim: &Sim, hydrostatic: bool) {
+    fn wall_stiffness(&mut self, sim: &StepContext, hydrostatic: bool) {
         let p = &sim.params;
         let g = if hydrostatic { p.gravity } else { Vec2::ZERO };
         let (s, rho) = (&self.stiffness, &sim.fluid.rho);
         extrapolate_to_walls(
-            &sim.nb,
+            sim.nb,
             &sim.fluid.x,
             rho,
             &sim.boundary.x,
@@ -196,7 +200,7 @@ impl Dfsph {
     /// order. The update is committed only if the caller applies it.
     fn residual_pass(
         stiffness: &mut [Real],
-        sim: &Sim,
+        sim: &StepContext,
         dt: Real,
         which: Solve,
         update: impl Fn(usize, Real) -> Real + Sync + Send,
@@ -235,7 +239,7 @@ impl Dfsph {
     /// last substep's κ; for the divergence solve only for particles
     /// predicted to compress, for the density solve for all but those at a
     /// free surface (see [`FREE_SURFACE_DEFICIT`]).
-    fn solve(&mut self, sim: &mut Sim, dt: Real, which: Solve) -> u32 {
+    fn solve(&mut self, sim: &mut StepContext, dt: Real, which: Solve) -> u32 {
         let p = &sim.params;
         let rho0 = p.rest_density;
         let max_iterations = p.max_iterations;
@@ -334,27 +338,27 @@ impl PressureSolver for Dfsph {
         vec![&mut self.kappa, &mut self.kappa_v]
     }
 
-    fn is_current(&self, sim: &Sim) -> bool {
+    fn is_current(&self, sim: &StepContext) -> bool {
         self.alpha.len() == sim.len()
     }
 
     /// Stage 6 (of Bender & Koschier's algorithm): the factors αᵢ.
-    fn after_neighbours(&mut self, sim: &Sim) {
+    fn after_neighbours(&mut self, sim: &StepContext) {
         self.factors(sim);
     }
 
-    fn limits(&self, sim: &Sim) -> (Real, Real) {
+    fn limits(&self, params: &Params, max_speed: Real, _acc: &[Vec2]) -> (Real, Real) {
         // The force limit is for body forces, gravity (see `cfl_limit`).
-        (Self::cfl_limit(sim), sim.params.gravity.length())
+        (Self::cfl_limit(params, max_speed), params.gravity.length())
     }
 
     /// Stage 4: the constant-density solve.
-    fn correct_density(&mut self, sim: &mut Sim, dt: Real) -> u32 {
+    fn correct_density(&mut self, sim: &mut StepContext, dt: Real) -> u32 {
         self.solve(sim, dt, Solve::Density)
     }
 
     /// Stage 7: the divergence solve.
-    fn correct_divergence(&mut self, sim: &mut Sim, dt: Real) -> u32 {
+    fn correct_divergence(&mut self, sim: &mut StepContext, dt: Real) -> u32 {
         self.solve(sim, dt, Solve::Divergence)
     }
 
@@ -367,7 +371,7 @@ impl PressureSolver for Dfsph {
     /// a poured tank 3.5 % low and made up a lateral pressure gradient
     /// of 50 % across it (`validation_pour.rs`); the app, which steps a
     /// substep at a time when it runs behind, read 20 % low.
-    fn readout(&mut self, sim: &mut Sim, dt: Real) {
+    fn readout(&mut self, sim: &mut StepContext, dt: Real) {
         let (kappa, kappa_v, rho) = (&self.kappa, &self.kappa_v, &sim.fluid.rho);
         let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp();
         par::update(&mut sim.fluid.p, |i, p| {

@@ -5,7 +5,7 @@ pub mod wcsph;
 
 use crate::math::{Real, Vec2};
 use crate::neighbourhood::{at, Neighbourhood};
-use crate::sim::Sim;
+use crate::sim::{Params, StepContext};
 use crate::simd::{gather, gather2, hsum, indices, load, F4, LANES};
 
 /// What one substep did.
@@ -31,29 +31,31 @@ pub trait PressureSolver: Send + Sync {
     }
     /// Are the solver's per-particle quantities valid for the current
     /// neighbour lists? (False forces a neighbour search.)
-    fn is_current(&self, _sim: &Sim) -> bool {
+    fn is_current(&self, _sim: &StepContext) -> bool {
         true
     }
     /// After each neighbour search: per-particle factors.
-    fn after_neighbours(&mut self, _sim: &Sim) {}
+    fn after_neighbours(&mut self, _sim: &StepContext) {}
     /// Before the time step: an explicit pressure acceleration added to
     /// `sim.acc`.
-    fn explicit_pressure(&mut self, _sim: &mut Sim) {}
+    fn explicit_pressure(&mut self, _sim: &mut StepContext) {}
     /// The solver's CFL limit on the substep, s, and the acceleration it
-    /// integrates explicitly, m/s² (see `Sim::substep_length`).
-    fn limits(&self, sim: &Sim) -> (Real, Real);
+    /// integrates explicitly, m/s² (see `Sim::substep_length`), for the
+    /// fastest particle or wall at `max_speed` m/s and the accelerations
+    /// `acc` of the substep so far.
+    fn limits(&self, params: &Params, max_speed: Real, acc: &[Vec2]) -> (Real, Real);
     /// After the prediction v* = v + dt·a: corrects v* towards rest density;
     /// returns its iterations.
-    fn correct_density(&mut self, _sim: &mut Sim, _dt: Real) -> u32 {
+    fn correct_density(&mut self, _sim: &mut StepContext, _dt: Real) -> u32 {
         0
     }
     /// After the neighbour search at the new positions: corrects v towards
     /// zero divergence; returns its iterations.
-    fn correct_divergence(&mut self, _sim: &mut Sim, _dt: Real) -> u32 {
+    fn correct_divergence(&mut self, _sim: &mut StepContext, _dt: Real) -> u32 {
         0
     }
     /// At the end of the substep: the pressure readout `sim.fluid.p`.
-    fn readout(&mut self, _sim: &mut Sim, _dt: Real) {}
+    fn readout(&mut self, _sim: &mut StepContext, _dt: Real) {}
     /// Bytes held in per-particle arrays.
     fn bytes(&self) -> usize;
 }

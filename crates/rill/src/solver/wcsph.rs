@@ -16,9 +16,9 @@
 use super::{extrapolate_to_walls, pressure_gradient, PressureSolver};
 use crate::bodies::Part;
 use crate::def::EquationOfState;
-use crate::math::{max_length, Real};
+use crate::math::{max_length, Real, Vec2};
 use crate::par;
-use crate::sim::Sim;
+use crate::sim::{Params, StepContext};
 
 #[derive(Default)]
 pub struct Wcsph {
@@ -32,7 +32,7 @@ impl Wcsph {
     /// Pressure from density, Pa. Negative pressures are set to zero: at a
     /// free surface the kernel sum is deficient, and tension there would
     /// clump particles (the tensile instability).
-    fn equation_of_state(sim: &mut Sim) {
+    fn equation_of_state(sim: &mut StepContext) {
         let p = &sim.params;
         let (rho0, c2) = (p.rest_density, p.sound_speed * p.sound_speed);
         let rho = &sim.fluid.rho;
@@ -49,14 +49,14 @@ impl Wcsph {
         }
     }
 
-    fn add_pressure_accelerations(&mut self, sim: &mut Sim) {
+    fn add_pressure_accelerations(&mut self, sim: &mut StepContext) {
         let prm = &sim.params;
         let rho0 = prm.rest_density;
         {
             let (p, rho) = (&sim.fluid.p, &sim.fluid.rho);
             let mut pb = core::mem::take(&mut sim.boundary.p);
             extrapolate_to_walls(
-                &sim.nb,
+                sim.nb,
                 &sim.fluid.x,
                 rho,
                 &sim.boundary.x,
@@ -75,20 +75,16 @@ impl Wcsph {
         }
         let m = sim.fluid.mass;
         let (nb, psi, s, sb) = (&sim.nb, &sim.boundary.psi, &self.s, &self.sb);
-        par::update(&mut sim.acc, |i, a| {
+        par::update(sim.acc, |i, a| {
             *a -= pressure_gradient(nb, s, sb, m, psi, i);
         });
         // The boundary term's reaction on rigid bodies.
-        if !sim.bodies.is_empty() {
+        if sim.coupling.is_active() {
             let psi = &sim.boundary.psi;
-            sim.bodies.react(
-                &sim.nb,
-                &sim.boundary,
-                m,
-                Part::Pressure,
-                None,
-                |i, b, g| g * -(psi[b] * (s[i] + sb[b])),
-            );
+            sim.coupling
+                .react(sim.nb, sim.boundary, m, Part::Pressure, None, &|i, b, g| {
+                    g * -(psi[b] * (s[i] + sb[b]))
+                });
         }
     }
 }
@@ -98,14 +94,14 @@ impl PressureSolver for Wcsph {
         "wcsph"
     }
 
-    fn explicit_pressure(&mut self, sim: &mut Sim) {
+    fn explicit_pressure(&mut self, sim: &mut StepContext) {
         Self::equation_of_state(sim);
         self.add_pressure_accelerations(sim);
     }
 
-    fn limits(&self, sim: &Sim) -> (Real, Real) {
-        let (h, c0, cfl) = (sim.params.h, sim.params.sound_speed, sim.params.cfl);
-        (cfl * h / (c0 + sim.max_speed()), max_length(&sim.acc))
+    fn limits(&self, params: &Params, max_speed: Real, acc: &[Vec2]) -> (Real, Real) {
+        let (h, c0, cfl) = (params.h, params.sound_speed, params.cfl);
+        (cfl * h / (c0 + max_speed), max_length(acc))
     }
 
     fn bytes(&self) -> usize {

@@ -8,7 +8,7 @@ pub mod morris1997;
 use crate::force::NonPressureForce;
 use crate::math::Vec2;
 use crate::par;
-use crate::sim::Sim;
+use crate::sim::StepContext;
 use crate::simd::{gather, gather2, hsum, indices, load, F4, LANES};
 
 /// Morris 1997 + Monaghan 1992, fused.
@@ -19,7 +19,7 @@ impl NonPressureForce for Viscosity {
         "morris1997+monaghan1992"
     }
 
-    fn accumulate(&self, sim: &Sim, acc: &mut [Vec2]) {
+    fn accumulate(&self, sim: &StepContext, acc: &mut [Vec2]) {
         let p = &sim.params;
         if p.viscosity == 0.0 && p.artificial_viscosity == 0.0 && p.wall_artificial_viscosity == 0.0
         {
@@ -94,7 +94,7 @@ impl NonPressureForce for Viscosity {
     }
 
     /// The boundary term of the loop above for the one pair (i, b).
-    fn boundary_acceleration(&self, sim: &Sim, i: usize, b: usize, g: Vec2) -> Vec2 {
+    fn boundary_acceleration(&self, sim: &StepContext, i: usize, b: usize, g: Vec2) -> Vec2 {
         let p = &sim.params;
         let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
         let bd = &sim.boundary;
