@@ -215,7 +215,11 @@ impl Grid {
 /// Gathers `v` into the order of `order` using `scratch`, without allocating
 /// once both have reached capacity. An `order` shorter than `v` drops the
 /// entries it does not name.
-pub fn permute<T: Copy + Send + Sync + Default>(v: &mut Vec<T>, scratch: &mut Vec<T>, order: &[u32]) {
+pub fn permute<T: Copy + Send + Sync + Default>(
+    v: &mut Vec<T>,
+    scratch: &mut Vec<T>,
+    order: &[u32],
+) {
     debug_assert!(order.len() <= v.len());
     scratch.clear();
     scratch.resize(order.len(), T::default());
