@@ -84,10 +84,9 @@ impl Stage {
     }
 }
 
-/// Wall-clock seconds spent in each stage over a frame, and how many
-/// neighbour-list entries each stage walked (padding included). All zero
-/// unless the world was given a clock (`World::set_clock`): the engine
-/// itself has none.
+/// Wall-clock seconds spent in each stage over a frame. All zero unless
+/// the world was given a clock (`World::set_clock`): the engine itself has
+/// none.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Profile {
     /// Seconds per stage, indexed like [`Stage::ALL`].
