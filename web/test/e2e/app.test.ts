@@ -156,6 +156,21 @@ async function toClient(page: Page, x: number, y: number): Promise<[number, numb
   return page.evaluate(([wx, wy]) => window.rill?.worldToClient(wx, wy) ?? [0, 0], [x, y] as [number, number]);
 }
 
+/** Client coordinates of the world point (x, y) once the page's layout has
+ * settled: the same over two reads 100 ms apart. A message appearing in the
+ * status list or under a control moves the canvas, and a click computed
+ * before the move lands elsewhere. */
+async function settledClient(page: Page, x: number, y: number): Promise<[number, number]> {
+  let a = await toClient(page, x, y);
+  for (let k = 0; k < 50; k++) {
+    await page.waitForTimeout(100);
+    const b = await toClient(page, x, y);
+    if (b[0] === a[0] && b[1] === a[1]) return b;
+    a = b;
+  }
+  throw new Error(`the canvas kept moving: (${x}, ${y}) maps to (${a[0]}, ${a[1]})`);
+}
+
 // node:test's describe/it return promises the runner itself awaits.
 void describe('Liquid Pour Simulator', () => {
   afterEach(async () => {
@@ -761,7 +776,7 @@ void describe('Liquid Pour Simulator', () => {
     const dx = (await state(page)).spacing;
     const bodies = (): Promise<ReturnType<RillDebug['bodies']>> => page.evaluate(() => window.rill?.bodies() ?? []);
     const click = async (x: number, y: number): Promise<void> => {
-      const [cx, cy] = await toClient(page, x, y);
+      const [cx, cy] = await settledClient(page, x, y);
       await page.mouse.click(cx, cy);
     };
     const lastError = page.locator('#status li.error').last();
