@@ -120,6 +120,13 @@ impl Container {
         self.closed && point_in_polygon(self.pose.inverse(p), &self.local)
     }
 
+    /// The liquid inside, m² per metre of depth: the particles at `x` inside
+    /// (see [`Container::contains`]) times their area dx² (`spacing` m).
+    pub fn liquid_volume(&self, x: &[Vec2], spacing: Real) -> Real {
+        let n = x.iter().filter(|&&p| self.contains(p)).count();
+        n as Real * spacing * spacing
+    }
+
     /// Distance from the world point `p` to the nearest wall, m.
     pub fn wall_distance(&self, p: Vec2) -> Real {
         let l = self.pose.inverse(p);

@@ -458,11 +458,7 @@ impl World {
         d.validate(&field, self.sim.params.spacing)?;
         let c = &self.sim.containers[index];
         if c.closed {
-            // The liquid inside, m² per metre of depth (as
-            // `measure::liquid_volume`, which reads a world from above).
-            let dx = self.sim.params.spacing;
-            let inside = self.sim.fluid.x.iter().filter(|&&p| c.contains(p)).count();
-            let volume = inside as Real * dx * dx;
+            let volume = c.liquid_volume(&self.sim.fluid.x, self.sim.params.spacing);
             let area = c.area() / (c.pose.scale * c.pose.scale) * scale * scale;
             // The liquid needs its area plus a margin for the wall layer and
             // compression.

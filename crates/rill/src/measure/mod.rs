@@ -188,9 +188,7 @@ pub fn liquid_volume(w: &World, index: usize) -> Real {
     let Some(c) = w.containers().get(index) else {
         return 0.0;
     };
-    let dx = w.params().spacing;
-    let n = w.fluid().x.iter().filter(|&&p| c.contains(p)).count();
-    n as Real * dx * dx
+    c.liquid_volume(&w.fluid().x, w.params().spacing)
 }
 
 /// "Up" for the fill level: against gravity, or the container's own up when
