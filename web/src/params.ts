@@ -3,7 +3,7 @@
 // are all driven from PARAMS below, so a range or default lives in one place.
 
 export type ContainerKind = 'rect' | 'cylinder' | 'cone' | 'ramp';
-export type SolverKind = 'wcsph' | 'dfsph';
+export type SolverKind = 'wcsph' | 'dfsph' | 'pbf';
 export type ViewKind = 'surface' | 'particles';
 export type ColourKind = 'depth' | 'speed';
 /** What a click on the canvas (away from a body) does. */
@@ -365,8 +365,9 @@ export const PARAMS: ParamSpecs = {
     effect: 'rebuild',
     help: 'Pressure solver of the engine (scene field solver.method)',
     options: [
-      { value: 'wcsph', label: 'WCSPH (weakly compressible)' },
-      { value: 'dfsph', label: 'DFSPH (divergence-free)' },
+      { value: 'pbf', label: 'Real time: PBF (position based)' },
+      { value: 'dfsph', label: 'Accurate: DFSPH (divergence-free)' },
+      { value: 'wcsph', label: 'Textbook: WCSPH (weakly compressible)' },
     ],
     // DFSPH takes 5–10× fewer substeps than WCSPH for the same liquid
     // (bench/dam-break-*.csv), which is what makes the default real-time.

@@ -34,7 +34,7 @@ import { pourTotal } from './physics/theory';
 export interface SceneJson {
   name: string;
   fluid: { spacing: number; viscosity: number };
-  solver: { method: string; sound_speed: number };
+  solver: { method: string; sound_speed?: number };
   gravity: [number, number];
   frame_dt: number;
   containers: {
@@ -267,7 +267,9 @@ export function sceneJson(p: Params): SceneJson {
   return {
     name: `Liquid Pour Simulator: ${p.container} ${String(p.width)} m × ${String(p.height)} m, tilt ${String(p.tilt)}°, size ${String(p.size)}`,
     fluid: { spacing: l.spacing, viscosity: p.viscosity },
-    solver: { method: p.solver, sound_speed: l.soundSpeed },
+    // PBF has no equation of state: the engine takes its artificial
+    // viscosity's signal speed from the flow itself (crates/rill/src/params.rs).
+    solver: p.solver === 'pbf' ? { method: p.solver } : { method: p.solver, sound_speed: l.soundSpeed },
     gravity: [0, -g],
     frame_dt: tidy(FRAME_DT),
     containers: [

@@ -23,7 +23,7 @@ pub struct BenchArgs {
     /// Target particle counts, comma-separated.
     #[arg(long, value_delimiter = ',', default_value = "10000,50000")]
     pub particles: Vec<u32>,
-    /// Solvers, comma-separated (dfsph, wcsph).
+    /// Solvers, comma-separated (dfsph, wcsph, pbf).
     #[arg(long, value_delimiter = ',', default_value = "dfsph,wcsph")]
     pub solvers: Vec<String>,
     /// Thread counts, comma-separated.
@@ -127,7 +127,7 @@ pub fn bench(a: BenchArgs) -> Result<(), CliError> {
                 def.bodies = crate::bodies_csv::bench_boxes(&def, bodies)?;
                 let seconds = match solver {
                     rill::SolverMethod::Wcsph => a.wcsph_seconds.unwrap_or(a.seconds),
-                    rill::SolverMethod::Dfsph => a.seconds,
+                    rill::SolverMethod::Dfsph | rill::SolverMethod::Pbf => a.seconds,
                 };
                 let row = with_threads(threads, || run_variant(&def, threads, seconds))??;
                 print_row(&row);
@@ -166,12 +166,17 @@ fn run_variant(def: &rill::SceneDef, threads: usize, seconds: f64) -> Result<Row
         // Entries each pass walks; per substep the build walks them once;
         // a DFSPH solve of k iterations makes 2k + 3 passes (a residual and
         // an application for the warm start and each iteration, and the
-        // final residual), a WCSPH substep one pressure pass.
+        // final residual), a WCSPH substep one pressure pass, a PBF one two
+        // per iteration (a density pass and a correction, the first density
+        // pass replaced by the build's and one more at the end).
         let entries = (nb.fluid.entries() + nb.boundary.entries()) as f64;
+        let pbf = def.solver.method == rill::SolverMethod::Pbf;
         profile.add(&s.profile);
         visits_lists += entries * s.substeps as f64;
         visits_pressure += entries
-            * if s.density_iterations + s.divergence_iterations > 0 {
+            * if pbf {
+                (2 * s.density_iterations) as f64
+            } else if s.density_iterations + s.divergence_iterations > 0 {
                 (2 * (s.density_iterations + s.divergence_iterations) + 6 * s.substeps) as f64
             } else {
                 s.substeps as f64

@@ -18,7 +18,7 @@ pub struct RunArgs {
     /// Simulated seconds to run [default: the scene's `duration`].
     #[arg(long)]
     pub duration: Option<f64>,
-    /// Override the scene's pressure solver: dfsph or wcsph.
+    /// Override the scene's pressure solver: dfsph, wcsph or pbf.
     #[arg(long)]
     pub solver: Option<String>,
     /// Worker threads; 0 means one per core.
@@ -33,14 +33,15 @@ pub struct RunArgs {
 pub const CSV_HEADER: &str =
     "time_s,substeps,density_iterations,divergence_iterations,kinetic_energy_j_per_m,\
 mean_density_error,max_density_error,surge_front_m,column_height_m,particles,guard_corrections,\
-fill_level_m,liquid_volume_m2,inflow_per_s,outflow_per_s,removed,probe_pressure_pa,tilt_deg";
+fill_level_m,liquid_volume_m2,inflow_per_s,outflow_per_s,removed,probe_pressure_pa,tilt_deg,max_speed_m_per_s";
 
 pub fn parse_solver(s: &str) -> Result<SolverMethod, CliError> {
     match s {
         "dfsph" => Ok(SolverMethod::Dfsph),
         "wcsph" => Ok(SolverMethod::Wcsph),
+        "pbf" => Ok(SolverMethod::Pbf),
         _ => Err(CliError::bad_input(format!(
-            "--solver: unknown method `{s}`, expected `dfsph` or `wcsph`"
+            "--solver: unknown method `{s}`, expected `dfsph`, `wcsph` or `pbf`"
         ))),
     }
 }
@@ -66,7 +67,7 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
         .flatten()
         .map_or(String::new(), |p| format!("{p:.3}"));
     format!(
-        "{:.6},{},{},{},{:.6e},{:.6e},{:.6e},{:.6},{:.6},{},{},{:.6},{:.6e},{:.3},{:.3},{},{},{:.3}",
+        "{:.6},{},{},{},{:.6e},{:.6e},{:.6e},{:.6},{:.6},{},{},{:.6},{:.6e},{:.3},{:.3},{},{},{:.3},{:.6e}",
         w.time(),
         stats.substeps,
         stats.density_iterations,
@@ -84,7 +85,8 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
         flow.outflow,
         flow.removed,
         probe,
-        w.containers()[0].pose.angle.to_degrees()
+        w.containers()[0].pose.angle.to_degrees(),
+        measure::max_speed(w)
     )
 }
 

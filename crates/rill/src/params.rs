@@ -37,6 +37,18 @@ pub struct Params {
     pub density_tolerance: Real,
     pub divergence_tolerance: Real,
     pub max_iterations: u32,
+    /// PBF: the substep, `frame_dt / substeps`, s.
+    pub pbf_dt: Real,
+    /// PBF: Jacobi iterations per substep.
+    pub pbf_iterations: u32,
+    /// PBF: constraint-force mixing, relative to bulk liquid.
+    pub pbf_cfm: Real,
+    /// PBF: s_corr's k (0: off), n and Δq (m).
+    pub tensile_k: Real,
+    pub tensile_n: u32,
+    pub tensile_dq: Real,
+    /// PBF: vorticity confinement ε, m/s (0: off).
+    pub vorticity: Real,
 }
 
 impl Params {
@@ -66,7 +78,15 @@ impl Params {
             .map(|e| (2.0 * g * (e.position[1] - floor).max(0.0)).sqrt() + e.speed)
             .fold(0.0, Real::max);
         let v_ref = (2.0 * g * height).sqrt().max(v_pour);
-        let sound_speed = s.sound_speed.unwrap_or(10.0 * v_ref);
+        // PBF has no equation of state: its pressure is implicit in the
+        // positions. The only use of c₀ there is the signal speed of the
+        // artificial viscosity (α c₀ h), which is the flow's own speed:
+        // with WCSPH's 10·v_ref its explicit limit dt ≤ 0.125 h²/ν would
+        // bind PBF's large steps (3.8 ms at the 10k dam break).
+        let pbf = s.method == SolverMethod::Pbf;
+        let sound_speed = s
+            .sound_speed
+            .unwrap_or(if pbf { v_ref } else { 10.0 * v_ref });
         // Mass so that the interior of the initial lattice is at ρ₀ exactly
         // (the lattice sum of the kernel is 1 only up to quadrature error).
         let lattice_sum = crate::with_kernel!(f.kernel, support, |k| {
@@ -97,12 +117,20 @@ impl Params {
             eos: s.eos,
             cfl: s.cfl.unwrap_or(match s.method {
                 SolverMethod::Wcsph => 0.25,
-                SolverMethod::Dfsph => 0.4,
+                SolverMethod::Dfsph | SolverMethod::Pbf => 0.4,
             }),
-            max_dt: s.max_dt,
+            // PBF takes its own substep (`pbf_dt`).
+            max_dt: if pbf { Real::INFINITY } else { s.max_dt },
             density_tolerance: s.density_tolerance,
             divergence_tolerance: s.divergence_tolerance,
             max_iterations: s.max_iterations,
+            pbf_dt: def.frame_dt / s.substeps.max(1) as Real,
+            pbf_iterations: s.iterations,
+            pbf_cfm: s.cfm,
+            tensile_k: s.tensile_k,
+            tensile_n: s.tensile_n,
+            tensile_dq: s.tensile_dq * support,
+            vorticity: s.vorticity,
         }
     }
 }

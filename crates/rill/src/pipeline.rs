@@ -5,7 +5,8 @@
 //! [`PressureSolver`]): WCSPH an explicit pressure acceleration before the
 //! time step, DFSPH (Bender & Koschier 2017, Algorithm 1) a density solve on
 //! the predicted velocities and a divergence solve after the neighbour
-//! search. Forces supply accelerations (`force::NonPressureForce`), rigid
+//! search, PBF (Macklin & Müller 2013, Algorithm 1) a position solve after
+//! the neighbour search at the predicted positions. Forces supply accelerations (`force::NonPressureForce`), rigid
 //! bodies their reactions (`bodies`).
 //!
 //! ```text
@@ -17,6 +18,8 @@
 //!  5 density     solver.correct_density          (DFSPH: ρ* → ρ₀)
 //!  6 advect      x += dt·v*, walls move, wall and body guards
 //!  7 neighbours  sort, lists, densities; body pairs; solver.after_neighbours
+//!    positions   solver.correct_positions        (PBF: x* → ρ₀), then the
+//!                wall guard on the moves it made
 //!  8 divergence  solver.correct_divergence       (DFSPH: Dρ/Dt → 0)
 //!  9 readout     solver.readout                  (pressure for probes)
 //! ```
@@ -42,7 +45,8 @@ pub enum Stage {
     Pressure,
     /// Prediction v* = v + dt·a and the time step.
     Predict,
-    /// A density (constant-density) solve (DFSPH).
+    /// A density (constant-density) solve (DFSPH on the velocities, PBF on
+    /// the positions).
     DensitySolve,
     /// Moving particles, walls and bodies, with the guards.
     Advect,
@@ -208,13 +212,20 @@ pub fn substep(
     }
     t.end(Stage::Predict);
     // 5. density solve on the predicted velocities
-    let density_iterations = solver.correct_density(&mut sim.context(), dt);
+    let mut density_iterations = solver.correct_density(&mut sim.context(), dt);
     t.end(Stage::DensitySolve);
     // 6. advect
     sim.advect(dt);
     t.end(Stage::Advect);
     // 7. neighbours at the new positions
     neighbours(sim, solver, &mut t);
+    // 7b. position solve at the predicted positions
+    if solver.moves_positions() {
+        sim.keep_positions();
+        density_iterations += solver.correct_positions(&mut sim.context(), dt);
+        sim.guard_moves();
+        t.end(Stage::DensitySolve);
+    }
     // 8. divergence solve
     let divergence_iterations = solver.correct_divergence(&mut sim.context(), dt);
     t.end(Stage::DivergenceSolve);

@@ -64,6 +64,8 @@ pub struct Sim {
     /// since the start.
     pub removed: u64,
     scratch: Vec<Real>,
+    /// Positions before a position solve (`keep_positions`), m.
+    before: Vec<Vec2>,
     poses: Vec<Pose>,
     moved: Vec<bool>,
 }
@@ -100,6 +102,7 @@ impl Sim {
             guard_corrections: AtomicU32::new(0),
             removed: 0,
             scratch: Vec::with_capacity(cap),
+            before: Vec::new(),
             poses: Vec::with_capacity(n),
             moved: vec![false; n],
         }
@@ -342,6 +345,34 @@ impl Sim {
         self.neighbours_valid = false;
     }
 
+    /// Keeps the positions before a position solve, for [`Sim::guard_moves`].
+    pub fn keep_positions(&mut self) {
+        self.before.clear();
+        self.before.extend_from_slice(&self.fluid.x);
+    }
+
+    /// Stage: the body and wall guards on the moves a position solve made
+    /// since [`Sim::keep_positions`] (walls and bodies are at rest
+    /// meanwhile); the bodies get the reaction of their corrections.
+    pub fn guard_moves(&mut self) {
+        let (containers, before) = (&self.containers, &self.before);
+        let count = &self.guard_corrections;
+        let n = self.fluid.x.len();
+        let (bodies, hits) = self.bodies.guard_at_rest(n, self.params.support);
+        par::update2(&mut self.fluid.x, &mut self.fluid.v, |i, x, v| {
+            let p0 = before[i];
+            if bodies.apply(i, p0, x, v, &hits) {
+                count.fetch_add(1, Ordering::Relaxed);
+            }
+            for c in containers {
+                if c.guard(&c.pose, p0, x, v) {
+                    count.fetch_add(1, Ordering::Relaxed);
+                }
+            }
+        });
+        self.bodies.end_advect(&mut self.boundary, self.fluid.mass);
+    }
+
     /// Wall-guard corrections since the last call, and reset.
     pub fn take_guard_corrections(&mut self) -> u32 {
         self.guard_corrections.swap(0, Ordering::Relaxed)
@@ -353,5 +384,6 @@ impl Sim {
             + self.nb.bytes()
             + self.acc.capacity() * 8
             + self.scratch.capacity() * 4
+            + self.before.capacity() * 8
     }
 }

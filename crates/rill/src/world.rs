@@ -11,6 +11,7 @@ use crate::grid::Grid;
 use crate::math::{Real, Vec2};
 use crate::sim::{Params, Sim};
 use crate::solver::dfsph::Dfsph;
+use crate::solver::pbf::Pbf;
 use crate::solver::wcsph::Wcsph;
 use crate::solver::PressureSolver;
 use crate::viscosity::Viscosity;
@@ -171,6 +172,7 @@ impl World {
         let solver: Box<dyn PressureSolver> = match params.method {
             SolverMethod::Dfsph => Box::new(Dfsph::default()),
             SolverMethod::Wcsph => Box::new(Wcsph::default()),
+            SolverMethod::Pbf => Box::new(Pbf::default()),
         };
         let mut sim = Sim::new(params, fluid, containers, origin, grid);
         sim.bodies = bodies;

@@ -60,7 +60,7 @@ fn all_finite(w: &World) -> bool {
 
 #[test]
 fn fast_tilt_of_a_full_tank_leaks_nothing() {
-    for method in [SolverMethod::Dfsph, SolverMethod::Wcsph] {
+    for method in [SolverMethod::Dfsph, SolverMethod::Wcsph, SolverMethod::Pbf] {
         // 0.3 m × 0.3 m of liquid in a 0.3 m × 0.4 m tank at dx = 1 cm:
         // 900 particles, 75 % full; tilted at 360°/s (the wall at the
         // corners moves at 1.6 m/s) to +90°, then −90°, then back.

@@ -54,6 +54,18 @@ fn dfsph_with_a_pour_is_bit_identical_for_any_thread_count() {
 }
 
 #[test]
+fn pbf_with_a_pour_is_bit_identical_for_any_thread_count() {
+    let one = hash_of("pour-rect.json", SolverMethod::Pbf, 0.015, 30, 1);
+    for threads in [2, 3] {
+        assert_eq!(
+            one,
+            hash_of("pour-rect.json", SolverMethod::Pbf, 0.015, 30, threads),
+            "{threads} threads"
+        );
+    }
+}
+
+#[test]
 fn state_changes_when_the_simulation_runs() {
     // Guards against a hash that ignores the state.
     assert_ne!(hash_after(1, 1), hash_after(2, 1));
@@ -90,7 +102,11 @@ fn bodies_are_bit_identical_for_any_thread_count() {
     // the rigid-body engine runs on one thread: the state of the liquid and
     // of the bodies (in the hash) must not depend on the thread count. 30
     // frames: the boxes fall into the water and the solves move them.
-    for (method, frames) in [(SolverMethod::Dfsph, 30), (SolverMethod::Wcsph, 8)] {
+    for (method, frames) in [
+        (SolverMethod::Dfsph, 30),
+        (SolverMethod::Wcsph, 8),
+        (SolverMethod::Pbf, 30),
+    ] {
         let one = hash_of("floating-boxes.json", method, 0.015, frames, 1);
         for threads in [2, 3] {
             assert_eq!(

@@ -125,6 +125,13 @@ fn dfsph_dam_break_matches_martin_and_moyce() {
     check_against_martin_and_moyce(SolverMethod::Dfsph);
 }
 
+/// PBF at its defaults (2 substeps of 1/120 s, 4 iterations), the same
+/// bounds as the other solvers.
+#[test]
+fn pbf_dam_break_matches_martin_and_moyce() {
+    check_against_martin_and_moyce(SolverMethod::Pbf);
+}
+
 /// The full criterion: 10 % at every point up to T = 3. At T =
 /// 1.19–1.43 WCSPH runs up to 11.4 % and DFSPH up to 12.7 % ahead, and
 /// more so at finer resolution; kept as the target.

@@ -39,9 +39,11 @@ struct Tank {
 fn tank(method: SolverMethod) -> &'static Tank {
     static WCSPH: OnceLock<Tank> = OnceLock::new();
     static DFSPH: OnceLock<Tank> = OnceLock::new();
+    static PBF: OnceLock<Tank> = OnceLock::new();
     let cell = match method {
         SolverMethod::Wcsph => &WCSPH,
         SolverMethod::Dfsph => &DFSPH,
+        SolverMethod::Pbf => &PBF,
     };
     cell.get_or_init(|| {
         let mut def = common::scene("hydrostatic.json");
@@ -92,6 +94,10 @@ fn tank(method: SolverMethod) -> &'static Tank {
 }
 
 fn check_pressure(method: SolverMethod) {
+    check_pressure_within(method, 0.02);
+}
+
+fn check_pressure_within(method: SolverMethod, limit: f64) {
     let t = tank(method);
     let def = t.world.def();
     let (rho, g, h) = (
@@ -113,15 +119,21 @@ fn check_pressure(method: SolverMethod) {
     );
     assert!(t.probes.len() > 100, "too few probes: {}", t.probes.len());
     assert!(
-        rms <= 0.02,
-        "pressure RMS error {:.2} % of ρgH (limit 2 %)",
-        100.0 * rms
+        rms <= limit,
+        "pressure RMS error {:.2} % of ρgH (limit {} %)",
+        100.0 * rms,
+        100.0 * limit
     );
 }
 
 fn check_settles(method: SolverMethod) {
+    check_settles_within(method, 1e-3);
+}
+
+/// Max speed over the last second below `fraction`·√(gH).
+fn check_settles_within(method: SolverMethod, fraction: f32) {
     let t = tank(method);
-    let limit = 1e-3 * (t.world.def().gravity_magnitude() * t.height).sqrt();
+    let limit = fraction * (t.world.def().gravity_magnitude() * t.height).sqrt();
     eprintln!(
         "{}: max speed in the last second {:.2e} m/s (limit {limit:.2e})",
         method.name(),
@@ -174,6 +186,53 @@ fn dfsph_density_error_at_rest() {
     );
     assert!(mean <= 1e-3, "mean density error {:.4} %", 100.0 * mean);
     assert!(max <= 1e-2, "max density error {:.3} %", 100.0 * max);
+}
+
+/// PBF at its defaults (2 substeps × 4 iterations per 1/60 s frame): four
+/// Jacobi iterations cannot carry the weight of 20 layers down the column
+/// within a substep, and the warm start carries only half of it over (a
+/// larger share rings, `solver/pbf.rs`), so the bottom stays compressed by
+/// about 2 % and the pressure reads off ρgh there. Measured 5.1 % RMS of
+/// ρgH (1.8 % at 3 substeps × 4, 1.9 % at 2 × 100); PBF's own bound is 6 %,
+/// validation.md's 2 % is the target below.
+#[test]
+fn pbf_pressure_is_close_to_hydrostatic() {
+    check_pressure_within(SolverMethod::Pbf, 0.06);
+}
+
+#[test]
+#[ignore = "not met at PBF's defaults: 5.1 % RMS of ρgH (2 × 4); met from 3 substeps × 4 iterations (1.8 %); see issue 13's closing note"]
+fn pbf_pressure_is_hydrostatic() {
+    check_pressure(SolverMethod::Pbf);
+}
+
+/// PBF's own bound on the noise at rest: 0.045·√(gH) = 0.1 m/s, against
+/// 6.3e-2 m/s measured at its defaults. The residual of four iterations
+/// is a position error δ, and every substep turns it into a velocity δ/dt.
+#[test]
+fn pbf_tank_stays_quiet() {
+    check_settles_within(SolverMethod::Pbf, 0.045);
+}
+
+#[test]
+#[ignore = "not met at PBF's defaults: 6.3e-2 m/s against 2.2e-3 (2 × 4); 1.2e-3 at 2 substeps × 100 iterations; see issue 13's closing note"]
+fn pbf_tank_settles() {
+    check_settles(SolverMethod::Pbf);
+}
+
+/// PBF's compression at rest, worst frame of the last second: measured
+/// mean 2.0 %, max 5.0 % (see `pbf_pressure_is_close_to_hydrostatic`);
+/// bounds 2.5 % and 6 %.
+#[test]
+fn pbf_density_error_at_rest() {
+    let (mean, max) = tank(SolverMethod::Pbf).density_error;
+    eprintln!(
+        "pbf: density error at rest, worst frame: mean {:.4} %, max {:.3} %",
+        100.0 * mean,
+        100.0 * max
+    );
+    assert!(mean <= 0.025, "mean density error {:.4} %", 100.0 * mean);
+    assert!(max <= 0.06, "max density error {:.3} %", 100.0 * max);
 }
 
 #[test]

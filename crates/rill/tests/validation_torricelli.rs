@@ -14,7 +14,7 @@
 //! free surface of the main body), not the volume: it is what a user reads.
 
 mod common;
-use rill::{measure, World};
+use rill::{measure, SolverMethod, World};
 
 const G: f64 = 9.81;
 const W: f64 = 0.2;
@@ -29,8 +29,9 @@ const H0: f64 = 0.1;
 const H_END: f64 = 0.5 * SLOT;
 
 /// (time, fill level) every frame until `t_end` s.
-fn drain(t_end: f64) -> (Vec<(f64, f64)>, u64) {
-    let def = common::scene("drain.json");
+fn drain(method: SolverMethod, t_end: f64) -> (Vec<(f64, f64)>, u64) {
+    let mut def = common::scene("drain.json");
+    def.solver.method = method;
     let mut w = World::new(&def).unwrap();
     let mut series = Vec::new();
     common::run_until(&mut w, t_end, |w| {
@@ -63,11 +64,33 @@ fn fitted_discharge_coefficient(series: &[(f64, f64)], lo: f64, hi: f64) -> f64 
 
 #[test]
 fn draining_follows_torricelli() {
-    let (series, removed) = drain(2.2);
+    check_torricelli(SolverMethod::Dfsph, 0.10);
+}
+
+/// PBF at its defaults: the fitted C_d is within the same bounds (0.566),
+/// but the level falls faster once it is shallow and the drain time to
+/// half the slot's width is 13.6 % short of the law (1.383 s against
+/// 1.601 s). PBF's own bound on that time is 15 %; the 10 % target is the
+/// ignored test below.
+#[test]
+fn pbf_draining_follows_torricelli() {
+    check_torricelli(SolverMethod::Pbf, 0.15);
+}
+
+#[test]
+#[ignore = "not met: PBF drains 13.6 % faster than the law to h = 1 cm at its defaults; see issue 13's closing note"]
+fn pbf_drain_time_within_ten_percent() {
+    check_torricelli(SolverMethod::Pbf, 0.10);
+}
+
+/// The fitted discharge coefficient within 0.55–0.70 and the drain time
+/// within `time_bound` of the law's.
+fn check_torricelli(method: SolverMethod, time_bound: f64) {
+    let (series, removed) = drain(method, 2.2);
     // Fit over 90 % … 10 % of the initial depth: the start has the
     // transient of the slot opening at once, the end the film.
     let cd = fitted_discharge_coefficient(&series, 0.1 * H0, 0.9 * H0);
-    eprintln!("fitted C_d = {cd:.3}");
+    eprintln!("{}: fitted C_d = {cd:.3}", method.name());
     assert!(
         (0.55..=0.70).contains(&cd),
         "discharge coefficient {cd:.3} outside 0.55–0.70"
@@ -84,7 +107,7 @@ fn draining_follows_torricelli() {
         .expect("the tank never drained");
     eprintln!("drain time to {h_end} m: {t_sim:.3} s, law {t_law:.3} s");
     assert!(
-        ((t_sim - t_law) / t_law).abs() <= 0.10,
+        ((t_sim - t_law) / t_law).abs() <= time_bound,
         "drain time {t_sim:.3} s vs {t_law:.3} s from the law"
     );
 

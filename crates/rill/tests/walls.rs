@@ -7,7 +7,8 @@ use rill::{measure, SolverMethod, World};
 fn run_with_gravity(g: [f32; 2], seconds: f64) -> (usize, u64) {
     let wcsph = run_with(SolverMethod::Wcsph, g, seconds);
     let dfsph = run_with(SolverMethod::Dfsph, g, seconds);
-    (wcsph.0.max(dfsph.0), wcsph.1 + dfsph.1)
+    let pbf = run_with(SolverMethod::Pbf, g, seconds);
+    (wcsph.0.max(dfsph.0).max(pbf.0), wcsph.1 + dfsph.1 + pbf.1)
 }
 
 fn run_with(method: SolverMethod, g: [f32; 2], seconds: f64) -> (usize, u64) {

@@ -698,6 +698,31 @@ impl Bodies {
         )
     }
 
+    /// The guard of a move of the fluid while the bodies stay where the last
+    /// advect left them (a position solve); [`Bodies::end_advect`] after.
+    pub fn guard_at_rest(&mut self, n: usize, support: Real) -> (BodyGuard<'_>, Scatter<'_, Hit>) {
+        let n = if self.list.is_empty() || self.to.len() != self.list.len() {
+            0
+        } else {
+            n
+        };
+        self.hits.resize(n, (0, Vec2::ZERO, Vec2::ZERO));
+        let list = if n == 0 {
+            &self.list[..0]
+        } else {
+            &self.list[..]
+        };
+        (
+            BodyGuard {
+                list,
+                from: &self.to,
+                to: &self.to,
+                support,
+            },
+            Scatter::new(&mut self.hits),
+        )
+    }
+
     /// After the fluid moved: the guard's corrections of fluid particles of
     /// `mass` kg/m change the bodies' velocities by their reaction, and the
     /// bodies' particles move with them.

@@ -92,6 +92,10 @@ pub enum SolverMethod {
     Dfsph,
     /// Weakly compressible SPH with an equation of state (Monaghan 1994).
     Wcsph,
+    /// Position Based Fluids (Macklin & Müller 2013): a fixed number of
+    /// large substeps per frame, each a fixed number of Jacobi iterations
+    /// of the density constraint on the positions (see `solver/pbf.rs`).
+    Pbf,
 }
 
 impl SolverMethod {
@@ -99,6 +103,7 @@ impl SolverMethod {
         match self {
             SolverMethod::Dfsph => "dfsph",
             SolverMethod::Wcsph => "wcsph",
+            SolverMethod::Pbf => "pbf",
         }
     }
 }
@@ -170,7 +175,7 @@ impl Default for FluidDef {
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct SolverDef {
-    /// `dfsph` (default) or `wcsph`.
+    /// `dfsph` (default), `wcsph` or `pbf`.
     pub method: SolverMethod,
     /// WCSPH equation of state: `linear` (default) or `tait`.
     pub eos: EquationOfState,
@@ -180,7 +185,8 @@ pub struct SolverDef {
     /// CFL number. Default 0.25 for WCSPH (dt ≤ 0.25 h/(c₀+v)), 0.4 for DFSPH
     /// (dt ≤ 0.4 dx/v); range [0.01, 1].
     pub cfl: Option<Real>,
-    /// Longest substep, s. Default 1/120; range [1e-6, 0.1].
+    /// Longest substep of DFSPH and WCSPH, s. Default 1/120; range
+    /// [1e-6, 0.1]. (PBF's substep is `frame_dt / substeps`.)
     pub max_dt: Real,
     /// DFSPH: tolerated average compression of the constant-density solve,
     /// fraction. Default 0.001 (0.1 %); range [1e-6, 0.1].
@@ -190,6 +196,30 @@ pub struct SolverDef {
     pub divergence_tolerance: Real,
     /// DFSPH: iteration cap of each solve. Default 100; range [1, 10000].
     pub max_iterations: u32,
+    /// PBF: substeps per frame (`frame_dt`). Default 2; range [1, 20].
+    pub substeps: u32,
+    /// PBF: Jacobi iterations of the density constraint per substep.
+    /// Default 4; range [1, 100].
+    pub iterations: u32,
+    /// PBF: constraint-force mixing ε (Macklin & Müller 2013, eq. 11), as a
+    /// fraction of the constraint gradient's squared norm of a particle in
+    /// bulk liquid at rest: λᵢ = −Cᵢ / (|∇C|²ᵢ + ε |∇C|²_rest).
+    /// Dimensionless; default 0.1; range [0, 100].
+    pub cfm: Real,
+    /// PBF: strength k of the tensile-instability correction s_corr =
+    /// −k (W(r)/W(Δq))ⁿ (Macklin & Müller 2013, eq. 13), as the compression
+    /// it stands for at r = Δq: k = 0.1 pushes a pair at Δq apart as a 10 %
+    /// compression would. Dimensionless; default 0 (off); range [0, 1].
+    pub tensile_k: Real,
+    /// PBF: exponent n of s_corr. Default 4; range [1, 8].
+    pub tensile_n: u32,
+    /// PBF: Δq of s_corr, as a fraction of the kernel support. Default 0.2
+    /// (the paper: 0.1–0.3); range [0.05, 0.9].
+    pub tensile_dq: Real,
+    /// PBF: vorticity confinement ε (Macklin & Müller 2013, eq. 16), m/s:
+    /// the acceleration ε N × ω adds back rotation that the large step
+    /// damps. Default 0 (off); range [0, 10].
+    pub vorticity: Real,
 }
 
 impl Default for SolverDef {
@@ -203,6 +233,13 @@ impl Default for SolverDef {
             density_tolerance: 0.001,
             divergence_tolerance: 0.001,
             max_iterations: 100,
+            substeps: 2,
+            iterations: 4,
+            cfm: 0.1,
+            tensile_k: 0.0,
+            tensile_n: 4,
+            tensile_dq: 0.2,
+            vorticity: 0.0,
         }
     }
 }
@@ -854,12 +891,20 @@ impl SceneDef {
             0.1,
             "",
         )?;
-        if !(1..=10_000).contains(&s.max_iterations) {
-            return Err(err(
-                "solver.max_iterations",
-                format!("{} is out of range [1, 10000]", s.max_iterations),
-            ));
+        for (name, value, lo, hi) in [
+            ("solver.max_iterations", s.max_iterations, 1, 10_000),
+            ("solver.substeps", s.substeps, 1, 20),
+            ("solver.iterations", s.iterations, 1, 100),
+            ("solver.tensile_n", s.tensile_n, 1, 8),
+        ] {
+            if !(lo..=hi).contains(&value) {
+                return Err(err(name, format!("{value} is out of range [{lo}, {hi}]")));
+            }
         }
+        check_range("solver.cfm", s.cfm, 0.0, 100.0, "")?;
+        check_range("solver.tensile_k", s.tensile_k, 0.0, 1.0, "")?;
+        check_range("solver.tensile_dq", s.tensile_dq, 0.05, 0.9, "supports")?;
+        check_range("solver.vorticity", s.vorticity, 0.0, 10.0, "m/s")?;
         check_range("gravity[0]", self.gravity[0], -100.0, 100.0, "m/s²")?;
         check_range("gravity[1]", self.gravity[1], -100.0, 100.0, "m/s²")?;
         check_range("gravity_ramp", self.gravity_ramp, 0.0, 60.0, "s")?;

@@ -22,7 +22,9 @@
 //! below 0), as IISPH's (Ihmsen et al. 2014); the divergence solve is
 //! Bender & Koschier's, where κ only grows.
 
-use super::{density_rate, extrapolate_to_walls, pressure_gradient, PressureSolver};
+use super::{
+    density_rate, extrapolate_to_walls, lattice_denominator, pressure_gradient, PressureSolver,
+};
 use crate::bodies::Part;
 use crate::math::{Real, Vec2};
 use crate::neighbourhood::CHUNK;
@@ -303,24 +305,6 @@ impl Dfsph {
         } = kappa;
         iterations
     }
-}
-
-/// Σⱼ |m ∇Wᵢⱼ|² for a particle inside a full square lattice of the
-/// spacing (where |Σⱼ m ∇Wᵢⱼ| = 0): the DFSPH denominator of bulk liquid.
-fn lattice_denominator(p: &crate::sim::Params, m: Real) -> Real {
-    use crate::kernel::SmoothingKernel;
-    let dx = p.spacing;
-    crate::with_kernel!(p.kernel, p.support, |k| {
-        let n = (p.support / dx).ceil() as i32;
-        let mut sum = 0.0;
-        for i in -n..=n {
-            for j in -n..=n {
-                let x = Vec2::new(i as Real * dx, j as Real * dx);
-                sum += (k.grad(x, x.length()) * m).length_squared();
-            }
-        }
-        sum
-    })
 }
 
 #[derive(Clone, Copy)]

@@ -1,6 +1,7 @@
 //! Pressure solvers: one trait, one module per method, chosen by name.
 
 pub mod dfsph;
+pub mod pbf;
 pub mod wcsph;
 
 use crate::math::{Real, Vec2};
@@ -52,6 +53,17 @@ pub trait PressureSolver: Send + Sync {
     /// After the neighbour search at the new positions: corrects v towards
     /// zero divergence; returns its iterations.
     fn correct_divergence(&mut self, _sim: &mut StepContext, _dt: Real) -> u32 {
+        0
+    }
+    /// Does the solver correct positions (`correct_positions`)?
+    fn moves_positions(&self) -> bool {
+        false
+    }
+    /// After the neighbour search at the predicted positions x* = x + dt·v*
+    /// (position-based solvers): moves `sim.fluid.x` towards rest density,
+    /// changing each velocity by its move over `dt`; returns its
+    /// iterations. The pipeline then checks the moves against the walls.
+    fn correct_positions(&mut self, _sim: &mut StepContext, _dt: Real) -> u32 {
         0
     }
     /// At the end of the substep: the pressure readout `sim.fluid.p`.
@@ -180,4 +192,22 @@ pub(crate) fn extrapolate_to_walls(
         // SAFETY: each wet wall particle is listed once.
         unsafe { o.write(b, v * scale) };
     });
+}
+
+/// Σⱼ |m ∇Wᵢⱼ|² for a particle inside a full square lattice of the
+/// spacing (where |Σⱼ m ∇Wᵢⱼ| = 0): the DFSPH denominator of bulk liquid.
+pub(crate) fn lattice_denominator(p: &crate::sim::Params, m: Real) -> Real {
+    use crate::kernel::SmoothingKernel;
+    let dx = p.spacing;
+    crate::with_kernel!(p.kernel, p.support, |k| {
+        let n = (p.support / dx).ceil() as i32;
+        let mut sum = 0.0;
+        for i in -n..=n {
+            for j in -n..=n {
+                let x = Vec2::new(i as Real * dx, j as Real * dx);
+                sum += (k.grad(x, x.length()) * m).length_squared();
+            }
+        }
+        sum
+    })
 }

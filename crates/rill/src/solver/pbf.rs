@@ -1,0 +1,517 @@
+//! Position Based Fluids: Macklin & Müller (2013), "Position based fluids",
+//! ACM TOG 32(4), with Akinci et al. (2012) boundaries.
+//!
+//! Per substep (the paper's Algorithm 1; the pipeline runs these stages,
+//! the solver supplies 4 and 6):
+//! 1. non-pressure accelerations (gravity, viscosity), with the neighbour
+//!    lists of the last substep,
+//! 2. v* = v + dt a, x* = x + dt v* (with the wall guard),
+//! 3. neighbours at x*,
+//! 4. a warm start, then a fixed number of Jacobi iterations of the
+//!    density constraint Cᵢ = ρᵢ/ρ₀ − 1: λᵢ and Δxᵢ (eqs. 11–14),
+//!    x* += Δx, and v += Δx/dt (so that v = (x* − x)/dt at the end, the
+//!    paper's velocity update, line 21),
+//! 5. the wall guard on the solve's moves,
+//! 6. vorticity confinement (eqs. 15–16), if on.
+//!
+//! The substep is `frame_dt / substeps`, not a CFL limit: the constraint
+//! is on positions, so a particle may move several spacings in one
+//! substep. The neighbours are searched at x* and the kernels evaluated
+//! anew at the moving positions in every iteration (the paper's nonlinear
+//! iteration); pairs that come within the support during the solve are
+//! not seen until the next substep.
+//!
+//! Masses: with every fluid particle of mass m and wall particles of
+//! volume-weighted mass Ψ_b (Akinci et al. 2012),
+//!   ρᵢ = Σⱼ m Wᵢⱼ + Σ_b Ψ_b W_ib,
+//!   ∇ᵢCᵢ = (1/ρ₀)(Σⱼ m ∇Wᵢⱼ + Σ_b Ψ_b ∇W_ib),  ∇ⱼCᵢ = −(m/ρ₀)∇Wᵢⱼ,
+//!   λᵢ = −Cᵢ / ((1/m) Σ_k |∇_k Cᵢ|² + ε_abs), kg·m²,
+//!   Δxᵢ = (1/ρ₀) Σⱼ (λᵢ + λⱼ + s_corr) ∇Wᵢⱼ + λᵢ/(m ρ₀) Σ_b Ψ_b ∇W_ib,
+//! the paper's equations with the inverse masses of the constraint
+//! projection written out (the paper takes m = 1); (1/m)Σ_k|∇_k Cᵢ|² is
+//! the DFSPH factor's denominator over m ρ₀², which the neighbour build
+//! sums.
+//!
+//! Where this differs from the paper: the multipliers are accumulated over
+//! the iterations (Λᵢ = Σ λᵢ, each iteration's λ an increment, as in XPBD,
+//! Macklin et al. 2016) and projected, Λᵢ ≤ 0: an iteration may take back
+//! a push that overshot, never pull particles together (the paper clamps
+//! Cᵢ at 0 instead, so an overshoot stays). The projection needs the
+//! relaxation ω = ½ ([`RELAXATION`]); and half of the last substep's Λ is
+//! applied first ([`WARM_START`]): with four iterations the liquid's
+//! weight cannot travel down a column of twenty particles within one
+//! substep, so without it the bottom layers stayed compressed and bounced.
+//!
+//! Pressure (the readout): Δxᵢ is the displacement that a symmetric SPH
+//! pressure force −Σⱼ m (pᵢ+pⱼ)/ρ₀² ∇Wᵢⱼ gives in dt², so pᵢ = −Λᵢ ρ₀/(m dt²)
+//! with Λᵢ the sum of particle i's λ over the substep's iterations.
+
+use super::dfsph::PRESSURE_READOUT_TIME;
+use super::{lattice_denominator, PressureSolver};
+use crate::bodies::Part;
+use crate::kernel::SmoothingKernel;
+use crate::math::{Real, Vec2};
+use crate::neighbourhood::NeighbourList;
+use crate::par;
+use crate::sim::{Params, StepContext};
+use crate::simd::{first_lanes, gather, gather2, hsum, indices, load, F4, LANES};
+
+/// Fraction of the last substep's Λ applied as the warm start, as DFSPH's
+/// (and IISPH's) ½. Measured in the hydrostatic tank (`hydrostatic.json`,
+/// 2 substeps × 4 iterations, ω = ½), kinetic energy over the last second:
+/// 6.8e-2 J/m with no warm start, 3.8e-3 with ½, 34 with 0.8 and 670 with
+/// a full warm start, which acts as an integrator of the density error and
+/// rings up.
+const WARM_START: Real = 0.5;
+
+/// Relaxation ω of the Jacobi iteration. The iteration is signed (Λ may
+/// shrink, never above 0), as DFSPH's density solve, and like it diverges
+/// unrelaxed: the tank above rose to 4e2 J/m at ω = 1.
+const RELAXATION: Real = 0.5;
+
+/// Density deficit (fraction of ρ₀) at x* below which a particle is taken
+/// to be at a free surface and gets no warm start (as DFSPH's).
+const FREE_SURFACE_DEFICIT: Real = 0.01;
+
+/// The solver's scratch; nothing in it outlives a substep except the
+/// buffers' sizes.
+#[derive(Default)]
+pub struct Pbf {
+    /// λᵢ of the current iteration, kg·m².
+    lambda: Vec<Real>,
+    /// Σ λᵢ over the substep's iterations, kg·m² (the pressure readout).
+    lambda_sum: Vec<Real>,
+    /// Kernel gradients ∇Wᵢⱼ (x, y) and values Wᵢⱼ of the fluid lists'
+    /// entries at the current positions (the neighbour build's are at x*).
+    gx: Vec<Real>,
+    gy: Vec<Real>,
+    w: Vec<Real>,
+    /// The same for the wall entries.
+    bgx: Vec<Real>,
+    bgy: Vec<Real>,
+    /// Vorticity ω (the z component), 1/s.
+    omega: Vec<Real>,
+}
+
+/// What one density pass sums for particle i: ρᵢ, and the denominator
+/// |Σⱼ m∇Wᵢⱼ + Σ_b Ψ_b∇W_ib|² + Σⱼ |m∇Wᵢⱼ|² (see `neighbourhood::Sums`).
+struct Density {
+    rho: Real,
+    denominator: Real,
+}
+
+/// Constants of the iteration.
+struct Constants {
+    m: Real,
+    rho0: Real,
+    /// ε_abs: the constraint-force mixing in the denominator's units
+    /// (kg²/m⁶, the units of `Density::denominator`).
+    cfm: Real,
+    /// s_corr = −k (W/W(Δq))ⁿ in λ's units: k λ₁ with λ₁ = m ρ₀² / D₀ the
+    /// magnitude of λ of a bulk particle at C = 1 (0: off).
+    tensile: Real,
+    inv_w_dq: Real,
+    tensile_n: u32,
+}
+
+impl Constants {
+    fn new<K: SmoothingKernel>(p: &Params, m: Real, k: &K) -> Constants {
+        let d0 = lattice_denominator(p, m);
+        Constants {
+            m,
+            rho0: p.rest_density,
+            cfm: p.pbf_cfm * d0,
+            tensile: p.tensile_k * m * p.rest_density * p.rest_density / d0,
+            inv_w_dq: 1.0 / k.w(p.tensile_dq),
+            tensile_n: p.tensile_n,
+        }
+    }
+
+    /// The multiplier that projects the constraint Cᵢ = ρᵢ/ρ₀ − 1 (signed)
+    /// for density ρ and denominator D (kg²/m⁶).
+    #[inline(always)]
+    fn lambda(&self, d: &Density) -> Real {
+        let c = d.rho / self.rho0 - 1.0;
+        -c * self.m * self.rho0 * self.rho0 / (d.denominator + self.cfm)
+    }
+
+    /// s_corr for kernel values `w` (λ's units, ≤ 0).
+    #[inline(always)]
+    fn s_corr(&self, w: F4) -> F4 {
+        let q = w * F4::splat(self.inv_w_dq);
+        let mut p = q;
+        for _ in 1..self.tensile_n {
+            p *= q;
+        }
+        p * F4::splat(-self.tensile)
+    }
+}
+
+/// Lanes of entries `e..e+4` that are real entries of a range with `len`
+/// of them from `start`.
+#[inline(always)]
+fn real_lanes(start: usize, len: usize, e: usize) -> F4 {
+    first_lanes((start + len).saturating_sub(e))
+}
+
+impl Pbf {
+    fn resize(&mut self, n: usize, fluid_entries: usize, wall_entries: usize) {
+        self.lambda.resize(n, 0.0);
+        self.lambda_sum.resize(n, 0.0);
+        for a in [&mut self.gx, &mut self.gy, &mut self.w] {
+            a.resize(fluid_entries, 0.0);
+        }
+        for a in [&mut self.bgx, &mut self.bgy] {
+            a.resize(wall_entries, 0.0);
+        }
+    }
+
+    /// The density pass at the current positions: for every particle its
+    /// ρᵢ (into `sim.fluid.rho`) and λᵢ (into `lambda`), and the kernel
+    /// values and gradients of its entries (into the solver's arrays), for
+    /// the correction pass that follows.
+    fn density_pass<K: SmoothingKernel>(
+        &mut self,
+        sim: &mut StepContext,
+        k: &K,
+        c: &Constants,
+        update: impl Fn(usize, &Density) -> Real + Sync + Send,
+    ) {
+        let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
+        let x = &sim.fluid.x;
+        let (bx, psi) = (&sim.boundary.x, &sim.boundary.psi);
+        let (g, gy, w) = (
+            par::Scatter::new(&mut self.gx),
+            par::Scatter::new(&mut self.gy),
+            par::Scatter::new(&mut self.w),
+        );
+        let (bg, bgy) = (
+            par::Scatter::new(&mut self.bgx),
+            par::Scatter::new(&mut self.bgy),
+        );
+        let support = F4::splat(k.support());
+        let w0 = k.w(0.0);
+        par::update2(&mut sim.fluid.rho, &mut self.lambda, |i, rho, lambda| {
+            // SAFETY: particle i writes only its own entries.
+            let d = unsafe {
+                entries_at(
+                    k, i, x, fl, bx, bl, psi, c.m, w0, support, &g, &gy, &w, &bg, &bgy,
+                )
+            };
+            *rho = d.rho;
+            *lambda = update(i, &d);
+        });
+    }
+
+    /// The correction pass: Δxᵢ from the λ of this iteration and the kernel
+    /// values in (`gx`, `gy`, `w`) and (`bgx`, `bgy`); x += Δx, v += Δx/dt.
+    /// Reads no positions, so it updates them in place (a Jacobi step).
+    #[allow(clippy::too_many_arguments)]
+    fn correction_pass(
+        sim: &mut StepContext,
+        c: &Constants,
+        lambda: &[Real],
+        gx: &[Real],
+        gy: &[Real],
+        w: Option<&[Real]>,
+        bgx: &[Real],
+        bgy: &[Real],
+        dt: Real,
+    ) {
+        let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
+        let psi = &sim.boundary.psi;
+        let inv_rho0 = 1.0 / c.rho0;
+        let wall = 1.0 / (c.m * c.rho0);
+        let inv_dt = 1.0 / dt;
+        par::update2(&mut sim.fluid.x, &mut sim.fluid.v, |i, x, v| {
+            let li = F4::splat(lambda[i]);
+            let (mut sx, mut sy) = (F4::ZERO, F4::ZERO);
+            let r = fl.padded(i);
+            let mut e = r.start;
+            while e < r.end {
+                let mut s = li + gather(lambda, indices(&fl.index, e));
+                if let Some(w) = w {
+                    s += c.s_corr(load(w, e));
+                }
+                sx += load(gx, e) * s;
+                sy += load(gy, e) * s;
+                e += LANES;
+            }
+            let (mut bsx, mut bsy) = (F4::ZERO, F4::ZERO);
+            let r = bl.padded(i);
+            let mut e = r.start;
+            while e < r.end {
+                let ps = gather(psi, indices(&bl.index, e));
+                bsx += load(bgx, e) * ps;
+                bsy += load(bgy, e) * ps;
+                e += LANES;
+            }
+            let d = Vec2::new(hsum(sx), hsum(sy)) * inv_rho0
+                + Vec2::new(hsum(bsx), hsum(bsy)) * (lambda[i] * wall);
+            *x += d;
+            *v += d * inv_dt;
+        });
+        // The walls' share of the correction is a change of momentum of the
+        // liquid; its reaction is an impulse on the bodies (Δx/dt² is the
+        // acceleration it stands for).
+        if sim.coupling.is_active() {
+            let a = wall * inv_dt * inv_dt;
+            sim.coupling.react(
+                sim.nb,
+                sim.boundary,
+                c.m,
+                Part::Pressure,
+                Some(dt),
+                &|i, b, g| g * (lambda[i] * psi[b] * a),
+            );
+            sim.coupling.refresh_velocities(sim.boundary);
+        }
+    }
+
+    /// Vorticity confinement (Macklin & Müller 2013, eqs. 15–16, after Fedkiw
+    /// et al. 2001): ωᵢ = Σⱼ (m/ρⱼ) (vⱼ − vᵢ) × ∇Wᵢⱼ, N = ∇|ω| / |∇|ω||,
+    /// v += dt ε (N × ω), with the gradients at the final positions.
+    fn vorticity(&mut self, sim: &mut StepContext, dt: Real) {
+        let eps = sim.params.vorticity;
+        let fl = &sim.nb.fluid;
+        let (v, rho, m) = (&sim.fluid.v, &sim.fluid.rho, sim.fluid.mass);
+        let (gx, gy) = (&self.gx, &self.gy);
+        par::map(&mut self.omega, |i| {
+            let vi = v[i];
+            let (vix, viy) = (F4::splat(vi.x), F4::splat(vi.y));
+            let mut s = F4::ZERO;
+            let r = fl.padded(i);
+            let mut e = r.start;
+            while e < r.end {
+                let j = indices(&fl.index, e);
+                let (vjx, vjy) = gather2(v, j);
+                let vol = F4::splat(m) / gather(rho, j);
+                s += vol * ((vjx - vix) * load(gy, e) - (vjy - viy) * load(gx, e));
+                e += LANES;
+            }
+            hsum(s)
+        });
+        let omega = &self.omega;
+        par::update(&mut sim.fluid.v, |i, v| {
+            let oi = omega[i].abs();
+            let (mut nx, mut ny) = (F4::ZERO, F4::ZERO);
+            let r = fl.padded(i);
+            let mut e = r.start;
+            while e < r.end {
+                let j = indices(&fl.index, e);
+                let vol = F4::splat(m) / gather(rho, j);
+                let d = vol * (gather(omega, j).abs() - F4::splat(oi));
+                nx += d * load(gx, e);
+                ny += d * load(gy, e);
+                e += LANES;
+            }
+            let n = Vec2::new(hsum(nx), hsum(ny));
+            let len = n.length();
+            if len > 0.0 {
+                let n = n * (1.0 / len);
+                // N × (ω ẑ) = (N_y ω, −N_x ω).
+                *v += Vec2::new(n.y * omega[i], -n.x * omega[i]) * (eps * dt);
+            }
+        });
+    }
+}
+
+/// Writes `v` at entries `e..e+4`.
+///
+/// # Safety
+/// No concurrent call may write the same entries.
+#[inline(always)]
+unsafe fn put(s: &par::Scatter<Real>, e: usize, v: F4) {
+    unsafe { s.copy_from(e, &v.to_array()) }
+}
+
+/// Particle i's density sums at the current positions, writing the kernel
+/// values and gradients of its entries.
+///
+/// # Safety
+/// Each particle's entries are written by that particle only.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+unsafe fn entries_at<K: SmoothingKernel>(
+    k: &K,
+    i: usize,
+    x: &[Vec2],
+    fl: &NeighbourList,
+    bx: &[Vec2],
+    bl: &NeighbourList,
+    psi: &[Real],
+    m: Real,
+    w0: Real,
+    support: F4,
+    g: &par::Scatter<Real>,
+    gy: &par::Scatter<Real>,
+    w: &par::Scatter<Real>,
+    bg: &par::Scatter<Real>,
+    bgy: &par::Scatter<Real>,
+) -> Density {
+    let xi = x[i];
+    let (xix, xiy) = (F4::splat(xi.x), F4::splat(xi.y));
+    let mf = F4::splat(m);
+    let (mut ws, mut sx, mut sy, mut sq) = (F4::ZERO, F4::ZERO, F4::ZERO, F4::ZERO);
+    let (start, len) = (fl.start[i] as usize, fl.len[i] as usize);
+    let r = fl.padded(i);
+    let mut e = r.start;
+    while e < r.end {
+        let (xjx, xjy) = gather2(x, indices(&fl.index, e));
+        let (dx, dy) = (xix - xjx, xiy - xjy);
+        let d = (dx * dx + dy * dy).sqrt();
+        let valid = real_lanes(start, len, e) & d.simd_lt(support);
+        let (wk, f) = k.w_grad4(d);
+        let (wk, f) = (wk & valid, f & valid);
+        let (gxe, gye) = (dx * f, dy * f);
+        put(g, e, gxe);
+        put(gy, e, gye);
+        put(w, e, wk);
+        ws += wk;
+        let (mx, my) = (gxe * mf, gye * mf);
+        sx += mx;
+        sy += my;
+        sq += mx * mx + my * my;
+        e += LANES;
+    }
+    let (start, len) = (bl.start[i] as usize, bl.len[i] as usize);
+    let (mut bw, mut bsx, mut bsy) = (F4::ZERO, F4::ZERO, F4::ZERO);
+    let r = bl.padded(i);
+    let mut e = r.start;
+    while e < r.end {
+        let b = indices(&bl.index, e);
+        let (xbx, xby) = gather2(bx, b);
+        let (dx, dy) = (xix - xbx, xiy - xby);
+        let d = (dx * dx + dy * dy).sqrt();
+        let valid = real_lanes(start, len, e) & d.simd_lt(support);
+        let (wk, f) = k.w_grad4(d);
+        let (wk, f) = (wk & valid, f & valid);
+        let (gxe, gye) = (dx * f, dy * f);
+        put(bg, e, gxe);
+        put(bgy, e, gye);
+        let ps = gather(psi, b);
+        bw += ps * wk;
+        bsx += ps * gxe;
+        bsy += ps * gye;
+        e += LANES;
+    }
+    let (tx, ty) = (hsum(sx) + hsum(bsx), hsum(sy) + hsum(bsy));
+    Density {
+        rho: m * (w0 + hsum(ws)) + hsum(bw),
+        denominator: tx * tx + ty * ty + hsum(sq),
+    }
+}
+
+impl PressureSolver for Pbf {
+    fn name(&self) -> &'static str {
+        "pbf"
+    }
+
+    fn per_particle(&mut self) -> Vec<&mut Vec<Real>> {
+        vec![&mut self.lambda_sum]
+    }
+
+    /// The substep is `frame_dt / substeps`; PBF integrates no force
+    /// explicitly that needs a limit of its own (the viscous limit still
+    /// applies, see `Sim::substep_length`).
+    fn limits(&self, params: &Params, _max_speed: Real, _acc: &[Vec2]) -> (Real, Real) {
+        // A hair longer, so that a frame of `frame_dt` divides into exactly
+        // `substeps` (in f32, (1/60)/(1/180) is 3.0000002, which would make
+        // it 4).
+        (params.pbf_dt * (1.0 + 1e-4), 0.0)
+    }
+
+    fn moves_positions(&self) -> bool {
+        true
+    }
+
+    /// Stage 4: the Jacobi iterations of the density constraint, then the
+    /// densities at the final positions (for the readouts and the next
+    /// substep's forces), then vorticity confinement.
+    fn correct_positions(&mut self, sim: &mut StepContext, dt: Real) -> u32 {
+        let n = sim.len();
+        self.resize(n, sim.nb.fluid.entries(), sim.nb.boundary.entries());
+        self.omega.resize(n, 0.0);
+        let p = sim.params;
+        let iterations = p.pbf_iterations;
+        let tensile = p.tensile_k > 0.0;
+        let (warm, omega) = (WARM_START, RELAXATION);
+        crate::with_kernel!(p.kernel, p.support, |k| {
+            let c = Constants::new(p, sim.fluid.mass, &k);
+            // Warm start: the kept part of the last substep's Λ, applied
+            // with the build's gradients at x*, except at a free surface.
+            {
+                let (rho, prev) = (&sim.fluid.rho, &self.lambda_sum);
+                let keep = (1.0 - FREE_SURFACE_DEFICIT) * c.rho0;
+                par::map(&mut self.lambda, |i| {
+                    if rho[i] > keep {
+                        warm * prev[i]
+                    } else {
+                        0.0
+                    }
+                });
+            }
+            self.lambda_sum.copy_from_slice(&self.lambda);
+            let nb = sim.nb;
+            let (fl, bl) = (&nb.fluid, &nb.boundary);
+            Self::correction_pass(
+                sim,
+                &c,
+                &self.lambda,
+                &fl.gx,
+                &fl.gy,
+                None,
+                &bl.gx,
+                &bl.gy,
+                dt,
+            );
+            for _ in 0..iterations {
+                // Projected: Λ stays ≤ 0 (the constraint only pushes apart),
+                // relaxed by ω.
+                let total = core::mem::take(&mut self.lambda_sum);
+                self.density_pass(sim, &k, &c, |i, d| (omega * c.lambda(d)).min(-total[i]));
+                self.lambda_sum = total;
+                for (s, l) in self.lambda_sum.iter_mut().zip(&self.lambda) {
+                    *s += l;
+                }
+                let w = tensile.then_some(&self.w[..]);
+                Self::correction_pass(
+                    sim,
+                    &c,
+                    &self.lambda,
+                    &self.gx,
+                    &self.gy,
+                    w,
+                    &self.bgx,
+                    &self.bgy,
+                    dt,
+                );
+            }
+            self.density_pass(sim, &k, &c, |_, _| 0.0);
+        });
+        if p.vorticity > 0.0 {
+            self.vorticity(sim, dt);
+        }
+        iterations
+    }
+
+    /// Pressure pᵢ = −Λᵢ ρ₀/(m dt²) (see the module's notes), as a running
+    /// mean over `PRESSURE_READOUT_TIME` like DFSPH's.
+    fn readout(&mut self, sim: &mut StepContext, dt: Real) {
+        let scale = -sim.params.rest_density / (sim.fluid.mass * dt * dt);
+        let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp();
+        let l = &self.lambda_sum;
+        par::update(&mut sim.fluid.p, |i, p| *p += a * (l[i] * scale - *p));
+    }
+
+    fn bytes(&self) -> usize {
+        4 * (self.lambda.capacity()
+            + self.lambda_sum.capacity()
+            + self.gx.capacity()
+            + self.gy.capacity()
+            + self.w.capacity()
+            + self.bgx.capacity()
+            + self.bgy.capacity()
+            + self.omega.capacity())
+    }
+}

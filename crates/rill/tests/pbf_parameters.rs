@@ -1,0 +1,48 @@
+//! PBF's scene fields are range-checked: a bad value is refused with the
+//! field's path, and nothing is built.
+
+mod common;
+use rill::{SolverMethod, World};
+
+fn refused(edit: impl Fn(&mut rill::SceneDef)) -> String {
+    let mut def = common::scene("dam-break.json");
+    def.solver.method = SolverMethod::Pbf;
+    edit(&mut def);
+    match World::new(&def) {
+        Ok(_) => panic!("accepted"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn out_of_range_pbf_fields_are_refused_with_their_path() {
+    let cases: [(&str, Box<dyn Fn(&mut rill::SceneDef)>); 8] = [
+        ("solver.substeps", Box::new(|d| d.solver.substeps = 0)),
+        ("solver.substeps", Box::new(|d| d.solver.substeps = 21)),
+        ("solver.iterations", Box::new(|d| d.solver.iterations = 0)),
+        ("solver.cfm", Box::new(|d| d.solver.cfm = f32::NAN)),
+        ("solver.cfm", Box::new(|d| d.solver.cfm = -1.0)),
+        ("solver.tensile_k", Box::new(|d| d.solver.tensile_k = 2.0)),
+        (
+            "solver.tensile_dq",
+            Box::new(|d| d.solver.tensile_dq = f32::INFINITY),
+        ),
+        ("solver.vorticity", Box::new(|d| d.solver.vorticity = 11.0)),
+    ];
+    for (field, edit) in cases {
+        let e = refused(edit);
+        assert!(e.starts_with(field), "{field}: got {e:?}");
+    }
+}
+
+#[test]
+fn pbf_takes_its_substeps_per_frame() {
+    let mut def = common::scene("dam-break.json");
+    def.solver.method = SolverMethod::Pbf;
+    def.solver.substeps = 3;
+    let mut w = World::new(&def).unwrap();
+    let s = w.step_frame();
+    assert_eq!(s.substeps, 3);
+    assert_eq!(s.density_iterations, 3 * def.solver.iterations);
+    assert!((s.dt_max - def.frame_dt / 3.0).abs() < 1e-7);
+}
