@@ -14,9 +14,12 @@ fn refused(edit: impl Fn(&mut rill::SceneDef)) -> String {
     }
 }
 
+/// An edit of a scene.
+type Edit = Box<dyn Fn(&mut rill::SceneDef)>;
+
 #[test]
 fn out_of_range_pbf_fields_are_refused_with_their_path() {
-    let cases: [(&str, Box<dyn Fn(&mut rill::SceneDef)>); 8] = [
+    let cases: [(&str, Edit); 8] = [
         ("solver.substeps", Box::new(|d| d.solver.substeps = 0)),
         ("solver.substeps", Box::new(|d| d.solver.substeps = 21)),
         ("solver.iterations", Box::new(|d| d.solver.iterations = 0)),
