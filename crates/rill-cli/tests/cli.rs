@@ -74,7 +74,7 @@ fn bad_scenes_exit_with_2_and_name_the_field() {
             "fluid.spacing",
         ),
         (
-            good.replace("\"method\": \"wcsph\"", "\"method\": \"pbf\""),
+            good.replace("\"method\": \"wcsph\"", "\"method\": \"flip\""),
             "solver.method",
         ),
         (

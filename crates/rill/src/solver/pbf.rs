@@ -170,7 +170,7 @@ impl Pbf {
     /// ρᵢ (into `sim.fluid.rho`) and λᵢ (into `lambda`), and the kernel
     /// values and gradients of its entries (into the solver's arrays), for
     /// the correction pass that follows.
-    fn density_pass<K: SmoothingKernel>(
+    fn density_pass<K: SmoothingKernel, const GRAD: bool, const W: bool>(
         &mut self,
         sim: &mut StepContext,
         k: &K,
@@ -194,7 +194,7 @@ impl Pbf {
         par::update2(&mut sim.fluid.rho, &mut self.lambda, |i, rho, lambda| {
             // SAFETY: particle i writes only its own entries.
             let d = unsafe {
-                entries_at(
+                entries_at::<K, GRAD, W>(
                     k, i, x, fl, bx, bl, psi, c.m, w0, support, &g, &gy, &w, &bg, &bgy,
                 )
             };
@@ -270,7 +270,7 @@ impl Pbf {
 
     /// Vorticity confinement (Macklin & Müller 2013, eqs. 15–16, after Fedkiw
     /// et al. 2001): ωᵢ = Σⱼ (m/ρⱼ) (vⱼ − vᵢ) × ∇Wᵢⱼ, N = ∇|ω| / |∇|ω||,
-    /// v += dt ε (N × ω), with the gradients at the final positions.
+    /// v += dt ε (N × ω), with the gradients of the last iteration.
     fn vorticity(&mut self, sim: &mut StepContext, dt: Real) {
         let eps = sim.params.vorticity;
         let fl = &sim.nb.fluid;
@@ -332,7 +332,7 @@ unsafe fn put(s: &par::Scatter<Real>, e: usize, v: F4) {
 /// Each particle's entries are written by that particle only.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-unsafe fn entries_at<K: SmoothingKernel>(
+unsafe fn entries_at<K: SmoothingKernel, const GRAD: bool, const W: bool>(
     k: &K,
     i: usize,
     x: &[Vec2],
@@ -363,15 +363,19 @@ unsafe fn entries_at<K: SmoothingKernel>(
         let valid = real_lanes(start, len, e) & d.simd_lt(support);
         let (wk, f) = k.w_grad4(d);
         let (wk, f) = (wk & valid, f & valid);
-        let (gxe, gye) = (dx * f, dy * f);
-        put(g, e, gxe);
-        put(gy, e, gye);
-        put(w, e, wk);
         ws += wk;
-        let (mx, my) = (gxe * mf, gye * mf);
-        sx += mx;
-        sy += my;
-        sq += mx * mx + my * my;
+        if W {
+            put(w, e, wk);
+        }
+        if GRAD {
+            let (gxe, gye) = (dx * f, dy * f);
+            put(g, e, gxe);
+            put(gy, e, gye);
+            let (mx, my) = (gxe * mf, gye * mf);
+            sx += mx;
+            sy += my;
+            sq += mx * mx + my * my;
+        }
         e += LANES;
     }
     let (start, len) = (bl.start[i] as usize, bl.len[i] as usize);
@@ -386,13 +390,15 @@ unsafe fn entries_at<K: SmoothingKernel>(
         let valid = real_lanes(start, len, e) & d.simd_lt(support);
         let (wk, f) = k.w_grad4(d);
         let (wk, f) = (wk & valid, f & valid);
-        let (gxe, gye) = (dx * f, dy * f);
-        put(bg, e, gxe);
-        put(bgy, e, gye);
         let ps = gather(psi, b);
         bw += ps * wk;
-        bsx += ps * gxe;
-        bsy += ps * gye;
+        if GRAD {
+            let (gxe, gye) = (dx * f, dy * f);
+            put(bg, e, gxe);
+            put(bgy, e, gye);
+            bsx += ps * gxe;
+            bsy += ps * gye;
+        }
         e += LANES;
     }
     let (tx, ty) = (hsum(sx) + hsum(bsx), hsum(sy) + hsum(bsy));
@@ -469,7 +475,15 @@ impl PressureSolver for Pbf {
                 // Projected: Λ stays ≤ 0 (the constraint only pushes apart),
                 // relaxed by ω.
                 let total = core::mem::take(&mut self.lambda_sum);
-                self.density_pass(sim, &k, &c, |i, d| (omega * c.lambda(d)).min(-total[i]));
+                if tensile {
+                    self.density_pass::<_, true, true>(sim, &k, &c, |i, d| {
+                        (omega * c.lambda(d)).min(-total[i])
+                    });
+                } else {
+                    self.density_pass::<_, true, false>(sim, &k, &c, |i, d| {
+                        (omega * c.lambda(d)).min(-total[i])
+                    });
+                }
                 self.lambda_sum = total;
                 for (s, l) in self.lambda_sum.iter_mut().zip(&self.lambda) {
                     *s += l;
@@ -487,7 +501,8 @@ impl PressureSolver for Pbf {
                     dt,
                 );
             }
-            self.density_pass(sim, &k, &c, |_, _| 0.0);
+            // The densities at the final positions: no gradients needed.
+            self.density_pass::<_, false, false>(sim, &k, &c, |_, _| 0.0);
         });
         if p.vorticity > 0.0 {
             self.vorticity(sim, dt);
