@@ -64,7 +64,7 @@ pub fn add_body(sim: &mut Sim, d: &BodyDef, field: &str) -> Result<usize, DefErr
     let k = sim
         .bodies
         .add(d, &sim.params, &sim.containers, &mut sim.boundary)?;
-    sim.neighbours_valid = false;
+    sim.invalidate_neighbours();
     Ok(k)
 }
 

@@ -81,7 +81,7 @@ impl Emitter {
             }
         }
         if added > 0 {
-            sim.neighbours_valid = false;
+            sim.note_appended();
         }
         self.emitted += added as u64;
         added
@@ -142,7 +142,7 @@ pub fn burst(sim: &mut Sim, centre: Vec2, radius: Real) -> usize {
         }
     }
     if added > 0 {
-        sim.neighbours_valid = false;
+        sim.note_appended();
     }
     added
 }

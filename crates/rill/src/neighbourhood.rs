@@ -230,6 +230,19 @@ impl Neighbourhood {
         }
     }
 
+    /// Gives particles from the lists' count up to `n` empty lists (they
+    /// were appended since the build; see `Sim::extend_lists`).
+    pub fn extend_empty(&mut self, n: usize) {
+        for l in [&mut self.fluid, &mut self.boundary] {
+            let end = l.end() as u32;
+            while l.len.len() < n {
+                l.len.push(0);
+                l.start.push(end);
+            }
+        }
+        self.factor_denominator.resize(n, 0.0);
+    }
+
     /// Bytes held.
     pub fn bytes(&self) -> usize {
         self.fluid.bytes()

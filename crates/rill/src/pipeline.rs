@@ -10,7 +10,8 @@
 //! bodies their reactions (`bodies`).
 //!
 //! ```text
-//!  neighbours    only when stale (particles added or removed since)
+//!  neighbours    only when stale (particles added or removed since; for
+//!                PBF not when particles were only appended)
 //!  1 forces      a = g + non-pressure accelerations; reaction on bodies
 //!  2 pressure    solver.explicit_pressure        (WCSPH: a −= ∇p/ρ)
 //!  3 time step   CFL, viscous and force limits   (solver's velocity limit)
@@ -192,6 +193,12 @@ pub fn substep(
         profile,
         last: clock.map(|c| c()).unwrap_or(0.0),
     };
+    // A position-based solver searches after its prediction anyway: when
+    // particles were only appended (a nozzle), the forces use the lists of
+    // the others, and the new ones join at that search.
+    if solver.moves_positions() {
+        sim.extend_lists();
+    }
     if !sim.neighbours_valid || !solver.is_current(&sim.context()) {
         neighbours(sim, solver, &mut t);
     }

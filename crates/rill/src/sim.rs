@@ -59,6 +59,9 @@ pub struct Sim {
     pub acc: Vec<Vec2>,
     /// Are `nb` and `fluid.rho` valid for the current positions?
     pub neighbours_valid: bool,
+    /// Were particles only appended since the lists were built (so that
+    /// the lists still hold for the others, see [`Sim::extend_lists`])?
+    appended_only: bool,
     guard_corrections: AtomicU32,
     /// Particles that left the domain (the grid's box) and were removed,
     /// since the start.
@@ -99,6 +102,7 @@ impl Sim {
             lattice_origin,
             acc: Vec::with_capacity(cap),
             neighbours_valid: false,
+            appended_only: false,
             guard_corrections: AtomicU32::new(0),
             removed: 0,
             scratch: Vec::with_capacity(cap),
@@ -146,7 +150,7 @@ impl Sim {
         );
         self.nb.grid = grid.clone();
         self.boundary.set_grid(grid);
-        self.neighbours_valid = false;
+        self.invalidate_neighbours();
         true
     }
 
@@ -192,7 +196,7 @@ impl Sim {
             grid,
         );
         self.bodies.append_particles(&mut self.boundary);
-        self.neighbours_valid = false;
+        self.invalidate_neighbours();
     }
 
     /// The parts a force's or a solver's stage sees.
@@ -229,7 +233,7 @@ impl Sim {
             a.resize(n, 0.0);
             permute(a, &mut self.scratch, order);
         }
-        self.neighbours_valid = false;
+        self.invalidate_neighbours();
     }
 
     /// Stage: neighbour lists and densities for the sorted particles, and
@@ -250,6 +254,40 @@ impl Sim {
         );
         self.bodies.collect_pairs(&self.nb, &self.boundary);
         self.neighbours_valid = true;
+        self.appended_only = false;
+    }
+
+    /// The lists no longer hold (particles moved, were sorted or removed,
+    /// or the walls changed).
+    pub fn invalidate_neighbours(&mut self) {
+        self.neighbours_valid = false;
+        self.appended_only = false;
+    }
+
+    /// Particles were appended at the end (a nozzle, a burst): the lists
+    /// are stale, but still hold for the particles before them.
+    pub fn note_appended(&mut self) {
+        if self.neighbours_valid {
+            self.appended_only = true;
+        }
+        self.neighbours_valid = false;
+    }
+
+    /// If particles were only appended since the lists were built, gives
+    /// the new ones empty lists (and keeps the density they were created
+    /// with) and returns true: the lists are then valid again, at the cost
+    /// of the new particles seeing no neighbours until the next search.
+    /// A position-based solver, which searches after its prediction in
+    /// every substep, uses this to skip the search before its forces.
+    pub fn extend_lists(&mut self) -> bool {
+        if self.neighbours_valid || !self.appended_only {
+            return false;
+        }
+        let n = self.fluid.len();
+        self.nb.extend_empty(n);
+        self.neighbours_valid = true;
+        self.appended_only = false;
+        true
     }
 
     /// Both stages: [`Sim::sort_particles`] then [`Sim::build_lists`].
@@ -342,7 +380,7 @@ impl Sim {
             }
         }
         self.bodies.end_advect(&mut self.boundary, self.fluid.mass);
-        self.neighbours_valid = false;
+        self.invalidate_neighbours();
     }
 
     /// Keeps the positions before a position solve, for [`Sim::guard_moves`].
