@@ -330,8 +330,10 @@ fn pbf_box_500() -> Settled {
 /// the other solvers' bound, upright, and no liquid gets inside it. Its
 /// impulses are the walls' share of the position corrections and the body
 /// guard's on the solve's moves (`solver/pbf.rs`, `Sim::guard_moves`).
-/// Measured: fraction 0.518, bobbing by ±0.108 (without the body guard
-/// after the solve 45 particles got inside and it floated at 0.556).
+/// Measured: fraction 0.493, within ±0.0024 over the last second (with
+/// Akinci's wall term for the body's particles 0.518 ± 0.108; without the
+/// body guard after the solve 45 particles got inside and it floated at
+/// 0.556).
 #[test]
 fn pbf_box_of_density_500_floats_half_submerged() {
     let s = pbf_box_500();

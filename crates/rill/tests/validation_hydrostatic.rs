@@ -94,10 +94,7 @@ fn tank(method: SolverMethod) -> &'static Tank {
 }
 
 fn check_pressure(method: SolverMethod) {
-    check_pressure_within(method, 0.02);
-}
-
-fn check_pressure_within(method: SolverMethod, limit: f64) {
+    let limit = 0.02;
     let t = tank(method);
     let def = t.world.def();
     let (rho, g, h) = (
@@ -126,14 +123,10 @@ fn check_pressure_within(method: SolverMethod, limit: f64) {
     );
 }
 
+/// Max speed over the last second below 1e-3·√(gH).
 fn check_settles(method: SolverMethod) {
-    check_settles_within(method, 1e-3);
-}
-
-/// Max speed over the last second below `fraction`·√(gH).
-fn check_settles_within(method: SolverMethod, fraction: f32) {
     let t = tank(method);
-    let limit = fraction * (t.world.def().gravity_magnitude() * t.height).sqrt();
+    let limit = 1e-3 * (t.world.def().gravity_magnitude() * t.height).sqrt();
     eprintln!(
         "{}: max speed in the last second {:.2e} m/s (limit {limit:.2e})",
         method.name(),
@@ -188,41 +181,31 @@ fn dfsph_density_error_at_rest() {
     assert!(max <= 1e-2, "max density error {:.3} %", 100.0 * max);
 }
 
-/// PBF at its defaults (2 substeps × 4 iterations per 1/60 s frame): four
-/// Jacobi iterations cannot carry the weight of 20 layers down the column
-/// within a substep, and the warm start carries only half of it over (a
-/// larger share rings, `solver/pbf.rs`), so the bottom stays compressed by
-/// about 2 % and the pressure reads off ρgh there. Measured 5.1 % RMS of
-/// ρgH (1.8 % at 3 substeps × 4, 1.9 % at 2 × 100); PBF's own bound is 6 %,
-/// validation.md's 2 % is the target below.
+/// PBF at its defaults (2 substeps × 4 iterations per 1/60 s frame), the
+/// same bound: measured 1.7 % RMS of ρgH. Its walls take the pressure
+/// extrapolated from the liquid (Adami et al. 2012) and its readout is
+/// pᵢ = −Λᵢρᵢ²/(mρ₀dt²) (`solver/pbf.rs`); with the constraint's own wall
+/// term (Akinci's mirroring) it read 5.1 %, and with ρ₀² for ρᵢ² 4.3 %.
 #[test]
-fn pbf_pressure_is_close_to_hydrostatic() {
-    check_pressure_within(SolverMethod::Pbf, 0.06);
-}
-
-#[test]
-#[ignore = "not met at PBF's defaults: 5.1 % RMS of ρgH (2 × 4); met from 3 substeps × 4 iterations (1.8 %); see issue 13's closing note"]
 fn pbf_pressure_is_hydrostatic() {
     check_pressure(SolverMethod::Pbf);
 }
 
-/// PBF's own bound on the noise at rest: 0.045·√(gH) = 0.1 m/s, against
-/// 6.3e-2 m/s measured at its defaults. The residual of four iterations
-/// is a position error δ, and every substep turns it into a velocity δ/dt.
+/// The same bound: measured 3.8e-4 m/s. With Akinci's mirroring it kept
+/// 6.3e-2 m/s: the walls did not carry the weight of the particles next to
+/// them, which sat on the wall line and were put back by the guard every
+/// substep.
 #[test]
-fn pbf_tank_stays_quiet() {
-    check_settles_within(SolverMethod::Pbf, 0.045);
-}
-
-#[test]
-#[ignore = "not met at PBF's defaults: 6.3e-2 m/s against 2.2e-3 (2 × 4); 1.2e-3 at 2 substeps × 100 iterations; see issue 13's closing note"]
 fn pbf_tank_settles() {
     check_settles(SolverMethod::Pbf);
 }
 
 /// PBF's compression at rest, worst frame of the last second: measured
-/// mean 2.0 %, max 5.0 % (see `pbf_pressure_is_close_to_hydrostatic`);
-/// bounds 2.5 % and 6 %.
+/// mean 2.1 %, max 3.9 %; PBF's own bounds 2.5 % and 6 % (DFSPH's 0.1 % and
+/// 1 % are its tolerance's). Four Jacobi iterations cannot carry the weight
+/// of 20 layers down the column within a substep, and the warm start
+/// carries half of it over (a larger share rings): the liquid stays
+/// compressed by about 2 %.
 #[test]
 fn pbf_density_error_at_rest() {
     let (mean, max) = tank(SolverMethod::Pbf).density_error;

@@ -26,11 +26,23 @@
 //!   ρᵢ = Σⱼ m Wᵢⱼ + Σ_b Ψ_b W_ib,
 //!   ∇ᵢCᵢ = (1/ρ₀)(Σⱼ m ∇Wᵢⱼ + Σ_b Ψ_b ∇W_ib),  ∇ⱼCᵢ = −(m/ρ₀)∇Wᵢⱼ,
 //!   λᵢ = −Cᵢ / ((1/m) Σ_k |∇_k Cᵢ|² + ε_abs), kg·m²,
-//!   Δxᵢ = (1/ρ₀) Σⱼ (λᵢ + λⱼ + s_corr) ∇Wᵢⱼ + λᵢ/(m ρ₀) Σ_b Ψ_b ∇W_ib,
+//!   Δxᵢ = (1/ρ₀) Σⱼ (λᵢ + λⱼ + s_corr) ∇Wᵢⱼ + 1/(m ρ₀) Σ_b Ψ_b (λᵢ + λ_b) ∇W_ib,
 //! the paper's equations with the inverse masses of the constraint
 //! projection written out (the paper takes m = 1); (1/m)Σ_k|∇_k Cᵢ|² is
 //! the DFSPH factor's denominator over m ρ₀², which the neighbour build
 //! sums.
+//!
+//! Walls: the constraint's own gradient gives the wall term λᵢ alone (the
+//! pressure mirroring of Akinci et al. 2012). With it the walls carried only
+//! part of the liquid's weight: in the hydrostatic tank the particles next
+//! to the floor and walls were squeezed onto the wall line, where the wall
+//! guard caught them every substep, and the tank never came to rest (6.3e-2
+//! m/s; 1,600 guard corrections in the first 0.5 s of `dam-break.json`).
+//! So, as DFSPH here, each wall particle gets the multiplier λ_b of the
+//! pressure extrapolated from the liquid by the generalised wall condition
+//! of Adami, Hu & Adams (2012) (`super::extrapolate_to_walls`), with its
+//! hydrostatic term in the warm start: the tank settles to 3.8e-4 m/s, and
+//! the dam break has no guard correction.
 //!
 //! Where this differs from the paper: the multipliers are accumulated over
 //! the iterations (Λᵢ = Σ λᵢ, each iteration's λ an increment, as in XPBD,
@@ -42,9 +54,11 @@
 //! weight cannot travel down a column of twenty particles within one
 //! substep, so without it the bottom layers stayed compressed and bounced.
 //!
-//! Pressure (the readout): Δxᵢ is the displacement that a symmetric SPH
-//! pressure force −Σⱼ m (pᵢ+pⱼ)/ρ₀² ∇Wᵢⱼ gives in dt², so pᵢ = −Λᵢ ρ₀/(m dt²)
-//! with Λᵢ the sum of particle i's λ over the substep's iterations.
+//! Pressure (the readout): Δxᵢ is the displacement that the symmetric SPH
+//! pressure force −Σⱼ m (pᵢ/ρᵢ² + pⱼ/ρⱼ²) ∇Wᵢⱼ gives in dt², so
+//! pᵢ = −Λᵢ ρᵢ²/(m ρ₀ dt²), with Λᵢ the sum of particle i's λ over the
+//! substep and ρᵢ its density at the end. (With ρ₀² for ρᵢ² the tank's
+//! pressure, 2 % compressed, read 4.3 % RMS of ρgH off; as written, 1.7 %.)
 
 use super::dfsph::PRESSURE_READOUT_TIME;
 use super::{lattice_denominator, PressureSolver};
@@ -91,6 +105,8 @@ pub struct Pbf {
     bgy: Vec<Real>,
     /// Vorticity ω (the z component), 1/s.
     omega: Vec<Real>,
+    /// The wall particles' λ_b of the current pass (Adami walls), kg·m².
+    wall: Vec<Real>,
 }
 
 /// What one density pass sums for particle i: ρᵢ, and the denominator
@@ -217,6 +233,7 @@ impl Pbf {
         bgx: &[Real],
         bgy: &[Real],
         dt: Real,
+        lb: &[Real],
     ) {
         let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
         let psi = &sim.boundary.psi;
@@ -238,16 +255,22 @@ impl Pbf {
                 e += LANES;
             }
             let (mut bsx, mut bsy) = (F4::ZERO, F4::ZERO);
+            let (mut lsx, mut lsy) = (F4::ZERO, F4::ZERO);
             let r = bl.padded(i);
             let mut e = r.start;
             while e < r.end {
-                let ps = gather(psi, indices(&bl.index, e));
+                let b = indices(&bl.index, e);
+                let ps = gather(psi, b);
                 bsx += load(bgx, e) * ps;
                 bsy += load(bgy, e) * ps;
+                let pl = ps * gather(lb, b);
+                lsx += load(bgx, e) * pl;
+                lsy += load(bgy, e) * pl;
                 e += LANES;
             }
             let d = Vec2::new(hsum(sx), hsum(sy)) * inv_rho0
-                + Vec2::new(hsum(bsx), hsum(bsy)) * (lambda[i] * wall);
+                + Vec2::new(hsum(bsx), hsum(bsy)) * (lambda[i] * wall)
+                + Vec2::new(hsum(lsx), hsum(lsy)) * wall;
             *x += d;
             *v += d * inv_dt;
         });
@@ -262,10 +285,33 @@ impl Pbf {
                 c.m,
                 Part::Pressure,
                 Some(dt),
-                &|i, b, g| g * (lambda[i] * psi[b] * a),
+                &|i, b, g| g * ((lambda[i] + lb[b]) * psi[b] * a),
             );
             sim.coupling.refresh_velocities(sim.boundary);
         }
+    }
+
+    /// The wall particles' multipliers λ_b for the increments `lambda`, by
+    /// the generalised wall condition of Adami et al. (2012) on the pressure
+    /// they stand for, p = −λ ρ₀/(m dt²), with its hydrostatic term when
+    /// `hydrostatic` (the warm start's, as DFSPH's).
+    fn wall_lambda(&mut self, sim: &StepContext, dt: Real, hydrostatic: bool) {
+        let p = sim.params;
+        let (m, rho0) = (sim.fluid.mass, p.rest_density);
+        let to_p = -rho0 / (m * dt * dt);
+        let g = if hydrostatic { p.gravity } else { Vec2::ZERO };
+        let lambda = &self.lambda;
+        super::extrapolate_to_walls(
+            sim.nb,
+            &sim.fluid.x,
+            &sim.fluid.rho,
+            &sim.boundary.x,
+            g,
+            hydrostatic,
+            1.0 / to_p,
+            |f| lambda[f] * to_p,
+            &mut self.wall,
+        );
     }
 
     /// Vorticity confinement (Macklin & Müller 2013, eqs. 15–16, after Fedkiw
@@ -458,8 +504,10 @@ impl PressureSolver for Pbf {
                 });
             }
             self.lambda_sum.copy_from_slice(&self.lambda);
+            self.wall_lambda(sim, dt, true);
             let nb = sim.nb;
             let (fl, bl) = (&nb.fluid, &nb.boundary);
+            let lb = core::mem::take(&mut self.wall);
             Self::correction_pass(
                 sim,
                 &c,
@@ -470,7 +518,9 @@ impl PressureSolver for Pbf {
                 &bl.gx,
                 &bl.gy,
                 dt,
+                &lb,
             );
+            self.wall = lb;
             for _ in 0..iterations {
                 // Projected: Λ stays ≤ 0 (the constraint only pushes apart),
                 // relaxed by ω.
@@ -488,6 +538,7 @@ impl PressureSolver for Pbf {
                 for (s, l) in self.lambda_sum.iter_mut().zip(&self.lambda) {
                     *s += l;
                 }
+                self.wall_lambda(sim, dt, false);
                 let w = tensile.then_some(&self.w[..]);
                 Self::correction_pass(
                     sim,
@@ -499,6 +550,7 @@ impl PressureSolver for Pbf {
                     &self.bgx,
                     &self.bgy,
                     dt,
+                    &self.wall,
                 );
             }
             // The densities at the final positions: no gradients needed.
@@ -510,13 +562,15 @@ impl PressureSolver for Pbf {
         iterations
     }
 
-    /// Pressure pᵢ = −Λᵢ ρ₀/(m dt²) (see the module's notes), as a running
+    /// Pressure pᵢ = −Λᵢ ρᵢ²/(m ρ₀ dt²) (see the module's notes), as a running
     /// mean over `PRESSURE_READOUT_TIME` like DFSPH's.
     fn readout(&mut self, sim: &mut StepContext, dt: Real) {
-        let scale = -sim.params.rest_density / (sim.fluid.mass * dt * dt);
+        let scale = -1.0 / (sim.params.rest_density * sim.fluid.mass * dt * dt);
         let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp();
-        let l = &self.lambda_sum;
-        par::update(&mut sim.fluid.p, |i, p| *p += a * (l[i] * scale - *p));
+        let (l, rho) = (&self.lambda_sum, &sim.fluid.rho);
+        par::update(&mut sim.fluid.p, |i, p| {
+            *p += a * (l[i] * rho[i] * rho[i] * scale - *p)
+        });
     }
 
     fn bytes(&self) -> usize {
