@@ -67,10 +67,10 @@ fn draining_follows_torricelli() {
     check_torricelli(SolverMethod::Dfsph, 0.10);
 }
 
-/// PBF at its defaults: the fitted C_d is within the same bounds (0.562),
-/// but the level falls faster once it is shallow and the drain time to
-/// half the slot's width is 12.6 % short of the law (1.400 s against
-/// 1.601 s). PBF's own bound on that time is 15 %; the 10 % target is the
+/// PBF at its defaults (5 substeps here: the force limit binds at dx =
+/// 2 mm): the fitted C_d is within the same bounds (0.695), but the level
+/// falls faster once it is shallow and the drain time to half the slot's
+/// width is 11.5 % short of the law (1.417 s against 1.601 s). PBF's own bound on that time is 15 %; the 10 % target is the
 /// ignored test below.
 #[test]
 fn pbf_draining_follows_torricelli() {
@@ -78,7 +78,7 @@ fn pbf_draining_follows_torricelli() {
 }
 
 #[test]
-#[ignore = "not met: PBF drains 12.6 % faster than the law to h = 1 cm at its defaults; see issue 13's closing note"]
+#[ignore = "not met: PBF drains 11.5 % faster than the law to h = 1 cm at its defaults; see issue 13's closing note"]
 fn pbf_drain_time_within_ten_percent() {
     check_torricelli(SolverMethod::Pbf, 0.10);
 }

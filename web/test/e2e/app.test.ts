@@ -401,7 +401,8 @@ void describe('Liquid Pour Simulator', () => {
   });
 
   void it('stays responsive while the simulation runs slower than real time', LONG, async () => {
-    const { page, errors } = await open('?fill=80&maxParticles=4000');
+    // DFSPH (named: PBF runs 4,000 particles at about real time here).
+    const { page, errors } = await open('?fill=80&maxParticles=4000&solver=dfsph');
     await page.waitForFunction(
       () => document.querySelector('#speed-badge')?.classList.contains('warn') === true,
       null,
@@ -746,9 +747,14 @@ void describe('Liquid Pour Simulator', () => {
     // water 0.16 m deep.
     const { page, errors } = await open('?fill=40&pour=0&maxParticles=4000&tool=drop&bodyShape=boat&bodySize=0.24');
     await pause(page);
-    const [cx, cy] = await toClient(page, 0, 0.3);
+    // Once the canvas has stopped moving (see `settledClient`); a refused
+    // drop says why in the failure.
+    const [cx, cy] = await settledClient(page, 0, 0.3);
     await page.mouse.click(cx, cy);
-    await page.waitForFunction(() => window.rill?.bodies().length === 1, null, { timeout: 30_000 });
+    await page.waitForFunction(() => window.rill?.bodies().length === 1, null, { timeout: 30_000 }).catch(async (e: unknown) => {
+      const status = await page.locator('#status').textContent();
+      throw new Error(`no boat: ${String(e)}; status: ${String(status)}`);
+    });
     await page.getByRole('button', { name: 'Play' }).click();
     const t0 = (await state(page)).time;
     await simUntil(page, t0 + 2);

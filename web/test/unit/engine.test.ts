@@ -4,7 +4,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Engine, EngineError } from '../../src/worker/engine';
-import { defaults, PARAMS } from '../../src/params';
+import { defaults } from '../../src/params';
 import { contains } from '../../src/geometry/polygon';
 import { layout, sceneJson } from '../../src/scene';
 import { hydrostaticPressure, DRAIN_CD } from '../../src/physics/theory';
@@ -125,33 +125,41 @@ describe('engine (rill.wasm)', () => {
     w.free();
   });
 
-  it('reads ρgh at the bottom probe of liquid at rest (the pressure readout)', { timeout: 120_000 }, () => {
-    const p = { ...defaults(), fill: 50, maxParticles: 1000, pourRate: 5, solver: PARAMS.solver.default };
-    const l = layout(p);
-    const w = engine.createWorld(JSON.stringify(sceneJson(p)));
-    // Settle for 1.5 s, then average over 1 s as the app does (the probe
-    // and the fill level are the engine's, as in the app).
-    let sum = 0;
-    let predicted = 0;
-    let n = 0;
-    for (let k = 0; k < 150; k++) {
-      w.step(1 / 60);
-      const pr = k >= 90 ? (w.probePressures(0)[0] ?? null) : null;
-      if (pr !== null) {
-        const h = w.fillLevel(0) ?? 0;
-        sum += pr;
-        // The box stands on y = 0: the level is h above it.
-        predicted += hydrostaticPressure(w.restDensity, 9.81, h - l.probe[1]);
-        n++;
+  // DFSPH (the app's default) and PBF. PBF's own bound is 7 %: its liquid at
+  // rest stays about 2 % compressed (validation_hydrostatic.rs), more at the
+  // bottom, where this probe sits; measured 6.0 % here. DFSPH's is 5 %.
+  for (const [solver, bound] of [
+    ['pbf', 0.07],
+    ['dfsph', 0.05],
+  ] as const) {
+    it(`reads ρgh at the bottom probe of liquid at rest (the pressure readout, ${solver})`, { timeout: 120_000 }, () => {
+      const p = { ...defaults(), fill: 50, maxParticles: 1000, pourRate: 5, solver };
+      const l = layout(p);
+      const w = engine.createWorld(JSON.stringify(sceneJson(p)));
+      // Settle for 1.5 s, then average over 1 s as the app does (the probe
+      // and the fill level are the engine's, as in the app).
+      let sum = 0;
+      let predicted = 0;
+      let n = 0;
+      for (let k = 0; k < 150; k++) {
+        w.step(1 / 60);
+        const pr = k >= 90 ? (w.probePressures(0)[0] ?? null) : null;
+        if (pr !== null) {
+          const h = w.fillLevel(0) ?? 0;
+          sum += pr;
+          // The box stands on y = 0: the level is h above it.
+          predicted += hydrostaticPressure(w.restDensity, 9.81, h - l.probe[1]);
+          n++;
+        }
       }
-    }
-    expect(n).toBe(60);
-    expect(predicted / n).toBeGreaterThan(1000);
-    expect(Math.abs(sum / predicted - 1)).toBeLessThan(0.05);
-    // The volume readout is the particles inside times dx².
-    expect(w.liquidVolume(0)).toBeCloseTo(w.count * w.spacing * w.spacing, 6);
-    w.free();
-  });
+      expect(n).toBe(60);
+      expect(predicted / n).toBeGreaterThan(1000);
+      expect(Math.abs(sum / predicted - 1)).toBeLessThan(bound);
+      // The volume readout is the particles inside times dx².
+      expect(w.liquidVolume(0)).toBeCloseTo(w.count * w.spacing * w.spacing, 6);
+      w.free();
+    });
+  }
 
   it('turns the walls while running and keeps the liquid inside', { timeout: 120_000 }, () => {
     const p = { ...defaults(), fill: 40, pourRate: 100 };

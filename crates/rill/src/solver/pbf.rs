@@ -14,7 +14,8 @@
 //! 5. the wall guard on the solve's moves,
 //! 6. vorticity confinement (eqs. 15–16), if on.
 //!
-//! The substep is `frame_dt / substeps`, not a CFL limit: the constraint
+//! The substep is `frame_dt / substeps` (shorter only where the force limit
+//! of every solver binds, see `limits`), not a CFL limit: the constraint
 //! is on positions, so a particle may move several spacings in one
 //! substep. The neighbours are searched at x* and the kernels evaluated
 //! anew at the moving positions in every iteration (the paper's nonlinear
@@ -463,14 +464,17 @@ impl PressureSolver for Pbf {
         vec![&mut self.lambda_sum]
     }
 
-    /// The substep is `frame_dt / substeps`; PBF integrates no force
-    /// explicitly that needs a limit of its own (the viscous limit still
-    /// applies, see `Sim::substep_length`).
+    /// The substep is `frame_dt / substeps`, and the force limit
+    /// dt ≤ 0.25 √(h/|g|) of every solver (`Sim::substep_length`) holds
+    /// too: it binds only at fine resolutions, where each substep's fall
+    /// g·dt² would otherwise be a large part of a spacing. Without it the
+    /// app's tank of 4,000 particles (dx 5.5 mm, g·dt² 12 % of dx at 2
+    /// substeps) boiled at rest: particles at 4.8 m/s against DFSPH's 0.08.
     fn limits(&self, params: &Params, _max_speed: Real, _acc: &[Vec2]) -> (Real, Real) {
         // A hair longer, so that a frame of `frame_dt` divides into exactly
         // `substeps` (in f32, (1/60)/(1/180) is 3.0000002, which would make
         // it 4).
-        (params.pbf_dt * (1.0 + 1e-4), 0.0)
+        (params.pbf_dt * (1.0 + 1e-4), params.gravity.length())
     }
 
     fn moves_positions(&self) -> bool {
