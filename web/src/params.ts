@@ -370,7 +370,7 @@ export const PARAMS: ParamSpecs = {
       { value: 'wcsph', label: 'Textbook: WCSPH (weakly compressible)' },
     ],
     // DFSPH, until PBF holds the app's fine resolutions: PBF runs the app's
-    // pour 6–12× faster (bench/web-pour.csv), but at 2 substeps × 4
+    // pour 5–12× faster (bench/web-pour.csv), but at 2 substeps × 4
     // iterations a tank of 4,000 particles (dx 5.5 mm, 29 layers deep)
     // boils at rest (4.8 m/s; DFSPH 0.08 m/s; see README, Benchmarks).
     default: 'dfsph',
