@@ -166,9 +166,10 @@ fn run_variant(def: &rill::SceneDef, threads: usize, seconds: f64) -> Result<Row
         // Entries each pass walks; per substep the build walks them once;
         // a DFSPH solve of k iterations makes 2k + 3 passes (a residual and
         // an application for the warm start and each iteration, and the
-        // final residual), a WCSPH substep one pressure pass, a PBF one two
-        // per iteration (a density pass and a correction, the first density
-        // pass replaced by the build's and one more at the end).
+        // final residual), a WCSPH substep one pressure pass; a PBF one is
+        // counted as two per iteration (a density pass and a correction),
+        // leaving out the warm start's correction and the final density
+        // pass (2k + 2 in all).
         let entries = (nb.fluid.entries() + nb.boundary.entries()) as f64;
         let pbf = def.solver.method == rill::SolverMethod::Pbf;
         profile.add(&s.profile);

@@ -275,19 +275,18 @@ impl Sim {
 
     /// If particles were only appended since the lists were built, gives
     /// the new ones empty lists (and keeps the density they were created
-    /// with) and returns true: the lists are then valid again, at the cost
-    /// of the new particles seeing no neighbours until the next search.
-    /// A position-based solver, which searches after its prediction in
-    /// every substep, uses this to skip the search before its forces.
-    pub fn extend_lists(&mut self) -> bool {
+    /// with): the lists are then valid again, at the cost of the new
+    /// particles seeing no neighbours until the next search. A
+    /// position-based solver, which searches after its prediction in every
+    /// substep, uses this to skip the search before its forces.
+    pub fn extend_lists(&mut self) {
         if self.neighbours_valid || !self.appended_only {
-            return false;
+            return;
         }
         let n = self.fluid.len();
         self.nb.extend_empty(n);
         self.neighbours_valid = true;
         self.appended_only = false;
-        true
     }
 
     /// Both stages: [`Sim::sort_particles`] then [`Sim::build_lists`].

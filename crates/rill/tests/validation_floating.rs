@@ -313,19 +313,6 @@ fn u_shaped_hull_of_density_800_floats_on_its_hold() {
     );
 }
 
-fn pbf_box_500() -> Settled {
-    let mut def = floating(0.4, 0.2, 500.0);
-    def.solver.method = SolverMethod::Pbf;
-    let s = settle(&def, 5.0);
-    eprintln!(
-        "pbf, 500 kg/m³, 0.4 m × 0.2 m: fraction {:.4} (expected 0.5), angle {:.2}°, spread {:.4}",
-        s.fraction,
-        s.angle.to_degrees(),
-        s.spread
-    );
-    s
-}
-
 /// PBF (its defaults): the box of density 500 floats half submerged, with
 /// the other solvers' bound, upright, and no liquid gets inside it. Its
 /// impulses are the walls' share of the position corrections and the body
@@ -336,7 +323,15 @@ fn pbf_box_500() -> Settled {
 /// 0.556).
 #[test]
 fn pbf_box_of_density_500_floats_half_submerged() {
-    let s = pbf_box_500();
+    let mut def = floating(0.4, 0.2, 500.0);
+    def.solver.method = SolverMethod::Pbf;
+    let s = settle(&def, 5.0);
+    eprintln!(
+        "pbf, 500 kg/m³, 0.4 m × 0.2 m: fraction {:.4} (expected 0.5), angle {:.2}°, spread {:.4}",
+        s.fraction,
+        s.angle.to_degrees(),
+        s.spread
+    );
     assert_eq!(s.inside, 0, "fluid particles inside the body");
     assert!(
         (s.fraction / 0.5 - 1.0).abs() <= 0.05,

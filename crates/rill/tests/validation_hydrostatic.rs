@@ -171,14 +171,25 @@ fn dfsph_tank_settles() {
 /// grow-only iteration).
 #[test]
 fn dfsph_density_error_at_rest() {
-    let (mean, max) = tank(SolverMethod::Dfsph).density_error;
+    check_density_error_at_rest(SolverMethod::Dfsph, 1e-3, 1e-2);
+}
+
+/// The worst frame's mean and max compression over the last second at most
+/// `mean_bound` and `max_bound` (fractions of ρ₀).
+fn check_density_error_at_rest(method: SolverMethod, mean_bound: f32, max_bound: f32) {
+    let (mean, max) = tank(method).density_error;
     eprintln!(
-        "dfsph: density error at rest, worst frame: mean {:.4} %, max {:.3} %",
+        "{}: density error at rest, worst frame: mean {:.4} %, max {:.3} %",
+        method.name(),
         100.0 * mean,
         100.0 * max
     );
-    assert!(mean <= 1e-3, "mean density error {:.4} %", 100.0 * mean);
-    assert!(max <= 1e-2, "max density error {:.3} %", 100.0 * max);
+    assert!(
+        mean <= mean_bound,
+        "mean density error {:.4} %",
+        100.0 * mean
+    );
+    assert!(max <= max_bound, "max density error {:.3} %", 100.0 * max);
 }
 
 /// PBF at its defaults (2 substeps × 4 iterations per 1/60 s frame), the
@@ -208,14 +219,7 @@ fn pbf_tank_settles() {
 /// compressed by about 2 %.
 #[test]
 fn pbf_density_error_at_rest() {
-    let (mean, max) = tank(SolverMethod::Pbf).density_error;
-    eprintln!(
-        "pbf: density error at rest, worst frame: mean {:.4} %, max {:.3} %",
-        100.0 * mean,
-        100.0 * max
-    );
-    assert!(mean <= 0.025, "mean density error {:.4} %", 100.0 * mean);
-    assert!(max <= 0.06, "max density error {:.3} %", 100.0 * max);
+    check_density_error_at_rest(SolverMethod::Pbf, 0.025, 0.06);
 }
 
 #[test]

@@ -23,7 +23,8 @@
 //! Bender & Koschier's, where κ only grows.
 
 use super::{
-    density_rate, extrapolate_to_walls, lattice_denominator, pressure_gradient, PressureSolver,
+    density_rate, extrapolate_to_walls, lattice_denominator, pressure_gradient,
+    relax_pressure_readout, PressureSolver,
 };
 use crate::bodies::Part;
 use crate::math::{Real, Vec2};
@@ -44,11 +45,6 @@ pub struct Dfsph {
     /// Per-iteration stiffness p_b/ρ₀² of each wall particle.
     wall: Vec<Real>,
 }
-
-/// Time constant of the running mean that is DFSPH's pressure readout, s:
-/// one 1/60 s frame, many substeps of the ringing it smooths and short
-/// against the changes a probe should follow.
-pub const PRESSURE_READOUT_TIME: Real = 1.0 / 60.0;
 
 /// Fewest iterations of each solve (Bender & Koschier 2017: two for the
 /// density solve, one for the divergence solve).
@@ -357,10 +353,7 @@ impl PressureSolver for Dfsph {
     /// substep at a time when it runs behind, read 20 % low.
     fn readout(&mut self, sim: &mut StepContext, dt: Real) {
         let (kappa, kappa_v, rho) = (&self.kappa, &self.kappa_v, &sim.fluid.rho);
-        let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp();
-        par::update(&mut sim.fluid.p, |i, p| {
-            *p += a * ((kappa[i] + kappa_v[i]) * rho[i] - *p)
-        });
+        relax_pressure_readout(&mut sim.fluid.p, dt, |i| (kappa[i] + kappa_v[i]) * rho[i]);
     }
 
     fn bytes(&self) -> usize {

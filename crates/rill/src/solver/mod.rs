@@ -72,6 +72,24 @@ pub trait PressureSolver: Send + Sync {
     fn bytes(&self) -> usize;
 }
 
+/// Time constant of the running mean that is the pressure readout of the
+/// implicit solvers (DFSPH, PBF), s: one 1/60 s frame, many substeps of
+/// the ringing it smooths and short against the changes a probe should
+/// follow.
+pub const PRESSURE_READOUT_TIME: Real = 1.0 / 60.0;
+
+/// The pressure readout `p` as the running mean over
+/// [`PRESSURE_READOUT_TIME`] of the substep's pressures `now(i)`, Pa, so
+/// that it is the same however the caller cuts time into steps.
+pub(crate) fn relax_pressure_readout(
+    p: &mut [Real],
+    dt: Real,
+    now: impl Fn(usize) -> Real + Sync + Send,
+) {
+    let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp();
+    crate::par::update(p, |i, p| *p += a * (now(i) - *p));
+}
+
 /// Density-weighted sum of velocity differences along kernel gradients:
 /// Dρᵢ/Dt = Σⱼ mⱼ (vᵢ − vⱼ)·∇Wᵢⱼ + Σ_b Ψ_b (vᵢ − v_b)·∇W_ib, kg/(m²·s)
 /// (the SPH continuity equation with Akinci boundaries).

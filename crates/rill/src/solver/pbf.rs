@@ -61,8 +61,7 @@
 //! substep and ρᵢ its density at the end. (With ρ₀² for ρᵢ² the tank's
 //! pressure, 2 % compressed, read 4.3 % RMS of ρgH off; as written, 1.7 %.)
 
-use super::dfsph::PRESSURE_READOUT_TIME;
-use super::{lattice_denominator, PressureSolver};
+use super::{lattice_denominator, relax_pressure_readout, PressureSolver};
 use crate::bodies::Part;
 use crate::kernel::SmoothingKernel;
 use crate::math::{Real, Vec2};
@@ -88,16 +87,18 @@ const RELAXATION: Real = 0.5;
 /// to be at a free surface and gets no warm start (as DFSPH's).
 const FREE_SURFACE_DEFICIT: Real = 0.01;
 
-/// The solver's scratch; nothing in it outlives a substep except the
-/// buffers' sizes.
+/// The solver's state: Λ of the last substep (the next one's warm start,
+/// which follows the particles when they are sorted), and scratch.
 #[derive(Default)]
 pub struct Pbf {
-    /// λᵢ of the current iteration, kg·m².
+    /// Δλᵢ of the current pass, kg·m².
     lambda: Vec<Real>,
-    /// Σ λᵢ over the substep's iterations, kg·m² (the pressure readout).
+    /// Λᵢ, the sum of the substep's Δλᵢ, kg·m² (the warm start and the
+    /// pressure readout).
     lambda_sum: Vec<Real>,
-    /// Kernel gradients ∇Wᵢⱼ (x, y) and values Wᵢⱼ of the fluid lists'
-    /// entries at the current positions (the neighbour build's are at x*).
+    /// Kernel gradients ∇Wᵢⱼ (x, y) and values Wᵢⱼ (only with s_corr) of
+    /// the fluid lists' entries at the current positions (the neighbour
+    /// build's are at x*).
     gx: Vec<Real>,
     gy: Vec<Real>,
     w: Vec<Real>,
@@ -172,12 +173,13 @@ fn real_lanes(start: usize, len: usize, e: usize) -> F4 {
 }
 
 impl Pbf {
-    fn resize(&mut self, n: usize, fluid_entries: usize, wall_entries: usize) {
+    fn resize(&mut self, n: usize, fluid_entries: usize, wall_entries: usize, tensile: bool) {
         self.lambda.resize(n, 0.0);
         self.lambda_sum.resize(n, 0.0);
-        for a in [&mut self.gx, &mut self.gy, &mut self.w] {
+        for a in [&mut self.gx, &mut self.gy] {
             a.resize(fluid_entries, 0.0);
         }
+        self.w.resize(if tensile { fluid_entries } else { 0 }, 0.0);
         for a in [&mut self.bgx, &mut self.bgy] {
             a.resize(wall_entries, 0.0);
         }
@@ -323,6 +325,7 @@ impl Pbf {
         let fl = &sim.nb.fluid;
         let (v, rho, m) = (&sim.fluid.v, &sim.fluid.rho, sim.fluid.mass);
         let (gx, gy) = (&self.gx, &self.gy);
+        self.omega.resize(sim.fluid.len(), 0.0);
         par::map(&mut self.omega, |i| {
             let vi = v[i];
             let (vix, viy) = (F4::splat(vi.x), F4::splat(vi.y));
@@ -485,13 +488,11 @@ impl PressureSolver for Pbf {
     /// densities at the final positions (for the readouts and the next
     /// substep's forces), then vorticity confinement.
     fn correct_positions(&mut self, sim: &mut StepContext, dt: Real) -> u32 {
-        let n = sim.len();
-        self.resize(n, sim.nb.fluid.entries(), sim.nb.boundary.entries());
-        self.omega.resize(n, 0.0);
         let p = sim.params;
         let iterations = p.pbf_iterations;
         let tensile = p.tensile_k > 0.0;
-        let (warm, omega) = (WARM_START, RELAXATION);
+        let (fluid_entries, wall_entries) = (sim.nb.fluid.entries(), sim.nb.boundary.entries());
+        self.resize(sim.len(), fluid_entries, wall_entries, tensile);
         crate::with_kernel!(p.kernel, p.support, |k| {
             let c = Constants::new(p, sim.fluid.mass, &k);
             // Warm start: the kept part of the last substep's Λ, applied
@@ -501,7 +502,7 @@ impl PressureSolver for Pbf {
                 let keep = (1.0 - FREE_SURFACE_DEFICIT) * c.rho0;
                 par::map(&mut self.lambda, |i| {
                     if rho[i] > keep {
-                        warm * prev[i]
+                        WARM_START * prev[i]
                     } else {
                         0.0
                     }
@@ -531,11 +532,11 @@ impl PressureSolver for Pbf {
                 let total = core::mem::take(&mut self.lambda_sum);
                 if tensile {
                     self.density_pass::<_, true, true>(sim, &k, &c, |i, d| {
-                        (omega * c.lambda(d)).min(-total[i])
+                        (RELAXATION * c.lambda(d)).min(-total[i])
                     });
                 } else {
                     self.density_pass::<_, true, false>(sim, &k, &c, |i, d| {
-                        (omega * c.lambda(d)).min(-total[i])
+                        (RELAXATION * c.lambda(d)).min(-total[i])
                     });
                 }
                 self.lambda_sum = total;
@@ -570,11 +571,8 @@ impl PressureSolver for Pbf {
     /// mean over `PRESSURE_READOUT_TIME` like DFSPH's.
     fn readout(&mut self, sim: &mut StepContext, dt: Real) {
         let scale = -1.0 / (sim.params.rest_density * sim.fluid.mass * dt * dt);
-        let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp();
         let (l, rho) = (&self.lambda_sum, &sim.fluid.rho);
-        par::update(&mut sim.fluid.p, |i, p| {
-            *p += a * (l[i] * rho[i] * rho[i] * scale - *p)
-        });
+        relax_pressure_readout(&mut sim.fluid.p, dt, |i| l[i] * rho[i] * rho[i] * scale);
     }
 
     fn bytes(&self) -> usize {
@@ -585,6 +583,7 @@ impl PressureSolver for Pbf {
             + self.w.capacity()
             + self.bgx.capacity()
             + self.bgy.capacity()
-            + self.omega.capacity())
+            + self.omega.capacity()
+            + self.wall.capacity())
     }
 }
