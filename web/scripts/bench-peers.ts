@@ -281,6 +281,12 @@ function liquidfun(iterations: number, n: number): Runner {
 
 const particles = arg('particles', '10000,50000').split(',').map(Number);
 const repeats = Number(arg('repeats', '2'));
+if (!particles.every((n) => Number.isInteger(n) && n >= 100 && n <= 200_000)) {
+  throw new Error(`--particles: ${arg('particles', '')} is not a list of whole numbers in [100, 200000]`);
+}
+if (!Number.isInteger(repeats) || repeats < 1 || repeats > 20) {
+  throw new Error(`--repeats: ${String(repeats)} is not a whole number in [1, 20]`);
+}
 const rows: Row[] = [];
 for (let rep = 0; rep < repeats; rep++) {
   for (const n of particles) {
