@@ -11,7 +11,7 @@
 
 use crate::def::shape::angle_diff;
 pub use crate::def::shape::{
-    cut_outlets, preset_outlets, preset_outline, Pose, PoseRate, MAX_SCALE, MIN_SCALE,
+    cut_outlets, preset_outlets, preset_outline, Frame, Pose, PoseRate, MAX_SCALE, MIN_SCALE,
     RESAMPLE_DRIFT, ROUND_SEGMENTS, SCALE_RATE,
 };
 use crate::def::{ContainerDef, DefError, OutletDef};
@@ -189,16 +189,19 @@ impl Container {
     /// particle back on the fluid side (with its velocity relative to the
     /// wall no longer pointing into it) if it crossed. Returns true then.
     #[inline]
-    pub fn guard(&self, from: &Pose, p0: Vec2, p1: &mut Vec2, v: &mut Vec2) -> bool {
-        let to = &self.pose;
+    ///
+    /// `to` is `self.pose.frame()`, evaluated once by the caller for all
+    /// particles.
+    pub fn guard(&self, from: &Frame, to: &Frame, p0: Vec2, p1: &mut Vec2, v: &mut Vec2) -> bool {
+        debug_assert_eq!(to.pose, self.pose);
         // The guard's segments are the walls in the local frame (scale 1).
         let l0 = from.inverse(p0);
         let mut l1 = to.inverse(*p1);
-        let vw = self.rate.velocity_at(to, *p1);
+        let vw = self.rate.velocity_at(&to.pose, *p1);
         let mut vl = to.inverse_vector(*v - vw);
         if self.guard.correct(l0, &mut l1, &mut vl) {
             *p1 = to.apply(l1);
-            *v = to.apply_vector(vl) + self.rate.velocity_at(to, *p1);
+            *v = to.apply_vector(vl) + self.rate.velocity_at(&to.pose, *p1);
             true
         } else {
             false

@@ -204,6 +204,40 @@ impl Grid {
         out
     }
 
+    /// For points `x` sorted by [`Grid::sort`], the largest depth of a point
+    /// below the top of its cell column's run of occupied cells (+y up),
+    /// m: a liquid's depth that a drop above it does not add to. A run goes
+    /// on across one empty cell (a cell of the fluid's grid is larger than
+    /// a spacing, so one inside the liquid is seldom empty) and ends at two.
+    /// `top` is scratch, one entry per cell.
+    pub fn deepest_below_run_top(&self, x: &[Vec2], top: &mut Vec<Real>) -> Real {
+        let (nx, ny) = (self.nx, self.ny);
+        top.clear();
+        top.resize(nx * ny, Real::NEG_INFINITY);
+        for (c, t) in top.iter_mut().enumerate() {
+            let (s, e) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+            *t = x[s..e].iter().fold(*t, |a, p| a.max(p.y));
+        }
+        let mut deepest: Real = 0.0;
+        for cx in 0..nx {
+            let (mut run, mut gap) = (Real::NEG_INFINITY, 2);
+            for cy in (0..ny).rev() {
+                let c = cy * nx + cx;
+                if top[c] == Real::NEG_INFINITY {
+                    gap += 1;
+                    continue;
+                }
+                if gap >= 2 {
+                    run = top[c];
+                }
+                gap = 0;
+                let (s, e) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+                deepest = x[s..e].iter().fold(deepest, |d, p| d.max(run - p.y));
+            }
+        }
+        deepest
+    }
+
     /// Calls `f(range)` for the contiguous slot ranges (one per row) that
     /// cover the cells within `reach` of `p`'s (3×3 for reach 1).
     #[inline(always)]
@@ -323,5 +357,33 @@ mod tests {
         let mut g = Grid::new(Vec2::ZERO, Vec2::new(1.0, 1.0), 0.5);
         g.sort(&pts);
         assert_eq!(g.order, vec![1, 2, 3, 0]);
+    }
+
+    #[test]
+    fn deepest_below_run_top_leaves_out_drops_above_a_gap() {
+        // A pool 0.4 m deep on a 0.02 m lattice, and a drop at 0.7 m: two
+        // empty 0.05 m cells and more between them.
+        let dx = 0.02;
+        let mut pts = Vec::new();
+        for i in 0..20 {
+            for j in 0..20 {
+                pts.push(Vec2::new(0.01 + i as Real * dx, 0.01 + j as Real * dx));
+            }
+        }
+        pts.push(Vec2::new(0.2, 0.7));
+        let sorted = |g: &mut Grid, pts: &[Vec2]| -> Vec<Vec2> {
+            g.sort(pts);
+            g.order.iter().map(|&k| pts[k as usize]).collect()
+        };
+        let mut g = Grid::new(Vec2::ZERO, Vec2::new(1.0, 1.0), 0.05);
+        let x = sorted(&mut g, &pts);
+        let d = g.deepest_below_run_top(&x, &mut Vec::new());
+        assert!((d - 0.38).abs() < 1e-6, "pool depth {d}, expected 0.38 m");
+        // A drop one empty cell above the pool joins it (the run goes on).
+        pts.pop();
+        pts.push(Vec2::new(0.2, 0.47));
+        let x = sorted(&mut g, &pts);
+        let d = g.deepest_below_run_top(&x, &mut Vec::new());
+        assert!((d - 0.46).abs() < 1e-6, "depth {d}, expected 0.46 m");
     }
 }

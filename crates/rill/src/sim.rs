@@ -348,7 +348,12 @@ impl Sim {
         // Rigid bodies step with the liquid's forces so far; their guard
         // runs before the walls', which have the last word.
         self.bodies.begin_advect(dt, &self.containers);
-        let (containers, poses) = (&self.containers, &self.poses);
+        let containers = &self.containers;
+        let frames: Vec<_> = containers
+            .iter()
+            .zip(&self.poses)
+            .map(|(c, from)| (from.frame(), c.pose.frame()))
+            .collect();
         let count = &self.guard_corrections;
         let n = self.fluid.x.len();
         let (bodies, hits) = self.bodies.guard(n, self.params.support);
@@ -358,8 +363,8 @@ impl Sim {
             if bodies.apply(i, p0, &mut p1, v, &hits) {
                 count.fetch_add(1, Ordering::Relaxed);
             }
-            for (c, from) in containers.iter().zip(poses) {
-                if c.guard(from, p0, &mut p1, v) {
+            for (c, (from, to)) in containers.iter().zip(&frames) {
+                if c.guard(from, to, p0, &mut p1, v) {
                     count.fetch_add(1, Ordering::Relaxed);
                 }
             }
@@ -396,13 +401,14 @@ impl Sim {
         let count = &self.guard_corrections;
         let n = self.fluid.x.len();
         let (bodies, hits) = self.bodies.guard_at_rest(n, self.params.support);
+        let frames: Vec<_> = containers.iter().map(|c| c.pose.frame()).collect();
         par::update2(&mut self.fluid.x, &mut self.fluid.v, |i, x, v| {
             let p0 = before[i];
             if bodies.apply(i, p0, x, v, &hits) {
                 count.fetch_add(1, Ordering::Relaxed);
             }
-            for c in containers {
-                if c.guard(&c.pose, p0, x, v) {
+            for (c, at) in containers.iter().zip(&frames) {
+                if c.guard(at, at, p0, x, v) {
                     count.fetch_add(1, Ordering::Relaxed);
                 }
             }

@@ -40,12 +40,48 @@ fn out_of_range_pbf_fields_are_refused_with_their_path() {
 
 #[test]
 fn pbf_takes_its_substeps_per_frame() {
+    // In zero gravity the depth limit does not apply: exactly `substeps`.
     let mut def = common::scene("dam-break.json");
     def.solver.method = SolverMethod::Pbf;
     def.solver.substeps = 3;
+    def.gravity = [0.0, 0.0];
     let mut w = World::new(&def).unwrap();
+    for _ in 0..3 {
+        let s = w.step_frame();
+        assert_eq!(s.substeps, 3);
+        assert_eq!(s.density_iterations, 3 * def.solver.iterations);
+        assert!((s.dt_max - def.frame_dt / 3.0).abs() < 1e-7);
+    }
+}
+
+/// The depth limit: dt ≤ 0.3 √iterations · h / √(|g| D) for a liquid D deep
+/// (`solver/pbf.rs`, `Pbf::limits`; without it a tank 70 spacings deep
+/// boils at 2 substeps × 4 iterations).
+#[test]
+fn pbf_takes_more_substeps_in_a_deep_liquid() {
+    let mut def = common::scene("hydrostatic.json");
+    def.solver.method = SolverMethod::Pbf;
+    def.gravity_ramp = 0.0;
+    def.solver.substeps = 2;
+    let (depth, g) = (0.5_f32, 9.81_f32);
+    let h = 0.5 * def.fluid.support_ratio * def.fluid.spacing;
+    let limit = 0.3 * (def.solver.iterations as f32).sqrt() * h / (g * depth).sqrt();
+    assert!(
+        limit < def.frame_dt / 2.0,
+        "the scene must be deep enough to test"
+    );
+    let mut w = World::new(&def).unwrap();
+    w.step_frame();
     let s = w.step_frame();
-    assert_eq!(s.substeps, 3);
-    assert_eq!(s.density_iterations, 3 * def.solver.iterations);
-    assert!((s.dt_max - def.frame_dt / 3.0).abs() < 1e-7);
+    let expected = (def.frame_dt / limit).ceil() as u32;
+    assert!(
+        s.substeps == expected || s.substeps == expected + 1,
+        "{} substeps, expected {expected} (dt limit {limit} s)",
+        s.substeps
+    );
+    assert!(
+        s.dt_max <= limit * 1.01,
+        "dt {} s over the limit {limit} s",
+        s.dt_max
+    );
 }

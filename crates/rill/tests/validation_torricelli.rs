@@ -67,19 +67,13 @@ fn draining_follows_torricelli() {
     check_torricelli(SolverMethod::Dfsph, 0.10);
 }
 
-/// PBF at its defaults (5 substeps here: the force limit binds at dx =
-/// 2 mm): the fitted C_d is within the same bounds (0.695), but the level
-/// falls faster once it is shallow and the drain time to half the slot's
-/// width is 11.5 % short of the law (1.417 s against 1.601 s). PBF's own bound on that time is 15 %; the 10 % target is the
-/// ignored test below.
+/// PBF at its defaults (10–12 substeps here: the depth limit of
+/// `solver/pbf.rs` binds at dx = 2 mm): fitted C_d 0.682, drain time to
+/// half the slot's width 8.4 % short of the law (1.467 s against 1.601 s),
+/// within the same 10 % as DFSPH. (Before the depth limit, at 5 substeps, it
+/// was 11.5 % short, and PBF had its own bound of 15 %.)
 #[test]
 fn pbf_draining_follows_torricelli() {
-    check_torricelli(SolverMethod::Pbf, 0.15);
-}
-
-#[test]
-#[ignore = "not met: PBF drains 11.5 % faster than the law to h = 1 cm at its defaults; see issue 13's closing note"]
-fn pbf_drain_time_within_ten_percent() {
     check_torricelli(SolverMethod::Pbf, 0.10);
 }
 

@@ -123,37 +123,70 @@ impl Pose {
             scale: 1.0,
         }
     }
+    /// The pose with its rotation evaluated, for applying it to many points.
     #[inline]
-    fn rot(&self) -> (Real, Real) {
+    pub fn frame(&self) -> Frame {
         let a = self.angle as f64;
-        (a.cos() as Real, a.sin() as Real)
+        Frame {
+            pose: *self,
+            cos: a.cos() as Real,
+            sin: a.sin() as Real,
+        }
     }
     /// Local → world.
     #[inline]
     pub fn apply(&self, l: Vec2) -> Vec2 {
-        let (c, s) = self.rot();
-        let p = l * self.scale;
-        self.position + Vec2::new(c * p.x - s * p.y, s * p.x + c * p.y)
+        self.frame().apply(l)
     }
     /// World → local.
     #[inline]
     pub fn inverse(&self, w: Vec2) -> Vec2 {
-        let (c, s) = self.rot();
-        let d = w - self.position;
-        Vec2::new(c * d.x + s * d.y, -s * d.x + c * d.y) / self.scale
+        self.frame().inverse(w)
     }
     /// A local vector (direction) → world, without translation.
     #[inline]
     pub fn apply_vector(&self, l: Vec2) -> Vec2 {
-        let (c, s) = self.rot();
-        let p = l * self.scale;
+        self.frame().apply_vector(l)
+    }
+    /// A world vector → local, without translation.
+    #[inline]
+    pub fn inverse_vector(&self, d: Vec2) -> Vec2 {
+        self.frame().inverse_vector(d)
+    }
+}
+
+/// A [`Pose`] with cos and sin of its angle: the same maps, without a
+/// sine and cosine per point (the wall guard maps every particle).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    pub pose: Pose,
+    cos: Real,
+    sin: Real,
+}
+
+impl Frame {
+    /// Local → world.
+    #[inline]
+    pub fn apply(&self, l: Vec2) -> Vec2 {
+        self.pose.position + self.apply_vector(l)
+    }
+    /// World → local.
+    #[inline]
+    pub fn inverse(&self, w: Vec2) -> Vec2 {
+        self.inverse_vector(w - self.pose.position)
+    }
+    /// A local vector (direction) → world, without translation.
+    #[inline]
+    pub fn apply_vector(&self, l: Vec2) -> Vec2 {
+        let (c, s) = (self.cos, self.sin);
+        let p = l * self.pose.scale;
         Vec2::new(c * p.x - s * p.y, s * p.x + c * p.y)
     }
     /// A world vector → local, without translation.
     #[inline]
     pub fn inverse_vector(&self, d: Vec2) -> Vec2 {
-        let (c, s) = self.rot();
-        Vec2::new(c * d.x + s * d.y, -s * d.x + c * d.y) / self.scale
+        let (c, s) = (self.cos, self.sin);
+        Vec2::new(c * d.x + s * d.y, -s * d.x + c * d.y) / self.pose.scale
     }
 }
 

@@ -14,10 +14,10 @@
 //! 5. the wall guard on the solve's moves,
 //! 6. vorticity confinement (eqs. 15–16), if on.
 //!
-//! The substep is `frame_dt / substeps` (shorter only where the force limit
-//! of every solver binds, see `limits`), not a CFL limit: the constraint
-//! is on positions, so a particle may move several spacings in one
-//! substep. The neighbours are searched at x* and the kernels evaluated
+//! The substep is `frame_dt / substeps`, shorter only where the force limit
+//! of every solver or PBF's depth limit binds (see `limits`); there is no
+//! CFL limit: the constraint is on positions, so a particle may move
+//! several spacings in one substep. The neighbours are searched at x* and the kernels evaluated
 //! anew at the moving positions in every iteration (the paper's nonlinear
 //! iteration); pairs that come within the support during the solve are
 //! not seen until the next substep.
@@ -83,6 +83,11 @@ const WARM_START: Real = 0.5;
 /// unrelaxed: the tank above rose to 4e2 J/m at ω = 1.
 const RELAXATION: Real = 0.5;
 
+/// The depth limit's number: the substep is at most
+/// `DEPTH_LIMIT`·√iterations · h/√(|g| D) for a liquid D deep (see
+/// [`Pbf::limits`]).
+const DEPTH_LIMIT: Real = 0.3;
+
 /// Density deficit (fraction of ρ₀) at x* below which a particle is taken
 /// to be at a free surface and gets no warm start (as DFSPH's).
 const FREE_SURFACE_DEFICIT: Real = 0.01;
@@ -109,6 +114,12 @@ pub struct Pbf {
     omega: Vec<Real>,
     /// The wall particles' λ_b of the current pass (Adami walls), kg·m².
     wall: Vec<Real>,
+    /// The liquid's depth along gravity at the last substep's x*, m.
+    depth: Real,
+    /// The last substep, s (Λ scales with dt², so the warm start rescales).
+    last_dt: Real,
+    /// Scratch of the depth search, one entry per grid cell.
+    cells: Vec<Real>,
 }
 
 /// What one density pass sums for particle i: ρᵢ, and the denominator
@@ -366,6 +377,32 @@ impl Pbf {
     }
 }
 
+/// The liquid's depth along gravity, m, at the sorted positions of `sim`:
+/// for gravity along −y, the deepest particle below the top of its grid
+/// column's liquid (see `Grid::deepest_below_run_top`), plus the half
+/// spacing by which the surface stands above the top particles; for any
+/// other direction, the liquid's extent along it (which counts a drop
+/// above the liquid in: more substeps than needed, never fewer); 0 in
+/// zero gravity.
+fn liquid_depth(sim: &StepContext, scratch: &mut Vec<Real>) -> Real {
+    let p = sim.params;
+    let (g, x) = (p.gravity, &sim.fluid.x);
+    if x.is_empty() || g.length_squared() == 0.0 {
+        return 0.0;
+    }
+    let below = if g.x == 0.0 && g.y < 0.0 {
+        sim.nb.grid.deepest_below_run_top(x, scratch)
+    } else {
+        let up = -g * (1.0 / g.length());
+        let (lo, hi) = x.iter().fold((Real::MAX, Real::MIN), |(lo, hi), q| {
+            let h = q.dot(up);
+            (lo.min(h), hi.max(h))
+        });
+        hi - lo
+    };
+    below + 0.5 * p.spacing
+}
+
 /// Writes `v` at entries `e..e+4`.
 ///
 /// # Safety
@@ -467,17 +504,29 @@ impl PressureSolver for Pbf {
         vec![&mut self.lambda_sum]
     }
 
-    /// The substep is `frame_dt / substeps`, and the force limit
-    /// dt ≤ 0.25 √(h/|g|) of every solver (`Sim::substep_length`) holds
-    /// too: it binds only at fine resolutions, where each substep's fall
-    /// g·dt² would otherwise be a large part of a spacing. Without it the
-    /// app's tank of 4,000 particles (dx 5.5 mm, g·dt² 12 % of dx at 2
-    /// substeps) boiled at rest: particles at 4.8 m/s against DFSPH's 0.08.
+    /// The substep is `frame_dt / substeps`, or shorter where one of two
+    /// limits binds:
+    /// - the force limit dt ≤ 0.25 √(h/|g|) of every solver
+    ///   (`Sim::substep_length`), where each substep's fall g·dt² would be a
+    ///   large part of a spacing (fine resolutions);
+    /// - the depth limit dt ≤ κ h/√(|g| D), κ = [`DEPTH_LIMIT`]·√iterations,
+    ///   for a liquid D deep (`liquid_depth`, at the last substep's x*).
+    ///   ρ₀|g|D is the pressure at the floor, and √(|g|D) the speed of its
+    ///   waves. With κ too large the Jacobi iteration does not hold a deep
+    ///   column: the layers at the floor and walls boil, the bulk is
+    ///   compressed. More iterations allow a longer substep. README, "PBF's
+    ///   depth limit", has the measurements that set κ.
     fn limits(&self, params: &Params, _max_speed: Real, _acc: &[Vec2]) -> (Real, Real) {
         // A hair longer, so that a frame of `frame_dt` divides into exactly
         // `substeps` (in f32, (1/60)/(1/180) is 3.0000002, which would make
         // it 4).
-        (params.pbf_dt * (1.0 + 1e-4), params.gravity.length())
+        let mut dt = params.pbf_dt * (1.0 + 1e-4);
+        let g = params.gravity.length();
+        if g * self.depth > 0.0 {
+            let kappa = DEPTH_LIMIT * (params.pbf_iterations as Real).sqrt();
+            dt = dt.min(kappa * params.h / (g * self.depth).sqrt());
+        }
+        (dt, g)
     }
 
     fn moves_positions(&self) -> bool {
@@ -497,12 +546,21 @@ impl PressureSolver for Pbf {
             let c = Constants::new(p, sim.fluid.mass, &k);
             // Warm start: the kept part of the last substep's Λ, applied
             // with the build's gradients at x*, except at a free surface.
+            self.depth = liquid_depth(sim, &mut self.cells);
+            // Λ scales with dt² (p = −Λρ²/(mρ₀dt²)): a warm start from a
+            // substep of another length is rescaled.
             {
                 let (rho, prev) = (&sim.fluid.rho, &self.lambda_sum);
                 let keep = (1.0 - FREE_SURFACE_DEFICIT) * c.rho0;
+                let r = if self.last_dt > 0.0 {
+                    dt / self.last_dt
+                } else {
+                    1.0
+                };
+                let warm = WARM_START * r * r;
                 par::map(&mut self.lambda, |i| {
                     if rho[i] > keep {
-                        WARM_START * prev[i]
+                        warm * prev[i]
                     } else {
                         0.0
                     }
@@ -564,6 +622,7 @@ impl PressureSolver for Pbf {
         if p.vorticity > 0.0 {
             self.vorticity(sim, dt);
         }
+        self.last_dt = dt;
         iterations
     }
 
