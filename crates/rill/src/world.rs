@@ -169,7 +169,7 @@ impl World {
                 fluid.push(p, Vec2::ZERO, params.rest_density);
             }
         }
-        let solver: Box<dyn PressureSolver> = match params.method {
+        let mut solver: Box<dyn PressureSolver> = match params.method {
             SolverMethod::Dfsph => Box::new(Dfsph::default()),
             SolverMethod::Wcsph => Box::new(Wcsph::default()),
             SolverMethod::Pbf => Box::new(Pbf::default()),
@@ -179,6 +179,8 @@ impl World {
         sim.bodies.append_particles(&mut sim.boundary);
 
         sim.find_neighbours(&mut []);
+        // As after every search (PBF's depth limit holds from the first substep).
+        solver.after_neighbours(&sim.context());
         Ok(World {
             sim,
             solver,

@@ -147,13 +147,14 @@ fn dfsph_dam_break_matches_martin_and_moyce() {
 /// PBF at its defaults (2 substeps × 4 iterations; the depth limit of
 /// `solver/pbf.rs` raises the substeps to 3–5 in this scene).
 ///
-/// The front: PBF runs 1.5–2.3 percentage points ahead of DFSPH at every
-/// point (measured +15.0 % at T = 1.19 and +11.7 % at T = 1.63, DFSPH
+/// The front: PBF runs 1.6–3.4 percentage points ahead of DFSPH from
+/// T = 0.84 on (measured +14.9 % at T = 1.19 and +11.7 % at T = 1.63, DFSPH
 /// +12.7 % and +9.7 %), so its own bounds are 16 % and 12 %, not the
-/// others' 14 % and 10 %. The reason is damping, not error: PBF's
-/// artificial viscosity has the signal speed v_ref, a tenth of DFSPH's
-/// 10·v_ref, and an inviscid front runs ahead of the experiment (whose gate
-/// took time to open, validation.md). At 2 substeps, before the depth
+/// others' 14 % and 10 %. The likely reason is damping (not yet checked by
+/// a run at DFSPH's signal speed): PBF's artificial viscosity has the
+/// signal speed v_ref, a tenth of DFSPH's 10·v_ref, and a less damped front
+/// runs further ahead of the experiment (whose gate took time to open,
+/// validation.md). At 2 substeps, before the depth
 /// limit, PBF's front ran behind DFSPH's (+10.7 % at T = 1.19), compressed
 /// 2–5 %; the depth limit made it incompressible and faster.
 ///
@@ -166,7 +167,7 @@ fn pbf_dam_break_matches_martin_and_moyce() {
 }
 
 #[test]
-#[ignore = "not met: PBF's front +15.0 % at T = 1.19 and +11.7 % at T = 1.63 against 14 % and 10 %; see issue 13's closing note"]
+#[ignore = "not met: PBF's front +14.9 % at T = 1.19 and +11.7 % at T = 1.63 against 14 % and 10 %; see issue 13's closing note"]
 fn pbf_front_and_column_within_the_other_solvers_bounds() {
     check_against_martin_and_moyce(SolverMethod::Pbf);
 }

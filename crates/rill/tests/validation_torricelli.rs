@@ -68,7 +68,7 @@ fn draining_follows_torricelli() {
 }
 
 /// PBF at its defaults (10–12 substeps here: the depth limit of
-/// `solver/pbf.rs` binds at dx = 2 mm): fitted C_d 0.682, drain time to
+/// `solver/pbf.rs` binds at dx = 2 mm): fitted C_d 0.683, drain time to
 /// half the slot's width 8.4 % short of the law (1.467 s against 1.601 s),
 /// within the same 10 % as DFSPH. (Before the depth limit, at 5 substeps, it
 /// was 11.5 % short, and PBF had its own bound of 15 %.)

@@ -529,6 +529,13 @@ impl PressureSolver for Pbf {
         (dt, g)
     }
 
+    /// The liquid's depth for the depth limit, at the positions just
+    /// sorted (x*, or the start positions before the first substep, so
+    /// that the first substep is limited too).
+    fn after_neighbours(&mut self, sim: &StepContext) {
+        self.depth = liquid_depth(sim, &mut self.cells);
+    }
+
     fn moves_positions(&self) -> bool {
         true
     }
@@ -546,7 +553,6 @@ impl PressureSolver for Pbf {
             let c = Constants::new(p, sim.fluid.mass, &k);
             // Warm start: the kept part of the last substep's Λ, applied
             // with the build's gradients at x*, except at a free surface.
-            self.depth = liquid_depth(sim, &mut self.cells);
             // Λ scales with dt² (p = −Λρ²/(mρ₀dt²)): a warm start from a
             // substep of another length is rescaled.
             {
