@@ -17,10 +17,10 @@
 //! The substep is `frame_dt / substeps`, shorter only where the force limit
 //! of every solver or PBF's depth limit binds (see `limits`); there is no
 //! CFL limit: the constraint is on positions, so a particle may move
-//! several spacings in one substep. The neighbours are searched at x* and the kernels evaluated
-//! anew at the moving positions in every iteration (the paper's nonlinear
-//! iteration); pairs that come within the support during the solve are
-//! not seen until the next substep.
+//! several spacings in one substep. The neighbours are searched at x* and
+//! the kernels evaluated anew at the moving positions in every iteration
+//! (the paper's nonlinear iteration); pairs that come within the support
+//! during the solve are not seen until the next substep.
 //!
 //! Masses: with every fluid particle of mass m and wall particles of
 //! volume-weighted mass Ψ_b (Akinci et al. 2012),
@@ -114,7 +114,7 @@ pub struct Pbf {
     omega: Vec<Real>,
     /// The wall particles' λ_b of the current pass (Adami walls), kg·m².
     wall: Vec<Real>,
-    /// The liquid's depth along gravity at the last substep's x*, m.
+    /// The liquid's depth along gravity at the last search's positions, m.
     depth: Real,
     /// The last substep, s (Λ scales with dt², so the warm start rescales).
     last_dt: Real,
