@@ -188,10 +188,10 @@ impl Container {
     /// container going from `from` to `self.pose` during it, and puts the
     /// particle back on the fluid side (with its velocity relative to the
     /// wall no longer pointing into it) if it crossed. Returns true then.
-    #[inline]
     ///
     /// `to` is `self.pose.frame()`, evaluated once by the caller for all
     /// particles.
+    #[inline]
     pub fn guard(&self, from: &Frame, to: &Frame, p0: Vec2, p1: &mut Vec2, v: &mut Vec2) -> bool {
         debug_assert_eq!(to.pose, self.pose);
         // The guard's segments are the walls in the local frame (scale 1).

@@ -5,7 +5,7 @@
 
 use crate::bodies::{Bodies, Coupling};
 use crate::boundary::Boundary;
-use crate::container::{Container, Pose, RESAMPLE_DRIFT};
+use crate::container::{Container, Frame, RESAMPLE_DRIFT};
 use crate::fluid::Fluid;
 use crate::grid::{permute, Grid};
 use crate::math::{Real, Vec2};
@@ -69,7 +69,9 @@ pub struct Sim {
     scratch: Vec<Real>,
     /// Positions before a position solve (`keep_positions`), m.
     before: Vec<Vec2>,
-    poses: Vec<Pose>,
+    /// Each container's frame at the start and at the end of the move the
+    /// wall guards check (scratch of `advect` and `guard_moves`).
+    frames: Vec<(Frame, Frame)>,
     moved: Vec<bool>,
 }
 
@@ -107,7 +109,7 @@ impl Sim {
             removed: 0,
             scratch: Vec::with_capacity(cap),
             before: Vec::new(),
-            poses: Vec::with_capacity(n),
+            frames: Vec::with_capacity(n),
             moved: vec![false; n],
         }
     }
@@ -335,39 +337,32 @@ impl Sim {
     /// wall guard checks every move against the walls (in each container's
     /// frame, so moving walls are checked as they move).
     pub fn advect(&mut self, dt: Real) {
-        self.poses.clear();
+        self.frames.clear();
         let mut any_moved = false;
         for (c, m) in self.containers.iter_mut().zip(self.moved.iter_mut()) {
-            self.poses.push(c.pose);
+            let from = c.pose.frame();
             *m = c.is_moving();
             if *m {
                 c.pose = c.advanced(dt);
                 any_moved = true;
             }
+            self.frames.push((from, c.pose.frame()));
         }
         // Rigid bodies step with the liquid's forces so far; their guard
         // runs before the walls', which have the last word.
         self.bodies.begin_advect(dt, &self.containers);
-        let containers = &self.containers;
-        let frames: Vec<_> = containers
-            .iter()
-            .zip(&self.poses)
-            .map(|(c, from)| (from.frame(), c.pose.frame()))
-            .collect();
+        let (containers, frames) = (&self.containers, &self.frames);
         let count = &self.guard_corrections;
         let n = self.fluid.x.len();
         let (bodies, hits) = self.bodies.guard(n, self.params.support);
         par::update2(&mut self.fluid.x, &mut self.fluid.v, |i, x, v| {
             let p0 = *x;
             let mut p1 = p0 + *v * dt;
-            if bodies.apply(i, p0, &mut p1, v, &hits) {
-                count.fetch_add(1, Ordering::Relaxed);
-            }
-            for (c, (from, to)) in containers.iter().zip(&frames) {
-                if c.guard(from, to, p0, &mut p1, v) {
-                    count.fetch_add(1, Ordering::Relaxed);
-                }
-            }
+            let body = bodies.apply(i, p0, &mut p1, v, &hits) as u32;
+            count_corrections(
+                count,
+                body + guard_walls(containers, frames, p0, &mut p1, v),
+            );
             *x = p1;
         });
         if any_moved {
@@ -397,21 +392,20 @@ impl Sim {
     /// since [`Sim::keep_positions`] (walls and bodies are at rest
     /// meanwhile); the bodies get the reaction of their corrections.
     pub fn guard_moves(&mut self) {
-        let (containers, before) = (&self.containers, &self.before);
+        self.frames.clear();
+        self.frames.extend(
+            self.containers
+                .iter()
+                .map(|c| (c.pose.frame(), c.pose.frame())),
+        );
+        let (containers, frames, before) = (&self.containers, &self.frames, &self.before);
         let count = &self.guard_corrections;
         let n = self.fluid.x.len();
         let (bodies, hits) = self.bodies.guard_at_rest(n, self.params.support);
-        let frames: Vec<_> = containers.iter().map(|c| c.pose.frame()).collect();
         par::update2(&mut self.fluid.x, &mut self.fluid.v, |i, x, v| {
             let p0 = before[i];
-            if bodies.apply(i, p0, x, v, &hits) {
-                count.fetch_add(1, Ordering::Relaxed);
-            }
-            for (c, at) in containers.iter().zip(&frames) {
-                if c.guard(at, at, p0, x, v) {
-                    count.fetch_add(1, Ordering::Relaxed);
-                }
-            }
+            let body = bodies.apply(i, p0, x, v, &hits) as u32;
+            count_corrections(count, body + guard_walls(containers, frames, p0, x, v));
         });
         self.bodies.end_advect(&mut self.boundary, self.fluid.mass);
     }
@@ -428,5 +422,31 @@ impl Sim {
             + self.acc.capacity() * 8
             + self.scratch.capacity() * 4
             + self.before.capacity() * 8
+    }
+}
+
+/// Every container's wall guard on the move `p0 → *p1`, each container
+/// going between its `frames` entry's two frames; returns how many
+/// corrected it.
+#[inline]
+fn guard_walls(
+    containers: &[Container],
+    frames: &[(Frame, Frame)],
+    p0: Vec2,
+    p1: &mut Vec2,
+    v: &mut Vec2,
+) -> u32 {
+    containers
+        .iter()
+        .zip(frames)
+        .map(|(c, (from, to))| c.guard(from, to, p0, p1, v) as u32)
+        .sum()
+}
+
+/// Adds `n` guard corrections to the count (no atomic write for none).
+#[inline]
+fn count_corrections(count: &AtomicU32, n: u32) {
+    if n > 0 {
+        count.fetch_add(n, Ordering::Relaxed);
     }
 }

@@ -510,7 +510,7 @@ impl PressureSolver for Pbf {
     ///   (`Sim::substep_length`), where each substep's fall g·dt² would be a
     ///   large part of a spacing (fine resolutions);
     /// - the depth limit dt ≤ κ h/√(|g| D), κ = [`DEPTH_LIMIT`]·√iterations,
-    ///   for a liquid D deep (`liquid_depth`, at the last substep's x*).
+    ///   for a liquid D deep (`liquid_depth`, at the last search's positions).
     ///   ρ₀|g|D is the pressure at the floor, and √(|g|D) the speed of its
     ///   waves. With κ too large the Jacobi iteration does not hold a deep
     ///   column: the layers at the floor and walls boil, the bulk is
