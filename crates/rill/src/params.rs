@@ -49,6 +49,8 @@ pub struct Params {
     pub tensile_dq: Real,
     /// PBF: vorticity confinement ε, m/s (0: off).
     pub vorticity: Real,
+    /// PBF: the coarse grid projection before the position solve.
+    pub pbf_coarse: bool,
 }
 
 impl Params {
@@ -131,6 +133,7 @@ impl Params {
             tensile_n: s.tensile_n,
             tensile_dq: s.tensile_dq * support,
             vorticity: s.vorticity,
+            pbf_coarse: s.coarse_projection,
         }
     }
 }

@@ -16,7 +16,8 @@
 //!  2 pressure    solver.explicit_pressure        (WCSPH: a −= ∇p/ρ)
 //!  3 time step   CFL, viscous and force limits   (solver's velocity limit)
 //!  4 predict     v* = v + dt·a; bodies likewise
-//!  5 density     solver.correct_density          (DFSPH: ρ* → ρ₀)
+//!  5 density     solver.correct_density          (DFSPH: ρ* → ρ₀; PBF: v* projected
+//!                                                  on a coarse grid)
 //!  6 advect      x += dt·v*, walls move, wall and body guards
 //!  7 neighbours  sort, lists, densities; body pairs; solver.after_neighbours
 //!    positions   solver.correct_positions        (PBF: x* → ρ₀), then the

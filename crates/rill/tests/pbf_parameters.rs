@@ -54,13 +54,15 @@ fn pbf_takes_its_substeps_per_frame() {
     }
 }
 
-/// The depth limit: dt ≤ 0.3 √iterations · h / √(|g| D) for a liquid D deep
-/// (`solver/pbf.rs`, `Pbf::limits`; without it a tank 70 spacings deep
-/// boils at 2 substeps × 4 iterations).
+/// Without the coarse projection, the depth limit: dt ≤ 0.3 √iterations ·
+/// h / √(|g| D) for a liquid D deep (`solver/pbf.rs`, `Pbf::limits`;
+/// without either a tank 70 spacings deep boils at 2 substeps × 4
+/// iterations).
 #[test]
-fn pbf_takes_more_substeps_in_a_deep_liquid() {
+fn pbf_takes_more_substeps_in_a_deep_liquid_without_the_projection() {
     let mut def = common::scene("hydrostatic.json");
     def.solver.method = SolverMethod::Pbf;
+    def.solver.coarse_projection = false;
     def.gravity_ramp = 0.0;
     def.solver.substeps = 2;
     let (depth, g) = (0.5_f32, 9.81_f32);

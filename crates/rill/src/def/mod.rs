@@ -221,6 +221,15 @@ pub struct SolverDef {
     /// the acceleration ε N × ω adds back rotation that the large step
     /// damps. Default 0 (off); range [0, 10].
     pub vorticity: Real,
+    /// PBF: before each substep's position solve, project the predicted
+    /// velocities onto a divergence-free field on a coarse grid (cells two
+    /// spacings wide; `solver::coarse`), so that the Jacobi iteration
+    /// starts from the liquid's deep, smooth pressure instead of building
+    /// it one neighbour layer per iteration, and PBF needs no depth limit
+    /// on its substep. Not with rigid bodies (there it is skipped). Default
+    /// false, until the surge front and Torricelli's draining meet their
+    /// bounds with it (README, "PBF's coarse projection").
+    pub coarse_projection: bool,
 }
 
 impl Default for SolverDef {
@@ -241,6 +250,7 @@ impl Default for SolverDef {
             tensile_n: 4,
             tensile_dq: 0.2,
             vorticity: 0.0,
+            coarse_projection: false,
         }
     }
 }

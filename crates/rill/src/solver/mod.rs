@@ -1,5 +1,6 @@
 //! Pressure solvers: one trait, one module per method, chosen by name.
 
+pub mod coarse;
 pub mod dfsph;
 pub mod pbf;
 pub mod wcsph;

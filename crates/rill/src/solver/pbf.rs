@@ -2,10 +2,14 @@
 //! ACM TOG 32(4), with Akinci et al. (2012) boundaries.
 //!
 //! Per substep (the paper's Algorithm 1; the pipeline runs these stages,
-//! the solver supplies 4 and 6):
+//! the solver supplies 2b, 4 and 6):
 //! 1. non-pressure accelerations (gravity, viscosity), with the neighbour
 //!    lists of the last substep,
-//! 2. v* = v + dt a, x* = x + dt v* (with the wall guard),
+//! 2. v* = v + dt a; 2b. with `solver.coarse_projection` (not with rigid
+//!    bodies), v* projected on a coarse grid (`super::coarse`),
+//!    which gives the liquid its deep, smooth pressure in one solve, so
+//!    that the Jacobi iteration below corrects only what is left;
+//!    x* = x + dt v* (with the wall guard),
 //! 3. neighbours at x*,
 //! 4. a warm start, then a fixed number of Jacobi iterations of the
 //!    density constraint Cᵢ = ρᵢ/ρ₀ − 1: λᵢ and Δxᵢ (eqs. 11–14),
@@ -15,7 +19,8 @@
 //! 6. vorticity confinement (eqs. 15–16), if on.
 //!
 //! The substep is `frame_dt / substeps`, shorter only where the force limit
-//! of every solver or PBF's depth limit binds (see `limits`); there is no
+//! of every solver or, without the projection, PBF's depth limit binds
+//! (see `limits`); there is no
 //! CFL limit: the constraint is on positions, so a particle may move
 //! several spacings in one substep. The neighbours are searched at x* and
 //! the kernels evaluated anew at the moving positions in every iteration
@@ -58,9 +63,11 @@
 //! Pressure (the readout): Δxᵢ is the displacement that the symmetric SPH
 //! pressure force −Σⱼ m (pᵢ/ρᵢ² + pⱼ/ρⱼ²) ∇Wᵢⱼ gives in dt², so
 //! pᵢ = −Λᵢ ρᵢ²/(m ρ₀ dt²), with Λᵢ the sum of particle i's λ over the
-//! substep and ρᵢ its density at the end. (With ρ₀² for ρᵢ² the tank's
+//! substep and ρᵢ its density at the end, plus the projection's pressure
+//! at the particle. (With ρ₀² for ρᵢ² the tank's
 //! pressure, 2 % compressed, read 4.3 % RMS of ρgH off; as written, 1.7 %.)
 
+use super::coarse::CoarseProjection;
 use super::{lattice_denominator, relax_pressure_readout, PressureSolver};
 use crate::bodies::Part;
 use crate::kernel::SmoothingKernel;
@@ -120,6 +127,16 @@ pub struct Pbf {
     last_dt: Real,
     /// Scratch of the depth search, one entry per grid cell.
     cells: Vec<Real>,
+    /// The coarse projection (`solver.coarse_projection`).
+    coarse: CoarseProjection,
+    /// Its pressure at each particle, Pa (part of the readout; follows the
+    /// particles when they are sorted).
+    coarse_p: Vec<Real>,
+    /// Conjugate-gradient iterations of the last projection.
+    pub projection_iterations: u32,
+    /// Did the last substep project (`solver.coarse_projection`, and no
+    /// rigid bodies)? Until one has, the depth limit holds.
+    projecting: bool,
 }
 
 /// What one density pass sums for particle i: ρᵢ, and the denominator
@@ -501,7 +518,7 @@ impl PressureSolver for Pbf {
     }
 
     fn per_particle(&mut self) -> Vec<&mut Vec<Real>> {
-        vec![&mut self.lambda_sum]
+        vec![&mut self.lambda_sum, &mut self.coarse_p]
     }
 
     /// The substep is `frame_dt / substeps`, or shorter where one of two
@@ -510,7 +527,9 @@ impl PressureSolver for Pbf {
     ///   (`Sim::substep_length`), where each substep's fall g·dt² would be a
     ///   large part of a spacing (fine resolutions);
     /// - the depth limit dt ≤ κ h/√(|g| D), κ = [`DEPTH_LIMIT`]·√iterations,
-    ///   for a liquid D deep (`liquid_depth`, at the last search's positions).
+    ///   for a liquid D deep (`liquid_depth`, at the last search's positions),
+    ///   only where the last substep did not project (`coarse_projection`
+    ///   off, or rigid bodies in the scene).
     ///   ρ₀|g|D is the pressure at the floor, and √(|g|D) the speed of its
     ///   waves. With κ too large the Jacobi iteration does not hold a deep
     ///   column: the layers at the floor and walls boil, the bulk is
@@ -522,7 +541,7 @@ impl PressureSolver for Pbf {
         // it 4).
         let mut dt = params.pbf_dt * (1.0 + 1e-4);
         let g = params.gravity.length();
-        if g * self.depth > 0.0 {
+        if !self.projecting && g * self.depth > 0.0 {
             let kappa = DEPTH_LIMIT * (params.pbf_iterations as Real).sqrt();
             dt = dt.min(kappa * params.h / (g * self.depth).sqrt());
         }
@@ -538,6 +557,35 @@ impl PressureSolver for Pbf {
 
     fn moves_positions(&self) -> bool {
         true
+    }
+
+    /// Stage 5, with `solver.coarse_projection`: the predicted velocities
+    /// v* projected on the coarse grid (`super::coarse`), before x* =
+    /// x + dt v*. Returns 0: the frame's iteration counts are the Jacobi
+    /// iterations' (`Pbf::projection_iterations` has the last projection's).
+    fn correct_density(&mut self, sim: &mut StepContext, dt: Real) -> u32 {
+        let p = sim.params;
+        self.coarse_p.resize(sim.len(), 0.0);
+        // Not with rigid bodies: the projection's pressure does not act on
+        // them (a box of 500 kg/m³ went under), so there the Jacobi
+        // iteration carries all of it, under the depth limit.
+        self.projecting = p.pbf_coarse && !sim.coupling.is_active();
+        if !self.projecting {
+            self.coarse_p.fill(0.0);
+            return 0;
+        }
+        self.projection_iterations = self.coarse.project(
+            &sim.fluid.x,
+            &mut sim.fluid.v,
+            &sim.boundary.x,
+            &sim.boundary.v,
+            p.rest_density,
+            dt,
+            p.spacing,
+            sim.nb.grid.bounds(),
+            &mut self.coarse_p,
+        );
+        0
     }
 
     /// Stage 4: the Jacobi iterations of the density constraint, then the
@@ -573,7 +621,11 @@ impl PressureSolver for Pbf {
                 });
             }
             self.lambda_sum.copy_from_slice(&self.lambda);
-            self.wall_lambda(sim, dt, true);
+            // With the projection, the liquid's weight is already taken off its
+            // velocities, floor faces included: the walls get no hydrostatic
+            // term of their own.
+            let hydrostatic = !self.projecting;
+            self.wall_lambda(sim, dt, hydrostatic);
             let nb = sim.nb;
             let (fl, bl) = (&nb.fluid, &nb.boundary);
             let lb = core::mem::take(&mut self.wall);
@@ -636,8 +688,10 @@ impl PressureSolver for Pbf {
     /// mean over `PRESSURE_READOUT_TIME` like DFSPH's.
     fn readout(&mut self, sim: &mut StepContext, dt: Real) {
         let scale = -1.0 / (sim.params.rest_density * sim.fluid.mass * dt * dt);
-        let (l, rho) = (&self.lambda_sum, &sim.fluid.rho);
-        relax_pressure_readout(&mut sim.fluid.p, dt, |i| l[i] * rho[i] * rho[i] * scale);
+        let (l, rho, pc) = (&self.lambda_sum, &sim.fluid.rho, &self.coarse_p);
+        relax_pressure_readout(&mut sim.fluid.p, dt, |i| {
+            l[i] * rho[i] * rho[i] * scale + pc[i]
+        });
     }
 
     fn bytes(&self) -> usize {
@@ -649,6 +703,8 @@ impl PressureSolver for Pbf {
             + self.bgx.capacity()
             + self.bgy.capacity()
             + self.omega.capacity()
-            + self.wall.capacity())
+            + self.wall.capacity()
+            + self.coarse_p.capacity())
+            + self.coarse.bytes()
     }
 }

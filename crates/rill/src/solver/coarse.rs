@@ -1,0 +1,729 @@
+//! A coarse pressure projection on a MAC grid (Harlow & Welch 1965; the
+//! pressure solve and FLIP update of Bridson, "Fluid Simulation for
+//! Computer Graphics", 2nd ed., 2015, chs. 5 and 7), run by PBF on the
+//! predicted velocities before its position solve.
+//!
+//! Why: a Jacobi iteration carries pressure about one neighbour layer per
+//! iteration, so with a few iterations per substep PBF cannot build the
+//! hydrostatic pressure of a liquid many layers deep: without this step a
+//! tank 71 layers deep boiled at 4 substeps per frame, and PBF limited its
+//! substep by the liquid's depth instead (README, "PBF's depth limit"). A
+//! Poisson solve by conjugate gradients on cells two spacings wide reaches
+//! every depth in one solve; the Jacobi iteration that follows corrects
+//! only the particle-scale part.
+//!
+//! One projection, for a substep dt:
+//! 1. cells: liquid where a liquid particle is, solid where only wall or
+//!    body particles are, air elsewhere (p = 0); the grid covers the
+//!    liquid's bounding box and two cells around it, aligned to the
+//!    domain's corner so that cells keep their place from substep to
+//!    substep;
+//! 2. face velocities: u* of the particles splatted to the cell faces with
+//!    bilinear weights (the MAC layout: u on vertical faces, v on
+//!    horizontal ones); faces of solid cells take the wall particles'
+//!    velocities, splatted likewise;
+//! 3. the pressure: (dt/ρ₀) ∇²p = ∇·u* in the liquid cells, p = 0 at the
+//!    free surface (half a spacing beyond the outermost particle of a
+//!    liquid cell next to air; the ghost-fluid condition),
+//!    ∂p/∂n from the wall velocity at solid faces; conjugate gradients
+//!    with a MIC(0) preconditioner in f64, from the last projection's pressure,
+//!    serial, so the same for any thread count;
+//! 4. the particles' velocities: the faces' changes (−(dt/ρ₀)∇p, or to the
+//!    wall's velocity at solid faces) interpolated bilinearly and added (the
+//!    FLIP update, which keeps the particles' own detail; faces with no
+//!    liquid cell beside them left out), and the pressure
+//!    at each particle, interpolated from the cell centres, for the
+//!    readout.
+
+use crate::math::{Real, Vec2};
+
+/// Cell side of the projection's grid, in particle spacings: about four
+/// particles per cell.
+pub const COARSE_CELL: Real = 2.0;
+
+/// Most conjugate-gradient iterations per projection.
+const MAX_ITERATIONS: u32 = 400;
+
+/// Relative residual ‖r‖/‖b‖ at which the conjugate gradients stop.
+const TOLERANCE: f64 = 1e-4;
+
+/// Least distance of the free surface from a liquid cell's centre, in
+/// cells (Bridson 2015, §5.4: a smaller θ makes the system ill-conditioned
+/// for a surface that barely reaches into the cell).
+const MIN_THETA: f64 = 0.1;
+
+const AIR: u8 = 0;
+const LIQUID: u8 = 1;
+const SOLID: u8 = 2;
+
+/// The four bilinear weights of a point at fractional offsets (tx, ty)
+/// from the lower-left node (di, dj, weight).
+#[inline]
+fn bilinear(tx: f64, ty: f64) -> [(isize, isize, f64); 4] {
+    [
+        (0, 0, (1.0 - tx) * (1.0 - ty)),
+        (1, 0, tx * (1.0 - ty)),
+        (0, 1, (1.0 - tx) * ty),
+        (1, 1, tx * ty),
+    ]
+}
+
+/// A field on the nodes of a w × h lattice (faces or cell centres).
+struct Lattice {
+    w: usize,
+    h: usize,
+}
+
+impl Lattice {
+    /// Index of node (i, j), if inside.
+    #[inline]
+    fn at(&self, i: isize, j: isize) -> Option<usize> {
+        (i >= 0 && j >= 0 && (i as usize) < self.w && (j as usize) < self.h)
+            .then(|| j as usize * self.w + i as usize)
+    }
+    /// Adds `val` with bilinear weights at lattice coordinates (gx, gy)
+    /// into `a`, and the weights into `w`.
+    fn splat(&self, w: &mut [f64], a: &mut [f64], gx: Real, gy: Real, val: Real) {
+        let (fx, fy) = (gx.floor(), gy.floor());
+        let (i, j) = (fx as isize, fy as isize);
+        for (di, dj, wt) in bilinear((gx - fx) as f64, (gy - fy) as f64) {
+            if let Some(k) = self.at(i + di, j + dj) {
+                w[k] += wt;
+                a[k] += wt * val as f64;
+            }
+        }
+    }
+    /// `a` interpolated bilinearly at (gx, gy) over the nodes where `valid`
+    /// (the weights renormalised; 0 with none).
+    fn sample(&self, a: &[f64], valid: &[bool], gx: Real, gy: Real) -> f64 {
+        let (fx, fy) = (gx.floor(), gy.floor());
+        let (i, j) = (fx as isize, fy as isize);
+        let (mut s, mut w) = (0.0, 0.0);
+        for (di, dj, wt) in bilinear((gx - fx) as f64, (gy - fy) as f64) {
+            if let Some(k) = self.at(i + di, j + dj) {
+                if valid[k] {
+                    s += wt * a[k];
+                    w += wt;
+                }
+            }
+        }
+        if w > 0.0 {
+            s / w
+        } else {
+            0.0
+        }
+    }
+}
+
+/// The projection's grid and scratch, kept between substeps.
+#[derive(Default)]
+pub struct CoarseProjection {
+    /// Cells, and the first cell's index in the domain's lattice of cells.
+    nx: usize,
+    ny: usize,
+    offset: (i64, i64),
+    kind: Vec<u8>,
+    /// Face velocities (as splatted), their weights, the solid velocities
+    /// and their weights: u on the (nx+1)·ny vertical faces, v on the
+    /// nx·(ny+1) horizontal ones.
+    u: [Vec<f64>; 4],
+    v: [Vec<f64>; 4],
+    /// Unknown of each cell (`u32::MAX`: none), the cell of each unknown,
+    /// and each unknown's neighbours' unknowns (left, right, down, up).
+    unknown: Vec<u32>,
+    cells: Vec<u32>,
+    neighbours: Vec<[u32; 4]>,
+    /// Each liquid cell's particle extent (see `project`), and each
+    /// unknown's surface distance θ towards each side (1: no surface).
+    extent: Vec<[Real; 4]>,
+    theta: Vec<[f64; 4]>,
+    /// Conjugate gradients: right-hand side, pressure, residual,
+    /// preconditioned residual, direction, A·direction, diagonal.
+    b: Vec<f64>,
+    p: Vec<f64>,
+    r: Vec<f64>,
+    z: Vec<f64>,
+    d: Vec<f64>,
+    q: Vec<f64>,
+    diag: Vec<f64>,
+    precon: Vec<f64>,
+    /// The last projection's cell pressures (the next one's start), Pa,
+    /// with its grid's size and offset.
+    last: Vec<f64>,
+    last_grid: (usize, usize, i64, i64),
+    /// Face velocity changes, and the faces that have one (next to a
+    /// liquid cell).
+    du: Vec<f64>,
+    dv: Vec<f64>,
+    du_valid: Vec<bool>,
+    dv_valid: Vec<bool>,
+}
+
+impl CoarseProjection {
+    /// Projects the velocities `v` of the liquid particles at `x` (particle
+    /// spacing `spacing`) for a substep `dt`, with walls and bodies at `bx`
+    /// moving at `bv`, on cells of side [`COARSE_CELL`]·`spacing` aligned
+    /// to `domain.0`; writes each particle's
+    /// pressure, Pa, into `pressure`. Returns the conjugate-gradient
+    /// iterations.
+    #[allow(clippy::too_many_arguments)]
+    pub fn project(
+        &mut self,
+        x: &[Vec2],
+        v: &mut [Vec2],
+        bx: &[Vec2],
+        bv: &[Vec2],
+        rho0: Real,
+        dt: Real,
+        spacing: Real,
+        domain: (Vec2, Vec2),
+        pressure: &mut Vec<Real>,
+    ) -> u32 {
+        let cell = COARSE_CELL * spacing;
+        pressure.clear();
+        pressure.resize(x.len(), 0.0);
+        let inv = 1.0 / cell;
+        let origin = domain.0;
+        // The liquid's box, in the domain's cell lattice, two cells wider.
+        let (mut lo, mut hi) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
+        for p in x {
+            let (gx, gy) = (
+                ((p.x - origin.x) * inv).floor(),
+                ((p.y - origin.y) * inv).floor(),
+            );
+            if gx.is_finite() && gy.is_finite() {
+                lo = (lo.0.min(gx as i64), lo.1.min(gy as i64));
+                hi = (hi.0.max(gx as i64), hi.1.max(gy as i64));
+            }
+        }
+        if lo.0 > hi.0 || dt <= 0.0 {
+            return 0;
+        }
+        self.offset = (lo.0 - 2, lo.1 - 2);
+        self.nx = (hi.0 - lo.0 + 5) as usize;
+        self.ny = (hi.1 - lo.1 + 5) as usize;
+        let (nx, ny) = (self.nx, self.ny);
+        let base = origin + Vec2::new(self.offset.0 as Real, self.offset.1 as Real) * cell;
+        // Position in cell units from the grid's corner.
+        let local = |p: Vec2| ((p.x - base.x) * inv, (p.y - base.y) * inv);
+        let cells = Lattice { w: nx, h: ny };
+        let cell_of = |p: Vec2| {
+            let (gx, gy) = local(p);
+            if gx.is_finite() && gy.is_finite() {
+                cells.at(gx.floor() as isize, gy.floor() as isize)
+            } else {
+                None
+            }
+        };
+        self.kind.clear();
+        self.kind.resize(nx * ny, AIR);
+        // Each liquid cell's particle extent, in cell units from the cell's
+        // centre: (−min x, max x, −min y, max y), for the free surface.
+        self.extent.clear();
+        self.extent.resize(nx * ny, [Real::NEG_INFINITY; 4]);
+        for &p in x {
+            if let Some(c) = cell_of(p) {
+                self.kind[c] = LIQUID;
+                let (gx, gy) = local(p);
+                let (ox, oy) = (gx - ((c % nx) as Real + 0.5), gy - ((c / nx) as Real + 0.5));
+                let e = &mut self.extent[c];
+                *e = [e[0].max(-ox), e[1].max(ox), e[2].max(-oy), e[3].max(oy)];
+            }
+        }
+        for &p in bx {
+            if let Some(c) = cell_of(p) {
+                if self.kind[c] == AIR {
+                    self.kind[c] = SOLID;
+                }
+            }
+        }
+        let (uf, vf) = (Lattice { w: nx + 1, h: ny }, Lattice { w: nx, h: ny + 1 });
+        for a in &mut self.u {
+            a.clear();
+            a.resize(uf.w * uf.h, 0.0);
+        }
+        for a in &mut self.v {
+            a.clear();
+            a.resize(vf.w * vf.h, 0.0);
+        }
+        // u faces sit at (i, j + ½) in cell units, v faces at (i + ½, j).
+        let [u, uw, su, suw] = &mut self.u;
+        let [vv, vw, sv, svw] = &mut self.v;
+        for (&p, &vel) in x.iter().zip(v.iter()) {
+            let (gx, gy) = local(p);
+            if gx.is_finite() && gy.is_finite() {
+                uf.splat(uw, u, gx, gy - 0.5, vel.x);
+                vf.splat(vw, vv, gx - 0.5, gy, vel.y);
+            }
+        }
+        for (&p, &vel) in bx.iter().zip(bv) {
+            let (gx, gy) = local(p);
+            if gx.is_finite() && gy.is_finite() && gx > -1.0 && gy > -1.0 {
+                uf.splat(suw, su, gx, gy - 0.5, vel.x);
+                vf.splat(svw, sv, gx - 0.5, gy, vel.y);
+            }
+        }
+        for (a, w) in [
+            (&mut *u, &*uw),
+            (&mut *su, &*suw),
+            (&mut *vv, &*vw),
+            (&mut *sv, &*svw),
+        ] {
+            for (a, &w) in a.iter_mut().zip(w) {
+                if w > 0.0 {
+                    *a /= w;
+                }
+            }
+        }
+        let kind = &self.kind;
+        let k_at = |i: isize, j: isize| cells.at(i, j).map_or(SOLID, |c| kind[c]);
+        // The face velocity the solve sees: the wall's next to a solid cell.
+        let face_u = |i: isize, j: isize| {
+            let f = j as usize * uf.w + i as usize;
+            if k_at(i - 1, j) == SOLID || k_at(i, j) == SOLID {
+                su[f]
+            } else {
+                u[f]
+            }
+        };
+        let face_v = |i: isize, j: isize| {
+            let f = j as usize * vf.w + i as usize;
+            if k_at(i, j - 1) == SOLID || k_at(i, j) == SOLID {
+                sv[f]
+            } else {
+                vv[f]
+            }
+        };
+        // Unknowns: the liquid cells, in cell order.
+        self.unknown.clear();
+        self.unknown.resize(nx * ny, u32::MAX);
+        self.cells.clear();
+        for (c, &k) in kind.iter().enumerate() {
+            if k == LIQUID {
+                self.unknown[c] = self.cells.len() as u32;
+                self.cells.push(c as u32);
+            }
+        }
+        let n = self.cells.len();
+        for a in [
+            &mut self.b,
+            &mut self.p,
+            &mut self.r,
+            &mut self.z,
+            &mut self.d,
+            &mut self.q,
+            &mut self.diag,
+        ] {
+            a.clear();
+            a.resize(n, 0.0);
+        }
+        // A p = b, with (A p)_c = Σ over the faces to liquid cells of
+        // (p_c − p_n), and of p_c/θ to air cells (the surface θ cells
+        // away), and b_c = −(ρ₀ Δ/dt) Σ_faces u·n, so that
+        // (dt/(ρ₀Δ²)) A p = −∇·u and p is in pascals.
+        let scale = -(rho0 as f64) * cell as f64 / dt as f64;
+        self.neighbours.clear();
+        let unknown = &self.unknown;
+        let unknown_at = |i: isize, j: isize| cells.at(i, j).map_or(u32::MAX, |c| unknown[c]);
+        // The free surface towards an air side: half a spacing beyond the
+        // cell's outermost particle on that side, at θ cells from the
+        // centre (the ghost-fluid condition of Gibou et al. 2002), θ at
+        // least `MIN_THETA`.
+        let half = 0.5 * spacing * inv;
+        let extent = &self.extent;
+        let theta = |c: usize, side: usize| -> f64 {
+            ((extent[c][side] + half) as f64).clamp(MIN_THETA, 1.0)
+        };
+        self.theta.clear();
+        for (k, &c) in self.cells.iter().enumerate() {
+            let (i, j) = ((c as usize % nx) as isize, (c as usize / nx) as isize);
+            let flux = face_u(i + 1, j) - face_u(i, j) + face_v(i, j + 1) - face_v(i, j);
+            self.b[k] = scale * flux;
+            let sides = [(i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)];
+            let mut th = [1.0; 4];
+            let mut dg = 0.0;
+            for (side, &(a, b)) in sides.iter().enumerate() {
+                match k_at(a, b) {
+                    LIQUID => dg += 1.0,
+                    AIR => {
+                        th[side] = theta(c as usize, side);
+                        dg += 1.0 / th[side];
+                    }
+                    _ => {}
+                }
+            }
+            self.diag[k] = dg;
+            if dg == 0.0 {
+                self.b[k] = 0.0;
+            }
+            self.theta.push(th);
+            self.neighbours.push(sides.map(|(a, b)| unknown_at(a, b)));
+        }
+        // Start from the last projection's pressure, cell by cell.
+        let (lnx, lny, lox, loy) = self.last_grid;
+        for (k, &c) in self.cells.iter().enumerate() {
+            let gi = (c as usize % nx) as i64 + self.offset.0 - lox;
+            let gj = (c as usize / nx) as i64 + self.offset.1 - loy;
+            if gi >= 0 && gj >= 0 && (gi as usize) < lnx && (gj as usize) < lny {
+                self.p[k] = self.last[gj as usize * lnx + gi as usize];
+            }
+        }
+        let iterations = conjugate_gradients(
+            &self.neighbours,
+            &self.diag,
+            &self.b,
+            &mut self.p,
+            [
+                &mut self.r,
+                &mut self.z,
+                &mut self.d,
+                &mut self.q,
+                &mut self.precon,
+            ],
+        );
+        // Cell pressures, kept for the next projection.
+        self.last.clear();
+        self.last.resize(nx * ny, 0.0);
+        for (k, &c) in self.cells.iter().enumerate() {
+            self.last[c as usize] = self.p[k];
+        }
+        self.last_grid = (nx, ny, self.offset.0, self.offset.1);
+        let pc = &self.last;
+        let p_at = |i: isize, j: isize| cells.at(i, j).map_or(0.0, |c| pc[c]);
+        // Face changes: −(dt/ρ₀)∇p between liquid and liquid or air; to
+        // the wall's velocity at the faces of solid cells next to liquid.
+        let g = -(dt as f64) / (rho0 as f64 * cell as f64);
+        // θ of the surface between liquid cell `c` (side `side`) and air.
+        let (unknown, thetas) = (&self.unknown, &self.theta);
+        let surface =
+            |c: Option<usize>, side: usize| c.map_or(1.0, |c| thetas[unknown[c] as usize][side]);
+        let change = |a: u8, b: u8, wall: f64, own: f64, dp: f64, th: f64| {
+            if a != LIQUID && b != LIQUID {
+                0.0
+            } else if a == SOLID || b == SOLID {
+                wall - own
+            } else if a == AIR || b == AIR {
+                g * dp / th
+            } else {
+                g * dp
+            }
+        };
+        self.du.clear();
+        self.du.resize(uf.w * uf.h, 0.0);
+        self.du_valid.clear();
+        self.du_valid.resize(uf.w * uf.h, false);
+        for j in 0..ny as isize {
+            for i in 0..=nx as isize {
+                let f = j as usize * uf.w + i as usize;
+                let dp = p_at(i, j) - p_at(i - 1, j);
+                let (a, b) = (k_at(i - 1, j), k_at(i, j));
+                // The liquid side's θ: its right side (1) or the other's left (0).
+                let th = if a == LIQUID && b == AIR {
+                    surface(cells.at(i - 1, j), 1)
+                } else if b == LIQUID && a == AIR {
+                    surface(cells.at(i, j), 0)
+                } else {
+                    1.0
+                };
+                self.du[f] = change(a, b, su[f], u[f], dp, th);
+                self.du_valid[f] = a == LIQUID || b == LIQUID;
+            }
+        }
+        self.dv.clear();
+        self.dv.resize(vf.w * vf.h, 0.0);
+        self.dv_valid.clear();
+        self.dv_valid.resize(vf.w * vf.h, false);
+        for j in 0..=ny as isize {
+            for i in 0..nx as isize {
+                let f = j as usize * vf.w + i as usize;
+                let dp = p_at(i, j) - p_at(i, j - 1);
+                let (a, b) = (k_at(i, j - 1), k_at(i, j));
+                let th = if a == LIQUID && b == AIR {
+                    surface(cells.at(i, j - 1), 3)
+                } else if b == LIQUID && a == AIR {
+                    surface(cells.at(i, j), 2)
+                } else {
+                    1.0
+                };
+                self.dv[f] = change(a, b, sv[f], vv[f], dp, th);
+                self.dv_valid[f] = a == LIQUID || b == LIQUID;
+            }
+        }
+        for ((&p, vel), out) in x.iter().zip(v.iter_mut()).zip(pressure.iter_mut()) {
+            let (gx, gy) = local(p);
+            let Some(own) = cell_of(p) else {
+                continue;
+            };
+            vel.x += uf.sample(&self.du, &self.du_valid, gx, gy - 0.5) as Real;
+            vel.y += vf.sample(&self.dv, &self.dv_valid, gx - 0.5, gy) as Real;
+            // The pressure: the own cell's, linear towards the neighbour on
+            // the particle's side along each axis: to the neighbour's value
+            // (liquid), to 0 at the surface θ cells away (air), flat
+            // (solid, ∂p/∂n = 0). Exact for a linear field such as ρ₀g(H − y).
+            if kind[own] != LIQUID {
+                continue;
+            }
+            let (ci, cj) = ((own % nx) as isize, (own / nx) as isize);
+            let k = unknown[own] as usize;
+            let p0 = pc[own];
+            let (ox, oy) = (
+                (gx - (ci as Real + 0.5)) as f64,
+                (gy - (cj as Real + 0.5)) as f64,
+            );
+            let slope = |o: f64, side: usize, (a, b): (isize, isize)| -> f64 {
+                match k_at(a, b) {
+                    LIQUID => (pc[cells.at(a, b).unwrap_or(own)] - p0) * o.abs(),
+                    AIR => -p0 * o.abs() / thetas[k][side],
+                    _ => 0.0,
+                }
+            };
+            let sx = if ox < 0.0 {
+                slope(ox, 0, (ci - 1, cj))
+            } else {
+                slope(ox, 1, (ci + 1, cj))
+            };
+            let sy = if oy < 0.0 {
+                slope(oy, 2, (ci, cj - 1))
+            } else {
+                slope(oy, 3, (ci, cj + 1))
+            };
+            let s = p0 + sx + sy;
+            *out = s.max(0.0) as Real;
+        }
+        iterations
+    }
+
+    /// Bytes held.
+    pub fn bytes(&self) -> usize {
+        let f64s = self
+            .u
+            .iter()
+            .chain(&self.v)
+            .map(Vec::capacity)
+            .sum::<usize>()
+            + [
+                &self.b,
+                &self.p,
+                &self.r,
+                &self.z,
+                &self.d,
+                &self.q,
+                &self.diag,
+                &self.precon,
+                &self.last,
+            ]
+            .iter()
+            .map(|a| a.capacity())
+            .sum::<usize>()
+            + self.du.capacity()
+            + self.dv.capacity();
+        8 * f64s
+            + self.kind.capacity()
+            + 4 * (self.unknown.capacity() + self.cells.capacity())
+            + 16 * self.neighbours.capacity()
+            + 16 * self.extent.capacity()
+            + 32 * self.theta.capacity()
+            + self.du_valid.capacity()
+            + self.dv_valid.capacity()
+    }
+}
+
+/// Conjugate gradients preconditioned by MIC(0) on A p = b (A given by each
+/// unknown's `neighbours` and `diag`), from the `p` given, to
+/// [`TOLERANCE`] or [`MAX_ITERATIONS`], with scratch r, z, d, q and the
+/// factor. Returns
+/// the iterations.
+fn conjugate_gradients(
+    nb: &[[u32; 4]],
+    diag: &[f64],
+    b: &[f64],
+    p: &mut [f64],
+    [r, z, d, q, precon]: [&mut Vec<f64>; 5],
+) -> u32 {
+    let apply = |s: &[f64], out: &mut [f64]| {
+        for (k, (o, nb)) in out.iter_mut().zip(nb).enumerate() {
+            let mut a = diag[k] * s[k];
+            for &u in nb {
+                if u != u32::MAX {
+                    a -= s[u as usize];
+                }
+            }
+            *o = a;
+        }
+    };
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    // The modified incomplete Cholesky factor MIC(0) (Bridson 2015, §5.3,
+    // τ = 0.97, σ = 0.25), over the unknowns in cell order (left and down
+    // neighbours come first). A cell walled in on four sides has diagonal 0
+    // and no equation (its right-hand side is 0).
+    const TAU: f64 = 0.97;
+    const SIGMA: f64 = 0.25;
+    let has = |u: u32| u != u32::MAX;
+    precon.clear();
+    precon.resize(p.len(), 0.0);
+    for k in 0..p.len() {
+        if diag[k] == 0.0 {
+            continue;
+        }
+        let [l, _, dn, _] = nb[k];
+        let mut e = diag[k];
+        if has(l) {
+            let pl = precon[l as usize];
+            e -= pl * pl * (1.0 + if has(nb[l as usize][3]) { TAU } else { 0.0 });
+        }
+        if has(dn) {
+            let pd = precon[dn as usize];
+            e -= pd * pd * (1.0 + if has(nb[dn as usize][1]) { TAU } else { 0.0 });
+        }
+        if e < SIGMA * diag[k] {
+            e = diag[k];
+        }
+        precon[k] = 1.0 / e.sqrt();
+    }
+    let precondition = |r: &[f64], z: &mut [f64]| {
+        // Forward: L q = r (into z), then backward: Lᵀ z = q.
+        for k in 0..r.len() {
+            let [l, _, dn, _] = nb[k];
+            let mut t = r[k];
+            if has(l) {
+                t += precon[l as usize] * z[l as usize];
+            }
+            if has(dn) {
+                t += precon[dn as usize] * z[dn as usize];
+            }
+            z[k] = t * precon[k];
+        }
+        for k in (0..r.len()).rev() {
+            let [_, rt, _, up] = nb[k];
+            let mut t = z[k];
+            if has(rt) {
+                t += precon[k] * z[rt as usize];
+            }
+            if has(up) {
+                t += precon[k] * z[up as usize];
+            }
+            z[k] = t * precon[k];
+        }
+    };
+    apply(p, q);
+    for ((r, &b), &q) in r.iter_mut().zip(b).zip(q.iter()) {
+        *r = b - q;
+    }
+    let stop = TOLERANCE * dot(b, b).sqrt();
+    let mut iterations = 0;
+    if dot(r, r).sqrt() <= stop {
+        return 0;
+    }
+    precondition(r, z);
+    d.copy_from_slice(z);
+    let mut rz = dot(r, z);
+    while iterations < MAX_ITERATIONS {
+        apply(d, q);
+        let dq = dot(d, q);
+        if dq <= 0.0 || rz <= 0.0 {
+            break;
+        }
+        let alpha = rz / dq;
+        for k in 0..p.len() {
+            p[k] += alpha * d[k];
+            r[k] -= alpha * q[k];
+        }
+        iterations += 1;
+        if dot(r, r).sqrt() <= stop {
+            break;
+        }
+        precondition(r, z);
+        let rz1 = dot(r, z);
+        let beta = rz1 / rz;
+        rz = rz1;
+        for (d, &z) in d.iter_mut().zip(z.iter()) {
+            *d = z + beta * *d;
+        }
+    }
+    iterations
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A tank of liquid at rest whose velocities have just taken a substep
+    /// of gravity, v* = −g dt: the projection's pressure is hydrostatic,
+    /// ρ₀ g (H − y), and it takes the fall back out, v = 0.
+    #[test]
+    fn a_tank_at_rest_gets_hydrostatic_pressure_and_stays_at_rest() {
+        let (dx, w, h, g, dt, rho0): (Real, Real, Real, Real, Real, Real) =
+            (0.01, 0.4, 0.6, 9.81, 1.0 / 120.0, 1000.0);
+        let mut x = Vec::new();
+        for j in 0..(h / dx).round() as usize {
+            for i in 0..(w / dx).round() as usize {
+                x.push(Vec2::new((i as Real + 0.5) * dx, (j as Real + 0.5) * dx));
+            }
+        }
+        // Walls: three layers below the floor and beside the sides.
+        let mut bx = Vec::new();
+        for l in 0..3 {
+            let o = (l as Real + 0.5) * dx;
+            for i in 0..((w + 0.06) / dx).round() as usize {
+                bx.push(Vec2::new(-0.03 + (i as Real + 0.5) * dx, -o));
+            }
+            for j in 0..((h + 0.2) / dx).round() as usize {
+                let y = (j as Real + 0.5) * dx;
+                bx.push(Vec2::new(-o, y));
+                bx.push(Vec2::new(w + o, y));
+            }
+        }
+        let bv = vec![Vec2::ZERO; bx.len()];
+        // The surface at a cell face, and a quarter and half a cell into
+        // one: the ghost-fluid condition puts it half a spacing above the
+        // top particles in every case.
+        for shift in [0.0, 0.25, 0.5] {
+            let mut c = CoarseProjection::default();
+            let mut p = Vec::new();
+            let lo = Vec2::new(-0.1, -0.1 - shift * 2.0 * dx);
+            let domain = (lo, Vec2::new(w + 0.1, h + 0.3));
+            let mut v = vec![Vec2::new(0.0, -g * dt); x.len()];
+            let it = c.project(&x, &mut v, &bx, &bv, rho0, dt, dx, domain, &mut p);
+            let worst = x
+                .iter()
+                .zip(&p)
+                .map(|(q, &pi)| (pi - rho0 * g * (h - q.y)).abs() / (rho0 * g * h))
+                .fold(0.0, Real::max);
+            assert!(
+                worst < 0.01,
+                "shift {shift}: pressure off by {worst} of ρ₀gH ({it} iterations)"
+            );
+            let fastest = v.iter().map(|v| v.length()).fold(0.0, Real::max);
+            assert!(
+                fastest < 1e-3 * g * dt,
+                "shift {shift}: fastest particle {fastest} m/s after"
+            );
+            // The next projection starts from this pressure and has little
+            // left to do.
+            let mut v = vec![Vec2::new(0.0, -g * dt); x.len()];
+            let again = c.project(&x, &mut v, &bx, &bv, rho0, dt, dx, domain, &mut p);
+            assert!(
+                again < it / 4,
+                "{again} iterations from the last pressure, {it} from 0"
+            );
+        }
+    }
+
+    /// Nothing to project: no particles, or particles at NaN.
+    #[test]
+    fn no_liquid_or_nan_positions_change_nothing() {
+        let mut c = CoarseProjection::default();
+        let mut p = vec![1.0];
+        let domain = (Vec2::ZERO, Vec2::ONE);
+        assert_eq!(
+            c.project(&[], &mut [], &[], &[], 1000.0, 0.01, 0.01, domain, &mut p),
+            0
+        );
+        assert!(p.is_empty());
+        let x = [Vec2::new(Real::NAN, 0.5)];
+        let mut v = [Vec2::new(0.0, -0.1)];
+        c.project(&x, &mut v, &[], &[], 1000.0, 0.01, 0.01, domain, &mut p);
+        assert_eq!(v[0], Vec2::new(0.0, -0.1));
+        assert_eq!(p, vec![0.0]);
+    }
+}
