@@ -188,10 +188,12 @@ const base = JSON.parse(readFileSync(join(REPO, 'scenes', 'bench-dam-break.json'
   solver: Record<string, unknown>;
 };
 
-function rill(method: string, n: number): Runner {
+/** rill's world on the bench scene at `n` particles, with `solver` fields
+ * beyond `method` (e.g. PBF's `coarse_projection`). */
+function rill(method: string, n: number, solver: Record<string, unknown> = {}): Runner {
   const scene = structuredClone(base);
   scene.fluid.spacing = Math.sqrt(3.2 / n);
-  scene.solver = { method };
+  scene.solver = { ...solver, method };
   const w = engine.createWorld(JSON.stringify(scene));
   return {
     count: w.count,
@@ -292,6 +294,7 @@ for (let rep = 0; rep < repeats; rep++) {
   for (const n of particles) {
     const s = Math.sqrt(3.2 / n);
     rows.push(measure('rill-wasm', 'pbf', rill('pbf', n), s));
+    rows.push(measure('rill-wasm', 'pbf+projection', rill('pbf', n, { coarse_projection: true }), s));
     for (const it of [1, 5, 8]) rows.push(measure(`liquidfun-wasm ${lfVersion}`, String(it), liquidfun(it, n), s));
     if (n <= 10000) rows.push(measure('rill-wasm', 'dfsph', rill('dfsph', n), s));
   }
@@ -299,7 +302,7 @@ for (let rep = 0; rep < repeats; rep++) {
 const header =
   '# rill (WebAssembly, this build) and liquidfun-wasm on the LiquidFun testbed dam break in Node, one thread, ' +
   `${FRAMES} frames of 1/60 s, runs alternating; written by web/scripts/bench-peers.ts on ${new Date().toISOString()}. ` +
-  'iterations: the solver for rill, particle iterations for LiquidFun. front: surge front from the left wall, m.';
+  'iterations: the solver for rill (pbf+projection: PBF with solver.coarse_projection), particle iterations for LiquidFun. front: surge front from the left wall, m.';
 const lines = [
   header,
   'engine,iterations,particles,median_ms_per_frame,compression,max_speed_m_per_s,front_0_5s_m,front_1_0s_m,outside_box',
