@@ -207,8 +207,8 @@ impl CoarseProjection {
         // Position in cell units from the grid's corner.
         let local = |p: Vec2| ((p.x - base.x) * inv, (p.y - base.y) * inv);
         let cells = Lattice { w: nx, h: ny };
-        let cell_of = |p: Vec2| {
-            let (gx, gy) = local(p);
+        // The cell at local coordinates (none outside, or at NaN).
+        let cell_at = |(gx, gy): (Real, Real)| {
             if gx.is_finite() && gy.is_finite() {
                 cells.at(gx.floor() as isize, gy.floor() as isize)
             } else {
@@ -222,16 +222,16 @@ impl CoarseProjection {
         self.extent.clear();
         self.extent.resize(nx * ny, [Real::NEG_INFINITY; 4]);
         for &p in x {
-            if let Some(c) = cell_of(p) {
+            let (gx, gy) = local(p);
+            if let Some(c) = cell_at((gx, gy)) {
                 self.kind[c] = LIQUID;
-                let (gx, gy) = local(p);
                 let (ox, oy) = (gx - ((c % nx) as Real + 0.5), gy - ((c / nx) as Real + 0.5));
                 let e = &mut self.extent[c];
                 *e = [e[0].max(-ox), e[1].max(ox), e[2].max(-oy), e[3].max(oy)];
             }
         }
         for &p in bx {
-            if let Some(c) = cell_of(p) {
+            if let Some(c) = cell_at(local(p)) {
                 if self.kind[c] == AIR {
                     self.kind[c] = SOLID;
                 }
@@ -397,16 +397,29 @@ impl CoarseProjection {
         let (unknown, thetas) = (&self.unknown, &self.theta);
         let surface =
             |c: Option<usize>, side: usize| c.map_or(1.0, |c| thetas[unknown[c] as usize][side]);
-        let change = |a: u8, b: u8, wall: f64, own: f64, dp: f64, th: f64| {
-            if a != LIQUID && b != LIQUID {
+        // The change of the face between cells `lo` and `hi` (left and
+        // right, or below and above), whose sides towards each other are
+        // `lo_side` and `hi_side`, with wall velocity `wall` and splatted
+        // velocity `own`; and whether it has one (a liquid cell beside it).
+        let change = |lo: (isize, isize),
+                      hi: (isize, isize),
+                      (lo_side, hi_side): (usize, usize),
+                      wall: f64,
+                      own: f64| {
+            let (a, b) = (k_at(lo.0, lo.1), k_at(hi.0, hi.1));
+            let dp = p_at(hi.0, hi.1) - p_at(lo.0, lo.1);
+            let du = if a != LIQUID && b != LIQUID {
                 0.0
             } else if a == SOLID || b == SOLID {
                 wall - own
-            } else if a == AIR || b == AIR {
-                g * dp / th
+            } else if a == AIR {
+                g * dp / surface(cells.at(hi.0, hi.1), hi_side)
+            } else if b == AIR {
+                g * dp / surface(cells.at(lo.0, lo.1), lo_side)
             } else {
                 g * dp
-            }
+            };
+            (du, a == LIQUID || b == LIQUID)
         };
         self.du.clear();
         self.du.resize(uf.w * uf.h, 0.0);
@@ -415,18 +428,7 @@ impl CoarseProjection {
         for j in 0..ny as isize {
             for i in 0..=nx as isize {
                 let f = j as usize * uf.w + i as usize;
-                let dp = p_at(i, j) - p_at(i - 1, j);
-                let (a, b) = (k_at(i - 1, j), k_at(i, j));
-                // The liquid side's θ: its right side (1) or the other's left (0).
-                let th = if a == LIQUID && b == AIR {
-                    surface(cells.at(i - 1, j), 1)
-                } else if b == LIQUID && a == AIR {
-                    surface(cells.at(i, j), 0)
-                } else {
-                    1.0
-                };
-                self.du[f] = change(a, b, su[f], u[f], dp, th);
-                self.du_valid[f] = a == LIQUID || b == LIQUID;
+                (self.du[f], self.du_valid[f]) = change((i - 1, j), (i, j), (1, 0), su[f], u[f]);
             }
         }
         self.dv.clear();
@@ -436,22 +438,12 @@ impl CoarseProjection {
         for j in 0..=ny as isize {
             for i in 0..nx as isize {
                 let f = j as usize * vf.w + i as usize;
-                let dp = p_at(i, j) - p_at(i, j - 1);
-                let (a, b) = (k_at(i, j - 1), k_at(i, j));
-                let th = if a == LIQUID && b == AIR {
-                    surface(cells.at(i, j - 1), 3)
-                } else if b == LIQUID && a == AIR {
-                    surface(cells.at(i, j), 2)
-                } else {
-                    1.0
-                };
-                self.dv[f] = change(a, b, sv[f], vv[f], dp, th);
-                self.dv_valid[f] = a == LIQUID || b == LIQUID;
+                (self.dv[f], self.dv_valid[f]) = change((i, j - 1), (i, j), (3, 2), sv[f], vv[f]);
             }
         }
         for ((&p, vel), out) in x.iter().zip(v.iter_mut()).zip(pressure.iter_mut()) {
             let (gx, gy) = local(p);
-            let Some(own) = cell_of(p) else {
+            let Some(own) = cell_at((gx, gy)) else {
                 continue;
             };
             vel.x += uf.sample(&self.du, &self.du_valid, gx, gy - 0.5) as Real;
@@ -472,7 +464,7 @@ impl CoarseProjection {
             );
             let slope = |o: f64, side: usize, (a, b): (isize, isize)| -> f64 {
                 match k_at(a, b) {
-                    LIQUID => (pc[cells.at(a, b).unwrap_or(own)] - p0) * o.abs(),
+                    LIQUID => (p_at(a, b) - p0) * o.abs(),
                     AIR => -p0 * o.abs() / thetas[k][side],
                     _ => 0.0,
                 }

@@ -130,10 +130,8 @@ pub struct Pbf {
     /// The coarse projection (`solver.coarse_projection`).
     coarse: CoarseProjection,
     /// Its pressure at each particle, Pa (part of the readout; follows the
-    /// particles when they are sorted).
+    /// particles when they are sorted; empty while not projecting).
     coarse_p: Vec<Real>,
-    /// Conjugate-gradient iterations of the last projection.
-    pub projection_iterations: u32,
     /// Did the last substep project (`solver.coarse_projection`, and no
     /// rigid bodies)? Until one has, the depth limit holds.
     projecting: bool,
@@ -518,7 +516,11 @@ impl PressureSolver for Pbf {
     }
 
     fn per_particle(&mut self) -> Vec<&mut Vec<Real>> {
-        vec![&mut self.lambda_sum, &mut self.coarse_p]
+        if self.projecting {
+            vec![&mut self.lambda_sum, &mut self.coarse_p]
+        } else {
+            vec![&mut self.lambda_sum]
+        }
     }
 
     /// The substep is `frame_dt / substeps`, or shorter where one of two
@@ -562,19 +564,18 @@ impl PressureSolver for Pbf {
     /// Stage 5, with `solver.coarse_projection`: the predicted velocities
     /// v* projected on the coarse grid (`super::coarse`), before x* =
     /// x + dt v*. Returns 0: the frame's iteration counts are the Jacobi
-    /// iterations' (`Pbf::projection_iterations` has the last projection's).
+    /// iterations', not the projection's conjugate gradients.
     fn correct_density(&mut self, sim: &mut StepContext, dt: Real) -> u32 {
         let p = sim.params;
-        self.coarse_p.resize(sim.len(), 0.0);
         // Not with rigid bodies: the projection's pressure does not act on
         // them (a box of 500 kg/m³ went under), so there the Jacobi
         // iteration carries all of it, under the depth limit.
         self.projecting = p.pbf_coarse && !sim.coupling.is_active();
         if !self.projecting {
-            self.coarse_p.fill(0.0);
+            self.coarse_p.clear();
             return 0;
         }
-        self.projection_iterations = self.coarse.project(
+        self.coarse.project(
             &sim.fluid.x,
             &mut sim.fluid.v,
             &sim.boundary.x,
@@ -689,9 +690,13 @@ impl PressureSolver for Pbf {
     fn readout(&mut self, sim: &mut StepContext, dt: Real) {
         let scale = -1.0 / (sim.params.rest_density * sim.fluid.mass * dt * dt);
         let (l, rho, pc) = (&self.lambda_sum, &sim.fluid.rho, &self.coarse_p);
-        relax_pressure_readout(&mut sim.fluid.p, dt, |i| {
-            l[i] * rho[i] * rho[i] * scale + pc[i]
-        });
+        if pc.is_empty() {
+            relax_pressure_readout(&mut sim.fluid.p, dt, |i| l[i] * rho[i] * rho[i] * scale);
+        } else {
+            relax_pressure_readout(&mut sim.fluid.p, dt, |i| {
+                l[i] * rho[i] * rho[i] * scale + pc[i]
+            });
+        }
     }
 
     fn bytes(&self) -> usize {
