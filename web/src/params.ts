@@ -369,11 +369,11 @@ export const PARAMS: ParamSpecs = {
       { value: 'dfsph', label: 'Accurate: DFSPH (divergence-free)' },
       { value: 'wcsph', label: 'Textbook: WCSPH (weakly compressible)' },
     ],
-    // DFSPH, until PBF holds the app's fine resolutions: PBF runs the app's
-    // pour 5–12× faster (bench/web-pour.csv), but at 2 substeps × 4
-    // iterations a tank of 4,000 particles (dx 5.5 mm, 29 layers deep)
-    // boils at rest (4.8 m/s; DFSPH 0.08 m/s; see README, Benchmarks).
-    default: 'dfsph',
+    // PBF with the coarse projection (scene.ts): it holds the app's deep
+    // tanks at rest (a 71-layer tank at 1.2e-5 m/s; DFSPH 1.6e-3), drains as
+    // Torricelli's law says, keeps a pour's volume, and is the faster solver
+    // (README, Benchmarks: bench/web-pour.csv).
+    default: 'pbf',
   },
   view: {
     id: 'view',

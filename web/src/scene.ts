@@ -34,7 +34,7 @@ import { pourTotal } from './physics/theory';
 export interface SceneJson {
   name: string;
   fluid: { spacing: number; viscosity: number };
-  solver: { method: string; sound_speed?: number };
+  solver: { method: string; sound_speed?: number; coarse_projection?: boolean };
   gravity: [number, number];
   frame_dt: number;
   containers: {
@@ -269,7 +269,14 @@ export function sceneJson(p: Params): SceneJson {
     fluid: { spacing: l.spacing, viscosity: p.viscosity },
     // PBF has no equation of state: the engine takes its artificial
     // viscosity's signal speed from the flow itself (crates/rill/src/params.rs).
-    solver: p.solver === 'pbf' ? { method: p.solver } : { method: p.solver, sound_speed: l.soundSpeed },
+    // It runs with the coarse projection, which holds the app's deep tanks
+    // at rest at 4 substeps per frame where the depth limit takes 14–20
+    // (README, "PBF's coarse projection"); with a rigid body in the tank the
+    // engine falls back to the depth limit.
+    solver:
+      p.solver === 'pbf'
+        ? { method: p.solver, coarse_projection: true }
+        : { method: p.solver, sound_speed: l.soundSpeed },
     gravity: [0, -g],
     frame_dt: tidy(FRAME_DT),
     containers: [

@@ -36,48 +36,70 @@ impl Emitter {
     }
 
     /// Advances by `dt` and adds the rows that are due. Returns particles added.
+    ///
+    /// A row is due every dx/speed seconds. A substep may be longer than
+    /// that (PBF's have no CFL limit: at 1/60 s, a jet of 0.5 m/s at dx =
+    /// 3.5 mm is due 2.4 rows per substep), so every due row is added, each
+    /// where it has travelled at the nozzle's speed since it was due: rows
+    /// dx apart along the jet, as a steady jet would be.
     pub fn advance(&mut self, sim: &mut Sim, dt: Real) -> usize {
         let dx = sim.params.spacing;
         let e = &self.def;
-        let left = e
+        let mut left = e
             .total
             .map_or(u64::MAX, |t| (t as u64).saturating_sub(self.emitted));
         if e.rate <= 0.0 || left == 0 {
             return 0;
         }
         let row_period = dx / e.speed;
-        self.since_row += dt;
-        let mut added = 0;
-        if self.since_row < row_period {
+        // The first row is due at the start of the first call.
+        self.since_row = if self.since_row.is_finite() {
+            self.since_row
+        } else {
+            row_period
+        } + dt;
+        let due = (self.since_row / row_period).floor();
+        if due < 1.0 {
             return 0;
         }
-        // At most one row per call: substeps are shorter than a row period
-        // (the CFL limit keeps motion per substep below a spacing).
-        self.since_row = if self.since_row.is_finite() {
-            self.since_row - row_period
-        } else {
-            0.0
-        };
-        self.since_row = self.since_row.min(row_period);
+        // Rows due this call, at most one substep's worth (dt/row_period,
+        // rounded up, and the first call's row at its start): a backlog is
+        // not poured later.
+        let rows = due.min((dt / row_period).ceil() + 1.0) as u32;
+        self.since_row -= due * row_period;
         let slots = (e.width / dx).floor().max(1.0) as u32;
-        let want = e.rate * row_period + self.carry;
-        let n = (want.floor() as u32)
-            .min(slots)
-            .min(left.min(u32::MAX as u64) as u32);
-        self.carry = (want - n as Real).min(slots as Real);
         let dir = Vec2::new(e.direction[0], e.direction[1]).normalized_or_zero();
         let across = dir.perp();
         let centre = Vec2::new(e.position[0], e.position[1]);
         let v = dir * e.speed;
-        for k in 0..n {
-            // n particles spread evenly over the width, symmetric about the
-            // centre, the same every row: a partial row makes straight
-            // streaks, not the staircase that rotating slots would draw.
-            // Their spacing width/n is at least dx since n ≤ slots.
-            let offset = ((k as Real + 0.5) / n as Real - 0.5) * e.width;
-            let p = centre + across * offset;
-            if place_ok(sim, p) && sim.fluid.push(p, v, sim.params.rest_density) {
-                added += 1;
+        let mut added = 0;
+        // Oldest row first, so that particle ids grow along the jet towards
+        // the nozzle, as with one row per substep.
+        for row in (0..rows).rev() {
+            let want = e.rate * row_period + self.carry;
+            let n = (want.floor() as u32)
+                .min(slots)
+                .min(left.min(u32::MAX as u64) as u32);
+            self.carry = (want - n as Real).min(slots as Real);
+            // How far this row has come since it was due (rows dx apart).
+            let along = dir * ((row as Real * row_period + self.since_row) * e.speed);
+            let mut row_added = 0;
+            for k in 0..n {
+                // n particles spread evenly over the width, symmetric about
+                // the centre, the same every row: a partial row makes
+                // straight streaks, not the staircase that rotating slots
+                // would draw. Their spacing width/n is at least dx since
+                // n ≤ slots.
+                let offset = ((k as Real + 0.5) / n as Real - 0.5) * e.width;
+                let p = centre + across * offset + along;
+                if place_ok(sim, p) && sim.fluid.push(p, v, sim.params.rest_density) {
+                    row_added += 1;
+                }
+            }
+            added += row_added;
+            left -= row_added as u64;
+            if left == 0 {
+                break;
             }
         }
         if added > 0 {

@@ -156,11 +156,16 @@ impl WallList {
         self.wet.clear();
         for b in 0..n_walls {
             let r = self.range(b);
-            if r.is_empty() {
+            let sum: Real = self.weight[r.clone()].iter().sum();
+            // A listed pair may have W = 0: r² < R² with r/h rounded up to
+            // 2 (the cubic spline's edge). A wall particle whose only fluid
+            // neighbours are such pairs stays dry: its weights 1/0 would be
+            // NaN, and they made a particle's velocity NaN in a corner.
+            if sum <= 0.0 {
+                self.weight[r].iter_mut().for_each(|w| *w = 0.0);
                 continue;
             }
             self.wet.push(b as u32);
-            let sum: Real = self.weight[r.clone()].iter().sum();
             let inv = 1.0 / sum;
             self.weight[r].iter_mut().for_each(|w| *w *= inv);
         }
@@ -569,4 +574,28 @@ fn candidates(
     l.len.push(n as u32);
     l.start.push((base + padded) as u32);
     n
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fluid particle whose pair with wall particle 0 has W = 0 (r/h
+    /// rounded to the cubic spline's edge) and with wall particle 1 W > 0.
+    #[test]
+    fn a_wall_particle_with_only_zero_weights_stays_dry_and_finite() {
+        let bl = NeighbourList {
+            start: vec![0, 4],
+            len: vec![2],
+            index: vec![0, 1, 0, 0],
+            gx: vec![0.0; 4],
+            gy: vec![0.0; 4],
+            w: vec![0.0, 0.5, 0.0, 0.0],
+        };
+        let mut wl = WallList::default();
+        wl.build(&bl, 3);
+        assert_eq!(wl.wet, vec![1]);
+        assert!(wl.weight.iter().all(|w| w.is_finite()), "{:?}", wl.weight);
+        assert_eq!(wl.weight[wl.range(1)], [1.0]);
+    }
 }

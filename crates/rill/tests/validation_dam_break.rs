@@ -197,17 +197,18 @@ fn pbf_coarse_projection_residual_column_matches_martin_and_moyce() {
 }
 
 /// PBF with `solver.coarse_projection`, against PBF's own front bounds.
-/// Not met: +21.8 % at T = 1.19 and +17.9 % at T = 1.63. Its front is
-/// nearly independent of the resolution (+20.4 % and +16.8 % at dx = a/50,
-/// +20.8 % and +17.2 % at a/100, the projection's build before the
-/// fractional faces), while DFSPH's runs further ahead as dx shrinks
-/// (+12.7 %, +15.4 %, +16.5 % at T = 1.19 for a/25, a/50, a/100): the
+/// Not met: +22.2 % at T = 1.19 and +18.3 % at T = 1.63 (+21.8 % and
+/// +17.9 % before the volume correction). Its front is nearly independent
+/// of the resolution (+20.4 % and +16.8 % at dx = a/50, +20.8 % and +17.2 %
+/// at a/100, the projection's build before the fractional faces), while
+/// DFSPH's runs further ahead as dx shrinks (+12.7 %, +15.4 %, +16.5 % at
+/// T = 1.19 for a/25, a/50, a/100): the
 /// experiment trails the inviscid flow these solvers converge to, and the
 /// projection dissipates least (3.9 % of the energy lost by t = 0.5 s,
 /// before the surge reaches the far wall, against DFSPH's 9.8 %; no loss is
 /// exact for an inviscid liquid). See README, "PBF's coarse projection".
 #[test]
-#[ignore = "not met: with the coarse projection PBF's front is +21.8 % at T = 1.19 and +17.9 % at T = 1.63 against its 16 % and 12 %; see README, PBF's coarse projection"]
+#[ignore = "not met: with the coarse projection PBF's front is +22.2 % at T = 1.19 and +18.3 % at T = 1.63 against its 16 % and 12 %; see README, PBF's coarse projection"]
 fn pbf_coarse_projection_front_within_pbfs_bounds() {
     let r = run_projected(SolverMethod::Pbf, true);
     check_front(&r, SolverMethod::Pbf, 0.16, 0.12);

@@ -79,8 +79,9 @@ fn pbf_draining_follows_torricelli() {
 }
 
 /// PBF with `solver.coarse_projection` (5 substeps, the force limit):
-/// fitted C_d 0.665, drain time to half the slot's width 6.3 % short of the
-/// law (1.500 s against 1.601 s). The slot is five of the projection's
+/// fitted C_d 0.667, drain time to half the slot's width 7.4 % short of the
+/// law (1.483 s against 1.601 s; 0.665 and 6.3 % before the projection's
+/// volume correction). The slot is five of the projection's
 /// cells wide with its edges in mid-cell. Before the cells' faces took
 /// their open fractions from the walls' particles, the grid's slot was a
 /// cell wider than the slot (C_d 0.758); with the faces beside the slot's

@@ -648,8 +648,11 @@ void describe('Liquid Pour Simulator', () => {
     assert.equal(await page.locator('#p-zeroG').isChecked(), false);
     // The URL: what differs from the defaults, and nothing of the old settings.
     const q = new URL(page.url()).searchParams;
-    assert.deepEqual([...q.keys()].sort(), ['maxParticles', 'pourRate', 'pourVolume']);
-    assert.deepEqual([q.get('maxParticles'), q.get('pourRate'), q.get('pourVolume')], ['25000', '150', '2.00']);
+    assert.deepEqual([...q.keys()].sort(), ['maxParticles', 'pourRate', 'pourVolume', 'solver']);
+    assert.deepEqual(
+      [q.get('maxParticles'), q.get('pourRate'), q.get('pourVolume'), q.get('solver')],
+      ['25000', '150', '2.00', 'dfsph'],
+    );
     // The world: dx = √(0.12 m² / 25,000), 2 L = 0.01 m² = 2,083 particles to pour.
     const l = await page.evaluate(() => window.rill?.layout());
     assert.ok(l !== undefined);
@@ -676,7 +679,7 @@ void describe('Liquid Pour Simulator', () => {
     assert.match(status, /[\d,]+ of 2,083 particles poured; the pour takes 13\.9 s of simulated time\.$/);
     const recorded = await text('worked-recorded');
     assert.ok(recorded.includes('cargo run --release -p rill-cli --example worked_example'), recorded);
-    for (const v of ['32.6 mm', '119 mm', '99 mm', '13.9 s', '180 mm', '33.3 mm']) assert.ok(recorded.includes(v), v);
+    for (const v of ['32.5 mm', '98 mm', '72 mm', '13.9 s', '180 mm', '33.3 mm']) assert.ok(recorded.includes(v), v);
     assert.match(await text('worked-seed'), /180 mm column over 300 × 200 mm would hold 10\.8 L/);
     // The second run: viscosity 0.05 keeps it the worked example; another
     // value does not.

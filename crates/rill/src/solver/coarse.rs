@@ -26,8 +26,9 @@
 //!    bilinear weights (the MAC layout: u on vertical faces, v on
 //!    horizontal ones); faces of solid cells take the wall particles'
 //!    velocities, splatted likewise;
-//! 3. the pressure: (dt/ρ₀) ∇²p = ∇·u* in the liquid cells, each face
-//!    weighted by its open fraction, p = 0 at the
+//! 3. the pressure: (dt/ρ₀) ∇²p = ∇·u* − d in the liquid cells, each face
+//!    weighted by its open fraction, d < 0 only in interior cells below
+//!    rest density (the volume correction, [`VOLUME_RELAXATION`]), p = 0 at the
 //!    free surface (half a spacing beyond the outermost particle of a
 //!    liquid cell next to air; the ghost-fluid condition),
 //!    ∂p/∂n from the wall velocity at solid faces; conjugate gradients
@@ -56,6 +57,25 @@ const TOLERANCE: f64 = 1e-4;
 /// cells (Bridson 2015, §5.4: a smaller θ makes the system ill-conditioned
 /// for a surface that barely reaches into the cell).
 const MIN_THETA: f64 = 0.1;
+
+/// The volume correction's relaxation β: an interior liquid cell whose
+/// particles' mean density ρ̄ is below ρ₀ (by more than
+/// [`VOLUME_TOLERANCE`]) asks the projection for ∇·u = −β (1 − ρ̄/ρ₀ −
+/// tolerance)/dt, a convergent flow that takes back that part of the
+/// deficit in one substep: a one-sided form of the density term of
+/// Kugelstadt, Longva, Thuerey & Bender (2021), "Implicit density
+/// projection for volume conserving liquids", IEEE TVCG 27(4). A
+/// divergence-free projection alone keeps a region's density where it is:
+/// where a splash has spread the particles out it forbids the flow that
+/// brings them together, and PBF's position solve only pushes apart (Λ ≤
+/// 0), so a pour swelled (`regression_pbf_projection_pour_swells.rs`).
+/// Interior: no air cell in the 3 × 3 block, since the SPH density is
+/// deficient next to a free surface. Over-dense cells are the Jacobi
+/// iteration's.
+const VOLUME_RELAXATION: f64 = 0.5;
+
+/// Density deficit (fraction of ρ₀) the volume correction leaves alone.
+const VOLUME_TOLERANCE: f64 = 0.01;
 
 /// Sub-cells per cell side of the solid mask that sets the faces' open
 /// fractions: half a particle spacing each at [`COARSE_CELL`] = 2, so a
@@ -175,6 +195,9 @@ pub struct CoarseProjection {
     unknown: Vec<u32>,
     cells: Vec<u32>,
     neighbours: Vec<[u32; 4]>,
+    /// Each cell's sum of its particles' densities, kg/m², and their count
+    /// (the volume correction).
+    density: Vec<(f64, u32)>,
     /// Each liquid cell's particle extent (see `project`), and each
     /// unknown's surface distance θ towards each side (1: no surface).
     extent: Vec<[Real; 4]>,
@@ -203,7 +226,8 @@ pub struct CoarseProjection {
 
 impl CoarseProjection {
     /// Projects the velocities `v` of the liquid particles at `x` (particle
-    /// spacing `spacing`) for a substep `dt`, with walls and bodies at `bx`
+    /// spacing `spacing`, SPH densities `rho` in kg/m², for the volume
+    /// correction) for a substep `dt`, with walls and bodies at `bx`
     /// moving at `bv`, on cells of side [`COARSE_CELL`]·`spacing` aligned
     /// to `domain.0`; writes each particle's
     /// pressure, Pa, into `pressure`. Returns the conjugate-gradient
@@ -213,6 +237,7 @@ impl CoarseProjection {
         &mut self,
         x: &[Vec2],
         v: &mut [Vec2],
+        rho: &[Real],
         bx: &[Vec2],
         bv: &[Vec2],
         rho0: Real,
@@ -221,6 +246,7 @@ impl CoarseProjection {
         domain: (Vec2, Vec2),
         pressure: &mut Vec<Real>,
     ) -> u32 {
+        debug_assert_eq!(rho.len(), x.len());
         let cell = COARSE_CELL * spacing;
         pressure.clear();
         pressure.resize(x.len(), 0.0);
@@ -263,9 +289,13 @@ impl CoarseProjection {
         // centre: (−min x, max x, −min y, max y), for the free surface.
         self.extent.clear();
         self.extent.resize(nx * ny, [Real::NEG_INFINITY; 4]);
-        for &p in x {
+        self.density.clear();
+        self.density.resize(nx * ny, (0.0, 0));
+        for (&p, &r) in x.iter().zip(rho) {
             let (gx, gy) = local(p);
             if let Some(c) = cell_at((gx, gy)) {
+                self.density[c].0 += r as f64;
+                self.density[c].1 += 1;
                 self.kind[c] = LIQUID;
                 let (ox, oy) = (gx - ((c % nx) as Real + 0.5), gy - ((c / nx) as Real + 0.5));
                 let e = &mut self.extent[c];
@@ -544,7 +574,18 @@ impl CoarseProjection {
         self.coupling.clear();
         for (k, &c) in self.cells.iter().enumerate() {
             let (i, j) = ((c as usize % nx) as isize, (c as usize / nx) as isize);
-            let flux = face_u(i + 1, j) - face_u(i, j) + face_v(i, j + 1) - face_v(i, j);
+            let mut flux = face_u(i + 1, j) - face_u(i, j) + face_v(i, j + 1) - face_v(i, j);
+            // The volume correction: an interior cell whose particles are
+            // below rest density asks for a convergent flow, ∇·u =
+            // −β (1 − ρ̄/ρ₀ − tolerance)/dt (see [`VOLUME_RELAXATION`]).
+            let (sum, count) = self.density[c as usize];
+            if count > 0 {
+                let deficit = 1.0 - sum / (count as f64 * rho0 as f64) - VOLUME_TOLERANCE;
+                let interior = || (-1..=1).all(|dj| (-1..=1).all(|di| k_at(i + di, j + dj) != AIR));
+                if deficit > 0.0 && interior() {
+                    flux += VOLUME_RELAXATION * deficit * cell as f64 / dt as f64;
+                }
+            }
             self.b[k] = scale * flux;
             let sides = [(i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)];
             let mut th = [1.0; 4];
@@ -745,6 +786,7 @@ impl CoarseProjection {
             + self.dv_valid.capacity()
             + self.walled.capacity()
             + 4 * (self.wall_d2.capacity() + self.liquid_d2.capacity())
+            + 16 * self.density.capacity()
     }
 }
 
@@ -872,6 +914,11 @@ fn conjugate_gradients(
 mod tests {
     use super::*;
 
+    /// Rest density for every particle of `x`, kg/m².
+    fn rest(x: &[Vec2]) -> Vec<Real> {
+        vec![1000.0; x.len()]
+    }
+
     /// A tank of liquid at rest whose velocities have just taken a substep
     /// of gravity, v* = −g dt: the projection's pressure is hydrostatic,
     /// ρ₀ g (H − y), and it takes the fall back out, v = 0.
@@ -916,6 +963,10 @@ mod tests {
             (0.01, 0.4, 0.6, 9.81, 1.0 / 120.0, 1000.0);
         let (x, bx) = tank(dx, w, h, 0.0, |_| true);
         let bv = vec![Vec2::ZERO; bx.len()];
+        let rho = rest(&x);
+        let project = |c: &mut CoarseProjection, v: &mut [Vec2], p: &mut Vec<Real>, domain| {
+            c.project(&x, v, &rho, &bx, &bv, rho0, dt, dx, domain, p)
+        };
         // The surface at a cell face, and a quarter and half a cell into
         // one: the ghost-fluid condition puts it half a spacing above the
         // top particles in every case.
@@ -925,7 +976,7 @@ mod tests {
             let lo = Vec2::new(-0.1, -0.1 - shift * 2.0 * dx);
             let domain = (lo, Vec2::new(w + 0.1, h + 0.3));
             let mut v = vec![Vec2::new(0.0, -g * dt); x.len()];
-            let it = c.project(&x, &mut v, &bx, &bv, rho0, dt, dx, domain, &mut p);
+            let it = project(&mut c, &mut v, &mut p, domain);
             let worst = x
                 .iter()
                 .zip(&p)
@@ -943,7 +994,7 @@ mod tests {
             // The next projection starts from this pressure and has little
             // left to do.
             let mut v = vec![Vec2::new(0.0, -g * dt); x.len()];
-            let again = c.project(&x, &mut v, &bx, &bv, rho0, dt, dx, domain, &mut p);
+            let again = project(&mut c, &mut v, &mut p, domain);
             assert!(
                 again < it / 4,
                 "{again} iterations from the last pressure, {it} from 0"
@@ -969,7 +1020,18 @@ mod tests {
         let mut p = Vec::new();
         let domain = (Vec2::new(-0.1, -0.1), Vec2::new(w + 0.1, h + 0.3));
         let mut v = vec![Vec2::new(0.0, -g * dt); x.len()];
-        c.project(&x, &mut v, &bx, &bv, rho0, dt, dx, domain, &mut p);
+        c.project(
+            &x,
+            &mut v,
+            &rest(&x),
+            &bx,
+            &bv,
+            rho0,
+            dt,
+            dx,
+            domain,
+            &mut p,
+        );
         let worst = x
             .iter()
             .zip(&p)
@@ -983,20 +1045,54 @@ mod tests {
         );
     }
 
+    /// A tank at rest whose particles are 10 % below rest density, gravity
+    /// off: the volume correction draws the liquid together (v points
+    /// inwards on average); at rest density nothing moves (the tests
+    /// above).
+    #[test]
+    fn an_expanded_liquid_is_drawn_together() {
+        let (dx, w, h, dt, rho0): (Real, Real, Real, Real, Real) =
+            (0.01, 0.4, 0.6, 1.0 / 120.0, 1000.0);
+        let (x, bx) = tank(dx, w, h, 0.0, |_| true);
+        let bv = vec![Vec2::ZERO; bx.len()];
+        let mut c = CoarseProjection::default();
+        let mut p = Vec::new();
+        let domain = (Vec2::new(-0.1, -0.1), Vec2::new(w + 0.1, h + 0.3));
+        let mut v = vec![Vec2::ZERO; x.len()];
+        let rho = vec![0.9 * rho0; x.len()];
+        c.project(&x, &mut v, &rho, &bx, &bv, rho0, dt, dx, domain, &mut p);
+        let centre = x.iter().fold(Vec2::ZERO, |a, &q| a + q) * (1.0 / x.len() as Real);
+        let inward: Real = x.iter().zip(&v).map(|(&q, &u)| -u.dot(q - centre)).sum();
+        assert!(inward > 0.0, "Σ −v·(x − centre) = {inward}");
+        // About ½·(10 % − 1 %)/dt of convergence over the interior: the
+        // liquid's top comes down, not up.
+        let top: Vec<_> = x
+            .iter()
+            .zip(&v)
+            .filter(|(q, _)| q.y > h - 0.1)
+            .map(|(_, u)| u.y)
+            .collect();
+        let mean = top.iter().sum::<Real>() / top.len() as Real;
+        assert!(
+            mean < 0.0,
+            "the top layers' mean vertical velocity {mean} m/s"
+        );
+    }
+
     /// Nothing to project: no particles, or particles at NaN.
     #[test]
     fn no_liquid_or_nan_positions_change_nothing() {
         let mut c = CoarseProjection::default();
         let mut p = vec![1.0];
         let domain = (Vec2::ZERO, Vec2::ONE);
-        assert_eq!(
-            c.project(&[], &mut [], &[], &[], 1000.0, 0.01, 0.01, domain, &mut p),
-            0
-        );
+        let mut project = |x: &[Vec2], v: &mut [Vec2], rho: &[Real], p: &mut Vec<Real>| {
+            c.project(x, v, rho, &[], &[], 1000.0, 0.01, 0.01, domain, p)
+        };
+        assert_eq!(project(&[], &mut [], &[], &mut p), 0);
         assert!(p.is_empty());
         let x = [Vec2::new(Real::NAN, 0.5)];
         let mut v = [Vec2::new(0.0, -0.1)];
-        c.project(&x, &mut v, &[], &[], 1000.0, 0.01, 0.01, domain, &mut p);
+        project(&x, &mut v, &[1000.0], &mut p);
         assert_eq!(v[0], Vec2::new(0.0, -0.1));
         assert_eq!(p, vec![0.0]);
     }

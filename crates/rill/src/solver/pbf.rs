@@ -132,8 +132,9 @@ pub struct Pbf {
     /// Its pressure at each particle, Pa (part of the readout; follows the
     /// particles when they are sorted; empty while not projecting).
     coarse_p: Vec<Real>,
-    /// Did the last substep project (`solver.coarse_projection`, and no
-    /// rigid bodies)? Until one has, the depth limit holds.
+    /// Do the substeps project (`solver.coarse_projection`, and no rigid
+    /// bodies)? Set at each neighbour search, before the first substep's
+    /// limits.
     projecting: bool,
 }
 
@@ -527,11 +528,14 @@ impl PressureSolver for Pbf {
     /// limits binds:
     /// - the force limit dt ≤ 0.25 √(h/|g|) of every solver
     ///   (`Sim::substep_length`), where each substep's fall g·dt² would be a
-    ///   large part of a spacing (fine resolutions);
+    ///   large part of a spacing (fine resolutions). The projection does
+    ///   not lift it: without it, Torricelli's draining at 2 substeps read
+    ///   C_d = 0.729 (0.665 with it; the bound is 0.55–0.70), though every
+    ///   tank at rest settled (README, "PBF's coarse projection");
     /// - the depth limit dt ≤ κ h/√(|g| D), κ = [`DEPTH_LIMIT`]·√iterations,
     ///   for a liquid D deep (`liquid_depth`, at the last search's positions),
-    ///   only where the last substep did not project (`coarse_projection`
-    ///   off, or rigid bodies in the scene).
+    ///   only where the substeps do not project (`coarse_projection` off, or
+    ///   rigid bodies in the scene).
     ///   ρ₀|g|D is the pressure at the floor, and √(|g|D) the speed of its
     ///   waves. With κ too large the Jacobi iteration does not hold a deep
     ///   column: the layers at the floor and walls boil, the bulk is
@@ -550,11 +554,18 @@ impl PressureSolver for Pbf {
         (dt, g)
     }
 
-    /// The liquid's depth for the depth limit, at the positions just
-    /// sorted (x*, or the start positions before the first substep, so
-    /// that the first substep is limited too).
+    /// Whether the coming substeps project, and without the projection the
+    /// liquid's depth for the depth limit, at the positions just sorted
+    /// (x*, or the start positions before the first substep, so that the
+    /// first substep is limited too).
     fn after_neighbours(&mut self, sim: &StepContext) {
-        self.depth = liquid_depth(sim, &mut self.cells);
+        // Not with rigid bodies: the projection's pressure does not act on
+        // them (a box of 500 kg/m³ went under), so there the Jacobi
+        // iteration carries all of it, under the depth limit.
+        self.projecting = sim.params.pbf_coarse && !sim.coupling.is_active();
+        if !self.projecting {
+            self.depth = liquid_depth(sim, &mut self.cells);
+        }
     }
 
     fn moves_positions(&self) -> bool {
@@ -567,10 +578,6 @@ impl PressureSolver for Pbf {
     /// iterations', not the projection's conjugate gradients.
     fn correct_density(&mut self, sim: &mut StepContext, dt: Real) -> u32 {
         let p = sim.params;
-        // Not with rigid bodies: the projection's pressure does not act on
-        // them (a box of 500 kg/m³ went under), so there the Jacobi
-        // iteration carries all of it, under the depth limit.
-        self.projecting = p.pbf_coarse && !sim.coupling.is_active();
         if !self.projecting {
             self.coarse_p.clear();
             return 0;
@@ -578,6 +585,7 @@ impl PressureSolver for Pbf {
         self.coarse.project(
             &sim.fluid.x,
             &mut sim.fluid.v,
+            &sim.fluid.rho,
             &sim.boundary.x,
             &sim.boundary.v,
             p.rest_density,
