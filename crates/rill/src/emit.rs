@@ -17,7 +17,7 @@ pub const MIN_GAP: Real = 0.75;
 #[derive(Clone, Debug)]
 pub struct Emitter {
     pub def: EmitterDef,
-    /// Seconds since the last row.
+    /// Seconds since the last row was due (infinite before the first).
     since_row: Real,
     /// Fractional particles carried to the next row.
     carry: Real,

@@ -291,11 +291,14 @@ impl CoarseProjection {
         self.extent.resize(nx * ny, [Real::NEG_INFINITY; 4]);
         self.density.clear();
         self.density.resize(nx * ny, (0.0, 0));
-        for (&p, &r) in x.iter().zip(rho) {
+        for (i, &p) in x.iter().enumerate() {
             let (gx, gy) = local(p);
             if let Some(c) = cell_at((gx, gy)) {
-                self.density[c].0 += r as f64;
-                self.density[c].1 += 1;
+                // A particle without a density marks its cell all the same.
+                if let Some(&r) = rho.get(i) {
+                    self.density[c].0 += r as f64;
+                    self.density[c].1 += 1;
+                }
                 self.kind[c] = LIQUID;
                 let (ox, oy) = (gx - ((c % nx) as Real + 0.5), gy - ((c / nx) as Real + 0.5));
                 let e = &mut self.extent[c];
