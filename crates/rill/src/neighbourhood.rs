@@ -25,7 +25,7 @@ use crate::grid::{Grid, RowRanges};
 use crate::kernel::{KernelKind, SmoothingKernel};
 use crate::math::{Real, Vec2};
 use crate::par::{self, Scatter};
-use crate::simd::{first_lanes, gather, gather2, hsum, indices, load, store, F4, LANES};
+use crate::simd::{first_lanes, gather, gather2, hsum, indices, load2, store, F4, LANES};
 
 pub(crate) use crate::simd::at;
 
@@ -192,8 +192,6 @@ pub const CHUNK: usize = 1024;
 struct ChunkLists {
     fluid: NeighbourList,
     boundary: NeighbourList,
-    /// Squared distances of the current particle's candidates.
-    r2: Vec<Real>,
 }
 
 /// What the walk sums for each particle besides its lists.
@@ -257,7 +255,7 @@ impl Neighbourhood {
             + self
                 .chunks
                 .iter()
-                .map(|c| c.fluid.bytes() + c.boundary.bytes() + c.r2.capacity() * 4)
+                .map(|c| c.fluid.bytes() + c.boundary.bytes())
                 .sum::<usize>()
     }
 
@@ -398,10 +396,9 @@ impl Neighbourhood {
 }
 
 /// Particle i's walk: appends its fluid and wall lists to `buf` and returns
-/// its sums. Candidates are written branch-free, each over the slot after
-/// the last accepted one, with the count advanced only for those within
-/// the support (about half the candidates of the 5×5 cells are, in no
-/// predictable order); then the kernel is evaluated four pairs at a time.
+/// its sums. The candidates within the support are found four at a time
+/// (`candidates`); then the kernel is evaluated four pairs at a time, at
+/// distances computed again from the gathered positions.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn walk<K: SmoothingKernel>(
@@ -421,18 +418,18 @@ fn walk<K: SmoothingKernel>(
     // Fluid neighbours.
     let fl = &mut buf.fluid;
     let f0 = fl.end();
-    let nf = candidates(&rows.fluid, x, xi, r2max, Some(i), fl, &mut buf.r2);
+    let nf = candidates(&rows.fluid, x, xi, r2max, Some(i), fl);
     let f1 = fl.end();
     let (mut wsum, mut sx, mut sy, mut sq) = (F4::ZERO, F4::ZERO, F4::ZERO, F4::ZERO);
     let mut e = f0;
     while e < f1 {
         let valid = first_lanes(f0 + nf - e.min(f0 + nf));
-        let r = load(&buf.r2, e - f0).sqrt();
-        let (w, f) = k.w_grad4(r);
-        let (w, f) = (w & valid, f & valid);
         let (xjx, xjy) = gather2(x, indices(&fl.index, e));
-        let gx = (xix - xjx) * f;
-        let gy = (xiy - xjy) * f;
+        let (dx, dy) = (xix - xjx, xiy - xjy);
+        let (w, f) = k.w_grad4((dx * dx + dy * dy).sqrt());
+        let (w, f) = (w & valid, f & valid);
+        let gx = dx * f;
+        let gy = dy * f;
         store(&mut fl.gx, e, gx);
         store(&mut fl.gy, e, gy);
         wsum += w;
@@ -445,19 +442,19 @@ fn walk<K: SmoothingKernel>(
     // Wall neighbours.
     let bl = &mut buf.boundary;
     let b0 = bl.end();
-    let nb = candidates(&rows.boundary, bx, xi, r2max, None, bl, &mut buf.r2);
+    let nb = candidates(&rows.boundary, bx, xi, r2max, None, bl);
     let b1 = bl.end();
     let (mut bsum, mut bsx, mut bsy) = (F4::ZERO, F4::ZERO, F4::ZERO);
     let mut e = b0;
     while e < b1 {
         let valid = first_lanes(b0 + nb - e.min(b0 + nb));
-        let r = load(&buf.r2, e - b0).sqrt();
-        let (w, f) = k.w_grad4(r);
-        let (w, f) = (w & valid, f & valid);
         let b = indices(&bl.index, e);
         let (xbx, xby) = gather2(bx, b);
-        let gx = (xix - xbx) * f;
-        let gy = (xiy - xby) * f;
+        let (dx, dy) = (xix - xbx, xiy - xby);
+        let (w, f) = k.w_grad4((dx * dx + dy * dy).sqrt());
+        let (w, f) = (w & valid, f & valid);
+        let gx = dx * f;
+        let gy = dy * f;
         store(&mut bl.gx, e, gx);
         store(&mut bl.gy, e, gy);
         store(&mut bl.w, e, w);
@@ -510,16 +507,39 @@ impl Rows {
     }
 }
 
+/// The lanes of each 4-bit mask in order, then lane 0 (`candidates`).
+const PACK: [[u32; LANES]; 16] = {
+    let mut t = [[0u32; LANES]; 16];
+    let mut m = 0;
+    while m < 16 {
+        let (mut l, mut k) = (0, 0);
+        while l < LANES {
+            if m & (1 << l) != 0 {
+                t[m][k] = l as u32;
+                k += 1;
+            }
+            l += 1;
+        }
+        m += 1;
+    }
+    t
+};
+
+/// The set bits of each 4-bit mask (a table: x86-64's baseline has no
+/// `popcnt`).
+const COUNT: [u8; 16] = [0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4];
+
+/// The mask of the first `n` lanes, n ≤ 4.
+const FIRST: [u32; LANES + 1] = [0b0000, 0b0001, 0b0011, 0b0111, 0b1111];
+
 /// Appends to `l` the points of `pts` within √`r2max` of `xi` (in the
 /// grid rows `rows`), leaving out `skip`, as a list entry: the indices,
-/// with their squared distances in `r2` (from 0) and room for the
-/// gradients, which the walk computes. Pads the entry to a multiple of
-/// [`LANES`] with the first neighbour's index (or `skip`'s, for the fluid).
-/// Returns the real count.
+/// with room for the gradients, which the walk computes. Pads the entry to
+/// a multiple of [`LANES`] with the first neighbour's index (or `skip`'s,
+/// for the fluid). Returns the real count.
 ///
-/// Candidates are written branch-free, each over the slot after the last
-/// accepted one, with the count advanced only for those within the support
-/// (about half of the 5×5 cells' candidates are, in no predictable order).
+/// About half of the 5×5 cells' candidates are within the support, in no
+/// predictable order, so the test is branch-free (below).
 #[inline(always)]
 fn candidates(
     rows: &RowRanges,
@@ -528,7 +548,6 @@ fn candidates(
     r2max: Real,
     skip: Option<usize>,
     l: &mut NeighbourList,
-    r2: &mut Vec<Real>,
 ) -> usize {
     let with_w = skip.is_none();
     let skip_i = skip.unwrap_or(usize::MAX);
@@ -545,20 +564,45 @@ fn candidates(
             l.w.resize(grow, 0.0);
         }
     }
-    if r2.len() < need {
-        r2.resize(2 * need, 0.0);
-    }
-    let (ci, cr) = (&mut l.index[base..base + need], &mut r2[..need]);
-    // n stays below `need`: it grows by at most one per candidate.
+    let ci = &mut l.index[base..base + need];
+    // Four candidates at a time: their squared distances in one vector, the
+    // accepted ones' lanes as a bit mask, their slots packed to the front
+    // of the group by a table and stored, four each time, over the slot
+    // after the last accepted one. The lanes compute the scalar
+    // expression, in the same order, so the lists are a pair-by-pair
+    // scan's; `walk` computes the distances of the accepted ones again
+    // from the positions it gathers (cheaper than storing them here).
+    let (px, py, r2v) = (F4::splat(xi.x), F4::splat(xi.y), F4::splat(r2max));
+    // n + LANES stays within `need`: n counts accepted candidates before
+    // the current group, which holds at least one of the `total`.
     let mut n = 0;
     for range in rows.iter() {
-        let s = range.start;
-        for (q, xj) in pts[range].iter().enumerate() {
-            let d = xi - *xj;
-            let d2 = d.length_squared();
-            ci[n] = (s + q) as u32;
-            cr[n] = d2;
-            n += ((d2 < r2max) & (s + q != skip_i)) as usize;
+        let (mut k, end) = (range.start, range.end);
+        while k < end {
+            let (qx, qy) = if k + LANES <= pts.len() {
+                load2(pts, k)
+            } else {
+                let q = |l: usize| pts.get(k + l).copied().unwrap_or(Vec2::ZERO);
+                let (a, b, c, d) = (q(0), q(1), q(2), q(3));
+                (F4::new([a.x, b.x, c.x, d.x]), F4::new([a.y, b.y, c.y, d.y]))
+            };
+            let (dx, dy) = (px - qx, py - qy);
+            let d2 = dx * dx + dy * dy;
+            let mut mask = d2.simd_lt(r2v).to_bitmask() & FIRST[(end - k).min(LANES)];
+            let skip_lane = skip_i.wrapping_sub(k);
+            if skip_lane < LANES {
+                mask &= !(1 << skip_lane);
+            }
+            let lanes = &PACK[mask as usize];
+            let k32 = k as u32;
+            ci[n..n + LANES].copy_from_slice(&[
+                k32 + lanes[0],
+                k32 + lanes[1],
+                k32 + lanes[2],
+                k32 + lanes[3],
+            ]);
+            n += COUNT[mask as usize] as usize;
+            k += LANES;
         }
     }
     let padded = n.div_ceil(LANES) * LANES;
@@ -567,10 +611,7 @@ fn candidates(
         None if n > 0 => ci[0],
         None => 0,
     };
-    for k in n..padded {
-        ci[k] = pad_index;
-        cr[k] = 0.0;
-    }
+    ci[n..padded].fill(pad_index);
     l.len.push(n as u32);
     l.start.push((base + padded) as u32);
     n
@@ -579,6 +620,86 @@ fn candidates(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Tiny deterministic generator for test data (xorshift), in [0, 1).
+    fn rng(seed: &mut u64) -> Real {
+        *seed ^= *seed << 13;
+        *seed ^= *seed >> 7;
+        *seed ^= *seed << 17;
+        (*seed >> 40) as Real / (1u64 << 24) as Real
+    }
+
+    /// The lists of random liquid and wall points against a brute-force
+    /// search: the same neighbours in ascending index order (the grid's
+    /// rows in order), gradients and densities as the scalar kernel gives
+    /// them, and zero gradients in the padding. Few wall points, and liquid
+    /// up to the grid's last cells, so the candidate scan's groups of four
+    /// run past the end of the arrays.
+    #[test]
+    fn lists_match_brute_force() {
+        use crate::kernel::{CubicSpline, SmoothingKernel};
+        let (support, mass) = (0.1, 0.01);
+        let (min, max) = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.6));
+        let mut seed = 0x9e3779b97f4a7c15u64;
+        let pt = |s: &mut u64| Vec2::new(rng(s), 0.6 * rng(s));
+        let raw: Vec<Vec2> = (0..700).map(|_| pt(&mut seed)).collect();
+        let raw_walls: Vec<Vec2> = (0..6).map(|_| pt(&mut seed)).collect();
+        let sorted = |pts: &[Vec2]| {
+            let mut g = Grid::for_radius(min, max, support, crate::grid::GRID_SPLIT);
+            g.sort(pts);
+            let s: Vec<Vec2> = g.order.iter().map(|&o| pts[o as usize]).collect();
+            (g, s)
+        };
+        let (grid, x) = sorted(&raw);
+        let (bgrid, bx) = sorted(&raw_walls);
+        let psi: Vec<Real> = (0..bx.len()).map(|b| 0.002 * (b + 1) as Real).collect();
+        let mut nb = Neighbourhood::new(grid);
+        let mut rho = vec![0.0; x.len()];
+        let kind = KernelKind::CubicSpline;
+        nb.build(kind, support, &x, mass, &bx, &bgrid, &psi, &mut rho);
+        let k = CubicSpline::new(support);
+        let near = |a: Vec2, b: Vec2| (a - b).length_squared() < support * support;
+        let close = |a: Real, b: Real, scale: Real| (a - b).abs() <= 1e-5 * scale;
+        let (mut pairs, mut wall_pairs) = (0, 0);
+        for (i, &xi) in x.iter().enumerate() {
+            let fluid: Vec<usize> = (0..x.len()).filter(|&j| j != i && near(xi, x[j])).collect();
+            let walls: Vec<usize> = (0..bx.len()).filter(|&b| near(xi, bx[b])).collect();
+            let listed: Vec<usize> = nb.fluid.of(i).map(|(j, _)| j).collect();
+            let listed_walls: Vec<usize> = nb.boundary.of(i).map(|(b, _)| b).collect();
+            assert_eq!(listed, fluid, "fluid neighbours of {i}");
+            assert_eq!(listed_walls, walls, "wall neighbours of {i}");
+            pairs += fluid.len();
+            wall_pairs += walls.len();
+            let g_scale = k.grad_factor(0.5 * support).abs() * support;
+            let mut density = mass * k.w(0.0);
+            for (j, g) in nb.fluid.of(i) {
+                let d = xi - x[j];
+                let want = k.grad(d, d.length());
+                assert!(close(g.x, want.x, g_scale) && close(g.y, want.y, g_scale));
+                density += mass * k.w(d.length());
+            }
+            for e in nb.boundary.range(i) {
+                let b = nb.boundary.index[e] as usize;
+                let d = xi - bx[b];
+                assert!(close(nb.boundary.w[e], k.w(d.length()), k.w(0.0)));
+                density += psi[b] * k.w(d.length());
+            }
+            assert!(close(rho[i], density, density), "density of {i}");
+            for l in [&nb.fluid, &nb.boundary] {
+                let (real, padded) = (l.range(i), l.padded(i));
+                assert_eq!(padded.len() % LANES, 0);
+                assert!(padded.len() - real.len() < LANES);
+                for e in real.end..padded.end {
+                    assert_eq!((l.gx[e], l.gy[e]), (0.0, 0.0), "padding of {i}");
+                }
+            }
+        }
+        // The test has teeth: enough pairs of both kinds.
+        assert!(
+            pairs > 10 * x.len() && wall_pairs > 20,
+            "{pairs} {wall_pairs}"
+        );
+    }
 
     /// A fluid particle whose pair with wall particle 0 has W = 0 (r/h
     /// rounded to the cubic spline's edge) and with wall particle 1 W > 0.

@@ -80,6 +80,38 @@ pub fn gather(s: &[f32], j: [usize; 4]) -> F4 {
     F4::new([at(s, j[0]), at(s, j[1]), at(s, j[2]), at(s, j[3])])
 }
 
+/// [x0, y0, x1, y1] and [x2, y2, x3, y3] as ([x0..x3], [y0..y3]).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn deinterleave(a: core::arch::x86_64::__m128, b: core::arch::x86_64::__m128) -> (F4, F4) {
+    use core::arch::x86_64::*;
+    // SAFETY: SSE is part of x86-64; `F4` is a 16-byte `__m128`.
+    unsafe {
+        let x = _mm_shuffle_ps::<0b10_00_10_00>(a, b);
+        let y = _mm_shuffle_ps::<0b11_01_11_01>(a, b);
+        (
+            core::mem::transmute::<__m128, F4>(x),
+            core::mem::transmute::<__m128, F4>(y),
+        )
+    }
+}
+
+/// [x0, y0, x1, y1] and [x2, y2, x3, y3] as ([x0..x3], [y0..y3]).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn deinterleave(a: core::arch::wasm32::v128, b: core::arch::wasm32::v128) -> (F4, F4) {
+    use core::arch::wasm32::*;
+    let x = i32x4_shuffle::<0, 2, 4, 6>(a, b);
+    let y = i32x4_shuffle::<1, 3, 5, 7>(a, b);
+    // SAFETY: `F4` is a 16-byte `v128` here.
+    unsafe {
+        (
+            core::mem::transmute::<v128, F4>(x),
+            core::mem::transmute::<v128, F4>(y),
+        )
+    }
+}
+
 /// The x and y components of four gathered 2D vectors (see [`at`]).
 ///
 /// Each `Vec2` is loaded whole (64 bits) and the four are deinterleaved
@@ -99,12 +131,7 @@ pub fn gather2(s: &[crate::math::Vec2], j: [usize; 4]) -> (F4, F4) {
             let l = |k: usize| _mm_loadl_epi64(p.add(k) as *const __m128i);
             let a = _mm_castsi128_ps(_mm_unpacklo_epi64(l(j[0]), l(j[1])));
             let b = _mm_castsi128_ps(_mm_unpacklo_epi64(l(j[2]), l(j[3])));
-            let x = _mm_shuffle_ps::<0b10_00_10_00>(a, b);
-            let y = _mm_shuffle_ps::<0b11_01_11_01>(a, b);
-            (
-                core::mem::transmute::<__m128, F4>(x),
-                core::mem::transmute::<__m128, F4>(y),
-            )
+            deinterleave(a, b)
         }
     }
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
@@ -116,12 +143,7 @@ pub fn gather2(s: &[crate::math::Vec2], j: [usize; 4]) -> (F4, F4) {
             let l = |k: usize| v128_load64_zero(p.add(k) as *const u64);
             let a = i64x2_shuffle::<0, 2>(l(j[0]), l(j[1]));
             let b = i64x2_shuffle::<0, 2>(l(j[2]), l(j[3]));
-            let x = i32x4_shuffle::<0, 2, 4, 6>(a, b);
-            let y = i32x4_shuffle::<1, 3, 5, 7>(a, b);
-            (
-                core::mem::transmute::<v128, F4>(x),
-                core::mem::transmute::<v128, F4>(y),
-            )
+            deinterleave(a, b)
         }
     }
     #[cfg(not(any(
@@ -134,6 +156,46 @@ pub fn gather2(s: &[crate::math::Vec2], j: [usize; 4]) -> (F4, F4) {
         let c = at(s, j[2]);
         let d = at(s, j[3]);
         (F4::new([a.x, b.x, c.x, d.x]), F4::new([a.y, b.y, c.y, d.y]))
+    }
+}
+
+/// The x and y components of the four consecutive points `s[k..k+4]`: two
+/// 128-bit loads and two shuffles (the candidate scan of the neighbour
+/// search reads the grid's rows this way).
+///
+/// Callers check `k + 4 <= s.len()`; debug builds check again.
+#[inline(always)]
+pub fn load2(s: &[crate::math::Vec2], k: usize) -> (F4, F4) {
+    debug_assert!(k + LANES <= s.len(), "load2 {k}+4 out of {}", s.len());
+    #[cfg(target_arch = "x86_64")]
+    {
+        use core::arch::x86_64::*;
+        // SAFETY: in bounds (above); `Vec2` is two `f32`s (`repr(C)`), so
+        // four of them are 32 contiguous bytes; the loads need no alignment.
+        unsafe {
+            let p = s.as_ptr().add(k) as *const f32;
+            deinterleave(_mm_loadu_ps(p), _mm_loadu_ps(p.add(4)))
+        }
+    }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        use core::arch::wasm32::*;
+        // SAFETY: as above.
+        unsafe {
+            let p = s.as_ptr().add(k) as *const v128;
+            deinterleave(v128_load(p), v128_load(p.add(1)))
+        }
+    }
+    #[cfg(not(any(
+        target_arch = "x86_64",
+        all(target_arch = "wasm32", target_feature = "simd128")
+    )))]
+    {
+        let q = &s[k..k + LANES];
+        (
+            F4::new([q[0].x, q[1].x, q[2].x, q[3].x]),
+            F4::new([q[0].y, q[1].y, q[2].y, q[3].y]),
+        )
     }
 }
 
