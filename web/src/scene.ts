@@ -270,7 +270,7 @@ export function sceneJson(p: Params): SceneJson {
     // PBF has no equation of state: the engine takes its artificial
     // viscosity's signal speed from the flow itself (crates/rill/src/params.rs).
     // It runs with the coarse projection, which holds the app's deep tanks
-    // at rest at 4 substeps per frame where the depth limit takes 14–20
+    // at rest at 3 substeps per frame where the depth limit takes 14–20
     // (README, "PBF's coarse projection"); with a rigid body in the tank the
     // engine falls back to the depth limit.
     solver:

@@ -33,6 +33,10 @@ pub struct Params {
     pub method: SolverMethod,
     pub eos: EquationOfState,
     pub cfl: Real,
+    /// The force limit's factor c in dt ≤ c √(h/|a|) (see
+    /// `Sim::stability_limit`): 0.25 for WCSPH and DFSPH, [`PBF_FORCE_LIMIT`]
+    /// for PBF.
+    pub force_limit: Real,
     pub max_dt: Real,
     pub density_tolerance: Real,
     pub divergence_tolerance: Real,
@@ -52,6 +56,16 @@ pub struct Params {
     /// PBF: the coarse grid projection before the position solve.
     pub pbf_coarse: bool,
 }
+
+/// PBF's force-limit factor c (dt ≤ c √(h/|g|)): a particle falls ½c²h,
+/// 0.06 h, in a substep. PBF's velocities come from its positions, so the
+/// limit guards only the explicit part of a substep, and its effect was
+/// measured where it binds (fine resolutions; README, "PBF's force
+/// limit"): Torricelli's draining with the projection read C_d 0.670 at c
+/// = 0.30 and 0.35 (0.667 at 0.25), 0.682 at 0.45, and 0.729 with no
+/// limit. At 0.35 the app's tank at 10,000 particles (dx 3.46 mm) takes 3
+/// substeps per frame instead of 4.
+pub const PBF_FORCE_LIMIT: Real = 0.35;
 
 impl Params {
     pub fn from_def(def: &SceneDef) -> Params {
@@ -121,6 +135,7 @@ impl Params {
                 SolverMethod::Wcsph => 0.25,
                 SolverMethod::Dfsph | SolverMethod::Pbf => 0.4,
             }),
+            force_limit: if pbf { PBF_FORCE_LIMIT } else { 0.25 },
             // PBF takes its own substep (`pbf_dt`).
             max_dt: if pbf { Real::INFINITY } else { s.max_dt },
             density_tolerance: s.density_tolerance,

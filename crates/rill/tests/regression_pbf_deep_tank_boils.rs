@@ -20,8 +20,9 @@
 //! compression under 0.5 % (the hydrostatic test's PBF bound at rest is
 //! 2.5 %); and the pressure within 2 % RMS of ρg(H − y) (the hydrostatic
 //! test's bound) over the particles more than 5 spacings from the walls and
-//! the surface. Measured: 4 substeps (the force limit), 1.2e-5 m/s over
-//! the last second, 0.000 % mean compression, pressure under 0.001 % RMS.
+//! the surface. Measured: 3 substeps (PBF's force limit), 1.07e-5 m/s
+//! over the last second, 0.000 % mean compression, pressure under 0.001 %
+//! RMS (at 4 substeps, under the other solvers' force limit, 1.2e-5 m/s).
 //!
 //! The width is a whole number of spacings so that the liquid's lattice
 //! meets both walls as it does at rest. In a 0.3 m tank (85.7 spacings)

@@ -73,8 +73,29 @@ fn front_errors(r: &Run) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The criterion, decided (issue 14): the front within 10 % of Martin &
+/// Moyce from T = 1.6 on (validation.md's bound) and within 15 % before.
+///
+/// Before T = 1.6 every solver runs ahead of the experiment, and further
+/// at finer resolution: WCSPH +11.4 % and DFSPH +12.7 % at T = 1.19 here
+/// (dx = a/25), +15.0 % and +16.8 % at a/50, DFSPH +16.5 % at a/100. A
+/// numerical error would shrink as dx does; this lead grows towards the
+/// inviscid flow the solvers converge to (an inviscid liquid loses no
+/// energy; by t = 0.5 s DFSPH has lost 9.8 %), which the experiment trails
+/// at early times, while its gate was still opening (validation.md: "SPH
+/// fronts tend to run ahead of the experiment early on"; other data sets
+/// differ from it by 5–7 %). So the early bound is looser, and nothing is
+/// tuned to the data. The WCSPH and DFSPH tests hold the early front to
+/// 14 %, tighter than the criterion; PBF has its own bounds
+/// (`pbf_dam_break_matches_martin_and_moyce`).
+const EARLY: f64 = 0.15;
+const LATE: f64 = 0.10;
+
+/// WCSPH and DFSPH: the criterion above, with the early bound held at
+/// 14 % (they measure +11.4 % and +12.7 %), and the residual column
+/// within validation.md's 0.05.
 fn check_against_martin_and_moyce(method: SolverMethod) {
-    check_against_martin_and_moyce_within(method, 0.14, 0.10, 0.05);
+    check_against_martin_and_moyce_within(method, 0.14, LATE, 0.05);
 }
 
 /// As [`check_against_martin_and_moyce`], with `early` and `late` the
@@ -214,27 +235,11 @@ fn pbf_coarse_projection_front_within_pbfs_bounds() {
     check_front(&r, SolverMethod::Pbf, 0.16, 0.12);
 }
 
+/// PBF against the decided criterion (above). Not met: +14.9 % at T =
+/// 1.19 is within the early 15 %, but +11.7 % at T = 1.63 and +10.8 % at
+/// T = 1.83 are beyond the late 10 %.
 #[test]
-#[ignore = "not met: PBF's front +14.9 % at T = 1.19 and +11.7 % at T = 1.63 against 14 % and 10 %; see issue 13's closing note"]
-fn pbf_front_and_column_within_the_other_solvers_bounds() {
-    check_against_martin_and_moyce(SolverMethod::Pbf);
-}
-
-/// The issue's full criterion: 10 % at every point up to T = 3. At T =
-/// 1.19–1.43 WCSPH runs up to 11.4 % and DFSPH up to 12.7 % ahead, and
-/// more so at finer resolution; kept as the target.
-#[test]
-#[ignore = "not met: front up to 11.4 % (WCSPH) and 12.7 % (DFSPH) ahead of Martin & Moyce for T < 1.6, further at finer resolution; see issue 2 closing note"]
-fn dam_break_front_within_ten_percent_everywhere() {
-    for method in [SolverMethod::Wcsph, SolverMethod::Dfsph] {
-        let r = run(method);
-        for (t, e) in front_errors(&r).into_iter().filter(|(t, _)| *t <= 3.0) {
-            assert!(
-                e.abs() <= 0.10,
-                "{}: front at T = {t}: {:+.1} %",
-                method.name(),
-                100.0 * e
-            );
-        }
-    }
+#[ignore = "not met: PBF's front +11.7 % at T = 1.63 and +10.8 % at T = 1.83 against the criterion's 10 % from T = 1.6 (+14.9 % at T = 1.19 is within its 15 %)"]
+fn pbf_front_and_column_within_the_criterion() {
+    check_against_martin_and_moyce_within(SolverMethod::Pbf, EARLY, LATE, 0.05);
 }

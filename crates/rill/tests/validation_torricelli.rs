@@ -78,10 +78,11 @@ fn pbf_draining_follows_torricelli() {
     check_torricelli(SolverMethod::Pbf, 0.10);
 }
 
-/// PBF with `solver.coarse_projection` (5 substeps, the force limit):
-/// fitted C_d 0.667, drain time to half the slot's width 7.4 % short of the
-/// law (1.483 s against 1.601 s; 0.665 and 6.3 % before the projection's
-/// volume correction). The slot is five of the projection's
+/// PBF with `solver.coarse_projection` (4 substeps, PBF's force limit):
+/// fitted C_d 0.670, drain time to half the slot's width 7.4 % short of the
+/// law (1.483 s against 1.601 s; at 5 substeps, under the other solvers'
+/// force limit, 0.667 and 7.4 %, and 0.665 and 6.3 % before the
+/// projection's volume correction). The slot is five of the projection's
 /// cells wide with its edges in mid-cell. Before the cells' faces took
 /// their open fractions from the walls' particles, the grid's slot was a
 /// cell wider than the slot (C_d 0.758); with the faces beside the slot's

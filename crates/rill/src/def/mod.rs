@@ -197,7 +197,7 @@ pub struct SolverDef {
     /// DFSPH: iteration cap of each solve. Default 100; range [1, 10000].
     pub max_iterations: u32,
     /// PBF: substeps per frame (`frame_dt`); more where the force limit
-    /// dt ≤ 0.25 √(h/|g|) binds (fine resolutions). Default 2; range [1, 20].
+    /// dt ≤ 0.35 √(h/|g|) binds (fine resolutions). Default 2; range [1, 20].
     pub substeps: u32,
     /// PBF: Jacobi iterations of the density constraint per substep.
     /// Default 4; range [1, 100].

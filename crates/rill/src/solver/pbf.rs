@@ -526,9 +526,10 @@ impl PressureSolver for Pbf {
 
     /// The substep is `frame_dt / substeps`, or shorter where one of two
     /// limits binds:
-    /// - the force limit dt ≤ 0.25 √(h/|g|) of every solver
-    ///   (`Sim::substep_length`), where each substep's fall g·dt² would be a
-    ///   large part of a spacing (fine resolutions). The projection does
+    /// - the force limit dt ≤ c √(h/|g|) of every solver
+    ///   (`Sim::substep_length`; PBF's c = `params::PBF_FORCE_LIMIT`, 0.35),
+    ///   where each substep's fall g·dt² would be a large part of a spacing
+    ///   (fine resolutions). The projection does
     ///   not lift it: without it, Torricelli's draining at 2 substeps read
     ///   C_d = 0.729 (0.665 with it; the bound is 0.55–0.70), though every
     ///   tank at rest settled (README, "PBF's coarse projection");
