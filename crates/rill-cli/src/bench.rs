@@ -88,6 +88,9 @@ fn median(v: &mut [f64]) -> f64 {
 }
 
 pub fn bench(a: BenchArgs) -> Result<(), CliError> {
+    for &t in &a.threads {
+        crate::check_threads(t)?;
+    }
     let base = load_scene(&a.scene)?;
     if base.blocks.len() != 1 {
         return Err(CliError::bad_input(format!(

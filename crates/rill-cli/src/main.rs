@@ -80,8 +80,25 @@ pub fn load_scene(path: &std::path::Path) -> Result<rill::SceneDef, CliError> {
         .map_err(|e| CliError::bad_input(format!("{}: {}: {}", path.display(), e.field, e.message)))
 }
 
-/// Runs `f` on a pool of `threads` threads (0 = all cores).
+/// Most worker threads `--threads` takes: more than any machine this runs
+/// on has cores; `--threads 20000` was accepted and stalled starting them.
+pub const MAX_THREADS: usize = 256;
+
+/// Refuses a thread count over [`MAX_THREADS`] (callers check before they
+/// write anything).
+pub fn check_threads(threads: usize) -> Result<(), CliError> {
+    if threads > MAX_THREADS {
+        return Err(CliError::bad_input(format!(
+            "--threads: {threads} is out of range [0, {MAX_THREADS}] (0: one per core)"
+        )));
+    }
+    Ok(())
+}
+
+/// Runs `f` on a pool of `threads` threads (0 = all cores, at most
+/// [`MAX_THREADS`]).
 pub fn with_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> Result<T, CliError> {
+    check_threads(threads)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -91,6 +91,7 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
 }
 
 pub fn run(a: RunArgs) -> Result<(), CliError> {
+    crate::check_threads(a.threads)?;
     let mut def = load_scene(&a.scene)?;
     if let Some(s) = &a.solver {
         def.solver.method = parse_solver(s)?;
@@ -106,7 +107,11 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
     let frames = (duration / def.frame_dt as f64).round().max(1.0) as u64;
     let file = std::fs::File::create(&a.out)
         .map_err(|e| CliError::io(format!("cannot write {}: {e}", a.out.display())))?;
-    let mut out = std::io::BufWriter::new(file);
+    // A row per frame, each written whole as it is done (a `LineWriter`
+    // writes up to its last newline): a run stopped or killed leaves a
+    // file of complete rows, the frames done so far. A buffered writer
+    // had written nothing of a long run, or ended the file mid-row.
+    let mut out = std::io::LineWriter::new(file);
     let io_err = |e: std::io::Error| CliError::io(format!("writing {}: {e}", a.out.display()));
     let body_header = crate::bodies_csv::header(world.bodies().len());
     writeln!(out, "{CSV_HEADER}{body_header}").map_err(io_err)?;

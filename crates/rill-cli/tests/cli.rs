@@ -108,11 +108,87 @@ fn bad_options_exit_with_2() {
     assert_eq!(o.status.code(), Some(2));
 }
 
+/// Regression: `--threads 20000` was accepted and stalled starting the
+/// threads. Refused before anything is written.
+#[test]
+fn too_many_threads_are_refused_before_any_output() {
+    let out = temp("threads.csv");
+    let _ = std::fs::remove_file(&out);
+    let o = rill()
+        .args([
+            "run",
+            &scene("dam-break.json"),
+            "--threads",
+            "20000",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--threads: 20000 is out of range [0, 256]"),
+        "{err}"
+    );
+    assert!(!out.exists(), "a refused run wrote {}", out.display());
+    let o = rill()
+        .args(["bench", "--threads", "1,999", "--particles", "1000"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+}
+
 #[test]
 fn help_documents_every_option() {
     let o = rill().args(["run", "--help"]).output().unwrap();
     let text = String::from_utf8_lossy(&o.stdout);
     for opt in ["--out", "--duration", "--solver", "--threads", "--quiet"] {
         assert!(text.contains(opt), "{opt} missing from help:\n{text}");
+    }
+}
+
+/// Regression: `rill run` buffered its CSV, so a run stopped with Ctrl-C
+/// left nothing, or a file cut off mid-row. Interrupted after a second and
+/// a half, the file now holds the header and every frame done, whole.
+#[cfg(unix)]
+#[test]
+fn an_interrupted_run_leaves_the_frames_done() {
+    let out = temp("interrupted.csv");
+    let mut child = rill()
+        .args([
+            "run",
+            &scene("dam-break.json"),
+            "--duration",
+            "3600",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&out)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let st = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    child.wait().unwrap();
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.ends_with('\n'), "the file ends mid-row");
+    let mut lines = text.lines();
+    let header = lines.next().expect("no header");
+    assert!(header.starts_with("time_s,substeps,"), "{header}");
+    let columns = header.split(',').count();
+    let rows: Vec<&str> = lines.collect();
+    assert!(!rows.is_empty(), "no frame written in 1.5 s");
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r.split(',').count(), columns, "row {k}: {r}");
+        let t: f64 = r.split(',').next().unwrap().parse().unwrap();
+        assert!(
+            (t - (k + 1) as f64 / 60.0).abs() < 1e-4,
+            "row {k} at t = {t}"
+        );
     }
 }

@@ -545,6 +545,24 @@ impl ContainerDef {
 
     /// Checks the container; `field` is its path, e.g. `containers[0]`.
     pub fn validate(&self, field: &str, dx: Real) -> Result<(), DefError> {
+        check_count(
+            &format!("{field}.outline"),
+            self.outline.len(),
+            MAX_OUTLINE_VERTICES,
+            "vertices",
+        )?;
+        check_count(
+            &format!("{field}.outlets"),
+            self.outlets.len(),
+            MAX_OUTLETS,
+            "outlets",
+        )?;
+        check_count(
+            &format!("{field}.probes"),
+            self.probes.len(),
+            MAX_PROBES,
+            "probes",
+        )?;
         self.validate_shape(field, dx)?;
         for (k, p) in self.outline.iter().enumerate() {
             for (a, &v) in p.iter().enumerate() {
@@ -776,6 +794,33 @@ impl Default for SceneDef {
     }
 }
 
+/// Most vertices of one container's outline. Its validation tests every
+/// pair of segments for crossings (O(n²)): at this cap that takes a few
+/// milliseconds; a 100,000-vertex outline hung `rill check`.
+pub const MAX_OUTLINE_VERTICES: usize = 1024;
+
+/// Most containers, blocks, nozzles in a scene, and outlets and probes in a
+/// container: far more than a scene needs, few enough that validating them
+/// (each block's particles are checked against the containers) stays
+/// bounded. A million blocks took minutes before the particle cap was seen.
+pub const MAX_CONTAINERS: usize = 64;
+/// See [`MAX_CONTAINERS`].
+pub const MAX_BLOCKS: usize = 1024;
+/// See [`MAX_CONTAINERS`].
+pub const MAX_EMITTERS: usize = 64;
+/// See [`MAX_CONTAINERS`].
+pub const MAX_OUTLETS: usize = 64;
+/// See [`MAX_CONTAINERS`].
+pub const MAX_PROBES: usize = 256;
+
+/// Refuses a list longer than `max`, before anything proportional to it runs.
+fn check_count(field: &str, n: usize, max: usize, what: &str) -> Result<(), DefError> {
+    if n > max {
+        return Err(err(field, format!("{n} {what}, at most {max}")));
+    }
+    Ok(())
+}
+
 /// Hard cap on particles: the largest world rill will allocate.
 pub const MAX_PARTICLES: u32 = 4_000_000;
 
@@ -924,6 +969,14 @@ impl SceneDef {
         if self.containers.is_empty() {
             return Err(err("containers", "at least one container is needed"));
         }
+        check_count(
+            "containers",
+            self.containers.len(),
+            MAX_CONTAINERS,
+            "containers",
+        )?;
+        check_count("blocks", self.blocks.len(), MAX_BLOCKS, "blocks")?;
+        check_count("emitters", self.emitters.len(), MAX_EMITTERS, "emitters")?;
         for (i, c) in self.containers.iter().enumerate() {
             c.validate(&format!("containers[{i}]"), f.spacing)?;
         }
@@ -948,6 +1001,33 @@ impl SceneDef {
                     "is thinner than one particle spacing",
                 ));
             }
+        }
+        // The particle cap before anything that visits the particles.
+        let n = self.initial_particles();
+        if n > MAX_PARTICLES as u64 {
+            return Err(err(
+                "blocks",
+                format!("would create {n} particles, more than {MAX_PARTICLES}"),
+            ));
+        }
+        // Overlapping blocks would put particles on the same lattice sites
+        // (ten copies of the dam-break block started with 8.4e6 J/m of
+        // kinetic energy in the first frame, against 4.9).
+        let tol = 1e-3 * f.spacing;
+        for (i, a) in self.blocks.iter().enumerate() {
+            for (j, b) in self.blocks.iter().enumerate().skip(i + 1) {
+                if (0..2).all(|k| a.min[k] < b.max[k] - tol && b.min[k] < a.max[k] - tol) {
+                    return Err(err(
+                        format!("blocks[{j}]"),
+                        format!(
+                            "overlaps blocks[{i}]: their particles would sit on the same sites; \
+                             make them meet edge to edge or use one block"
+                        ),
+                    ));
+                }
+            }
+        }
+        for (i, b) in self.blocks.iter().enumerate() {
             // Every particle must start inside a closed container and on the
             // fluid side of every wall segment near it.
             if let Some(p) = b
@@ -973,15 +1053,26 @@ impl SceneDef {
                     "is outside every closed container",
                 ));
             }
+            // The whole exit inside: a nozzle wider than its container was
+            // accepted and poured nothing (its rows were refused at the wall).
+            let across = Vec2::new(e.direction[0], e.direction[1])
+                .normalized_or_zero()
+                .perp()
+                * (0.5 * e.width);
+            if let Some(end) = [p - across, p + across]
+                .into_iter()
+                .find(|&q| !self.inside_some_container(q))
+            {
+                return Err(err(
+                    format!("{field}.width"),
+                    format!(
+                        "a {} m nozzle at ({}, {}) m reaches ({:.4}, {:.4}) m, outside every closed container",
+                        e.width, e.position[0], e.position[1], end.x, end.y
+                    ),
+                ));
+            }
         }
         body::validate_bodies(self)?;
-        let n = self.initial_particles();
-        if n > MAX_PARTICLES as u64 {
-            return Err(err(
-                "blocks",
-                format!("would create {n} particles, more than {MAX_PARTICLES}"),
-            ));
-        }
         if let Some(m) = self.max_particles {
             if !(1..=MAX_PARTICLES).contains(&m) {
                 return Err(err(
