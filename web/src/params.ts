@@ -618,7 +618,11 @@ export function parseNumber(spec: NumberSpec, text: string): Parsed<number> {
       message: `${spec.label}: "${t}" is not a number (${rangeText(spec)})`,
     };
   }
-  return checkNumber(spec, Number(t));
+  const r = checkNumber(spec, Number(t));
+  // Kept at the resolution it is shown and written at (`roundTo`), so that
+  // the URL written from it reads back the same state; checked again, since
+  // rounding could reach past a bound that is not on the resolution.
+  return r.ok ? checkNumber(spec, roundTo(spec, r.value)) : r;
 }
 
 export function parseChoice<T extends string>(spec: ChoiceSpec<T>, text: string): Parsed<T> {

@@ -1,6 +1,7 @@
 // Settings in the URL query string, so a view can be shared: only values
 // that differ from the defaults are written, every known key is read, and a
-// bad or unknown key is reported (and ignored) rather than guessed at.
+// bad or unknown key is reported (and ignored) rather than guessed at: in a
+// few messages however long the query, never echoing a long value.
 
 import { defaults, PARAM_IDS, valueText, withText } from './params';
 import type { ParamId, Params } from './params';
@@ -25,12 +26,36 @@ export function toQuery(p: Params): string {
   return s === '' ? '' : `?${s}`;
 }
 
+/** Longest value read from the URL, characters: every valid value is far shorter. */
+export const MAX_VALUE_LENGTH = 64;
+
+/** Most messages the URL gives the page; the rest are counted in the last. */
+export const MAX_URL_MESSAGES = 5;
+
+/** Unknown keys named in their message; the rest are counted. */
+const NAMED_UNKNOWN = 3;
+
+/** A key as the page may show it: at most 24 characters. */
+function shown(key: string): string {
+  return key.length > 24 ? `${key.slice(0, 24)}…` : key;
+}
+
 export function fromQuery(search: string): FromQuery {
   let params = defaults();
   const errors: string[] = [];
+  const unknown: string[] = [];
+  let unknownCount = 0;
   for (const [key, value] of new URLSearchParams(search)) {
     if (!isParamId(key)) {
-      errors.push(`URL: unknown setting "${key}" ignored`);
+      unknownCount += 1;
+      if (unknown.length < NAMED_UNKNOWN) unknown.push(`"${shown(key)}"`);
+      continue;
+    }
+    // Refused unseen: a long value is never echoed onto the page.
+    if (value.length > MAX_VALUE_LENGTH) {
+      errors.push(
+        `URL: the value of ${key} is ${String(value.length)} characters long (at most ${String(MAX_VALUE_LENGTH)}); using ${valueText(params, key)}`,
+      );
       continue;
     }
     const r = withText(params, key, value);
@@ -39,6 +64,15 @@ export function fromQuery(search: string): FromQuery {
     } else {
       errors.push(`URL: ${r.message}; using ${valueText(params, key)}`);
     }
+  }
+  if (unknownCount > 0) {
+    const more = unknownCount > unknown.length ? `, and ${String(unknownCount - unknown.length)} more` : '';
+    const what = unknownCount === 1 ? 'unknown setting' : `${String(unknownCount)} unknown settings`;
+    errors.push(`URL: ${what} ${unknown.join(', ')}${more} ignored`);
+  }
+  if (errors.length > MAX_URL_MESSAGES) {
+    const rest = errors.length - (MAX_URL_MESSAGES - 1);
+    errors.splice(MAX_URL_MESSAGES - 1, rest, `URL: ${String(rest)} more settings refused`);
   }
   return { params, errors };
 }

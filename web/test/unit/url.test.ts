@@ -47,3 +47,35 @@ describe('URL query string', () => {
     expect(r.errors[2]).toContain('unknown setting "bogus"');
   });
 });
+
+describe('URL query string, hostile', () => {
+  it('collapses unknown keys into one message', () => {
+    const keys = Array.from({ length: 20000 }, (_, k) => `k${String(k)}=1`).join('&');
+    const r = fromQuery(`?${keys}&gravity=3`);
+    expect(r.params).toEqual({ ...defaults(), gravity: 3 });
+    expect(r.errors).toEqual(['URL: 20000 unknown settings "k0", "k1", "k2", and 19997 more ignored']);
+  });
+
+  it('refuses a long value without echoing it', () => {
+    const long = '1'.repeat(1_000_000);
+    const r = fromQuery(`?gravity=${long}&${'x'.repeat(5000)}=1`);
+    expect(r.params).toEqual(defaults());
+    expect(r.errors).toHaveLength(2);
+    expect(r.errors[0]).toContain('1000000 characters long (at most 64)');
+    expect(r.errors.join('\n').length).toBeLessThan(300);
+  });
+
+  it('gives the page at most five messages', () => {
+    const bad = ['gravity', 'pourRate', 'viscosity', 'tilt', 'size', 'width', 'height'].map((k) => `${k}=abc`);
+    const r = fromQuery(`?${bad.join('&')}&zzz=1`);
+    expect(r.errors).toHaveLength(5);
+    expect(r.errors[4]).toBe('URL: 4 more settings refused');
+  });
+
+  it('stores a typed value as it writes it, so a shared URL reproduces the state', () => {
+    const r = fromQuery('?gravity=3.14159&viscosity=0.0123456');
+    expect(r.errors).toEqual([]);
+    expect(r.params.gravity).toBe(3.14);
+    expect(fromQuery(toQuery(r.params)).params).toEqual(r.params);
+  });
+});
