@@ -29,8 +29,11 @@ fn main() {
     };
     // SAFETY: `text` outlives the call; the handle is used until freed.
     unsafe {
-        let h = rill_world_new(text.as_ptr(), text.len());
-        if h.is_null() {
+        let p = rill_alloc(text.len());
+        std::ptr::copy_nonoverlapping(text.as_ptr(), p, text.len());
+        let h = rill_world_new(p, text.len());
+        rill_free(p, text.len());
+        if h == 0 {
             eprintln!("{path}: {}", error());
             std::process::exit(2);
         }

@@ -1,7 +1,7 @@
 //! Rigid bodies for the app: their states for drawing, their outlines, and
 //! dropping new ones in (conventions as in the crate's documentation).
 
-use crate::{fail, handle, set_error, Handle};
+use crate::{fail, handle, registered, set_error, WorldId};
 use rill::Vec2;
 use std::cell::RefCell;
 
@@ -15,24 +15,18 @@ thread_local! {
 }
 
 /// Number of bodies.
-///
-/// # Safety
-/// As for [`crate::rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_body_count(h: *mut Handle) -> u32 {
-    unsafe { handle(h) }.map_or(0, |h| h.world.bodies().len() as u32)
+pub extern "C" fn rill_body_count(h: WorldId) -> u32 {
+    handle(h).map_or(0, |h| h.world.bodies().len() as u32)
 }
 
 /// Every body's state, [`BODY_FLOATS`] f32 each: centre of mass x, y (m),
 /// angle (rad), velocity x, y (m/s), angular velocity (rad/s), submerged
 /// fraction, buoyant force (N/m), drag x, y (N/m) (see
 /// `rill::measure::bodies::BodyReadout`). Valid until the next call.
-///
-/// # Safety
-/// As for [`crate::rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_bodies(h: *mut Handle) -> *const f32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_bodies(h: WorldId) -> *const f32 {
+    let Some(h) = handle(h) else {
         return std::ptr::null();
     };
     let w = &h.world;
@@ -62,12 +56,9 @@ pub unsafe extern "C" fn rill_bodies(h: *mut Handle) -> *const f32 {
 /// (centre of mass at the origin, angle 0), m; draw it at the position and
 /// angle of [`rill_bodies`]. Its length is [`rill_body_outline_len`]. Null,
 /// with the error set, for a bad index. Valid until the next call.
-///
-/// # Safety
-/// As for [`crate::rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_body_outline(h: *mut Handle, k: u32) -> *const f32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_body_outline(h: WorldId, k: u32) -> *const f32 {
+    let Some(h) = handle(h) else {
         return std::ptr::null();
     };
     let Some(b) = h.world.bodies().get(k as usize) else {
@@ -86,12 +77,9 @@ pub unsafe extern "C" fn rill_body_outline(h: *mut Handle, k: u32) -> *const f32
 }
 
 /// Number of f32 at [`rill_body_outline`] for body `k` (0 for a bad index).
-///
-/// # Safety
-/// As for [`crate::rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_body_outline_len(h: *mut Handle, k: u32) -> u32 {
-    unsafe { handle(h) }
+pub extern "C" fn rill_body_outline_len(h: WorldId, k: u32) -> u32 {
+    handle(h)
         .and_then(|h| {
             h.world
                 .bodies()
@@ -108,18 +96,14 @@ pub unsafe extern "C" fn rill_body_outline_len(h: *mut Handle, k: u32) -> u32 {
 /// (a bad field; a body outside every closed container, over another body,
 /// or over the liquid).
 ///
-/// # Safety
-/// As for [`crate::rill_step`]; `ptr` must point at `len` readable bytes.
+/// The JSON must lie inside a buffer from [`crate::rill_alloc`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_add_body(h: *mut Handle, ptr: *const u8, len: usize) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_add_body(h: WorldId, ptr: *const u8, len: usize) -> i32 {
+    let Some(h) = handle(h) else {
         return -1;
     };
-    let bytes: &[u8] = if len == 0 {
-        &[]
-    } else {
-        // SAFETY: the caller guarantees `len` readable bytes at `ptr`.
-        unsafe { std::slice::from_raw_parts(ptr, len) }
+    let Some(bytes) = registered(ptr, len, "body") else {
+        return -1;
     };
     let Ok(text) = std::str::from_utf8(bytes) else {
         set_error("body: is not UTF-8 text");
@@ -141,19 +125,9 @@ pub unsafe extern "C" fn rill_add_body(h: *mut Handle, ptr: *const u8, len: usiz
 /// `rill::bodies::Drag`). Call it again as the pointer moves. Returns 1, or
 /// 0 with the error set (a bad index, a coordinate not finite or off the
 /// body), changing nothing.
-///
-/// # Safety
-/// As for [`crate::rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_drag_body(
-    h: *mut Handle,
-    k: u32,
-    gx: f32,
-    gy: f32,
-    tx: f32,
-    ty: f32,
-) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_drag_body(h: WorldId, k: u32, gx: f32, gy: f32, tx: f32, ty: f32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     h.world
@@ -163,12 +137,9 @@ pub unsafe extern "C" fn rill_drag_body(
 
 /// Lets go of body `k`: it keeps the velocity it has, so a drag can throw
 /// it. Returns 1, or 0 with the error set for a bad index.
-///
-/// # Safety
-/// As for [`crate::rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_release_body(h: *mut Handle, k: u32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_release_body(h: WorldId, k: u32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     h.world
@@ -177,12 +148,9 @@ pub unsafe extern "C" fn rill_release_body(h: *mut Handle, k: u32) -> i32 {
 }
 
 /// Removes every body. Returns 1 (0 for a bad handle).
-///
-/// # Safety
-/// As for [`crate::rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_clear_bodies(h: *mut Handle) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_clear_bodies(h: WorldId) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     h.world.clear_bodies();
@@ -191,6 +159,13 @@ pub unsafe extern "C" fn rill_clear_bodies(h: *mut Handle) -> i32 {
 
 #[cfg(test)]
 mod tests {
+
+    /// Adds the body given as JSON, through a buffer from `rill_alloc` as
+    /// JavaScript does.
+    fn add_body(h: WorldId, json: &str) -> i32 {
+        crate::tests::with_buffer(json, |p, n| rill_add_body(h, p, n))
+    }
+
     use super::*;
 
     const SCENE: &str = r#"{
@@ -202,14 +177,14 @@ mod tests {
 
     #[test]
     fn a_body_dropped_in_floats_and_is_read_back() {
-        let h = unsafe { crate::rill_world_new(SCENE.as_ptr(), SCENE.len()) };
-        assert!(!h.is_null());
+        let h = crate::tests::world(SCENE);
+        assert!(h != 0);
         let body = r#"{"shape": {"box": {"width": 0.2, "height": 0.1}}, "density": 500, "position": [0.5, 0.5]}"#;
-        assert_eq!(unsafe { rill_add_body(h, body.as_ptr(), body.len()) }, 0);
+        assert_eq!(add_body(h, body), 0);
         // Over the liquid: refused, with the field named.
         let wet =
             r#"{"shape": {"ball": {"radius": 0.05}}, "density": 500, "position": [0.5, 0.1]}"#;
-        assert_eq!(unsafe { rill_add_body(h, wet.as_ptr(), wet.len()) }, -1);
+        assert_eq!(add_body(h, wet), -1);
         let err = unsafe {
             std::slice::from_raw_parts(crate::rill_last_error_ptr(), crate::rill_last_error_len())
         };
@@ -217,17 +192,17 @@ mod tests {
             .unwrap()
             .starts_with("bodies[1].position"));
         let bad = r#"{"shape": {"box": {"width": 0.2}}, "density": 500, "position": [0.5, 0.5]}"#;
-        assert_eq!(unsafe { rill_add_body(h, bad.as_ptr(), bad.len()) }, -1);
-        assert_eq!(unsafe { rill_body_count(h) }, 1);
-        assert_eq!(unsafe { rill_body_outline_len(h, 0) }, 8);
+        assert_eq!(add_body(h, bad), -1);
+        assert_eq!(rill_body_count(h), 1);
+        assert_eq!(rill_body_outline_len(h, 0), 8);
         for _ in 0..60 {
-            assert_eq!(unsafe { crate::rill_step(h, 1.0 / 60.0) }, 1);
+            assert_eq!(crate::rill_step(h, 1.0 / 60.0), 1);
         }
         let s = unsafe { std::slice::from_raw_parts(rill_bodies(h), BODY_FLOATS) };
         // Fell 0.15 m onto the water and floats: its centre is near the
         // surface (0.3 m), not on the floor.
         assert!(s[1] > 0.25 && s[1] < 0.4, "y = {}", s[1]);
-        unsafe { crate::rill_world_free(h) };
+        crate::rill_world_free(h);
     }
 
     fn last_error() -> String {
@@ -239,40 +214,40 @@ mod tests {
 
     #[test]
     fn a_body_is_dragged_released_and_cleared() {
-        let h = unsafe { crate::rill_world_new(SCENE.as_ptr(), SCENE.len()) };
-        assert!(!h.is_null());
+        let h = crate::tests::world(SCENE);
+        assert!(h != 0);
         let body = r#"{"shape": {"box": {"width": 0.1, "height": 0.1}}, "density": 2700, "position": [0.3, 0.6]}"#;
-        assert_eq!(unsafe { rill_add_body(h, body.as_ptr(), body.len()) }, 0);
+        assert_eq!(add_body(h, body), 0);
         // Aluminium, held in the air at (0.7, 0.7) by its centre: it does
         // not fall, and ends up there.
         for _ in 0..60 {
-            assert_eq!(unsafe { rill_drag_body(h, 0, 0.0, 0.0, 0.7, 0.7) }, 1);
-            assert_eq!(unsafe { crate::rill_step(h, 1.0 / 60.0) }, 1);
+            assert_eq!(rill_drag_body(h, 0, 0.0, 0.0, 0.7, 0.7), 1);
+            assert_eq!(crate::rill_step(h, 1.0 / 60.0), 1);
         }
         let s = unsafe { std::slice::from_raw_parts(rill_bodies(h), BODY_FLOATS) };
         let off = (s[0] - 0.7).hypot(s[1] - 0.7);
         assert!(off < 0.02, "{off} m from the target");
         // Refusals name the field; nothing changes.
-        assert_eq!(unsafe { rill_drag_body(h, 3, 0.0, 0.0, 0.7, 0.7) }, 0);
+        assert_eq!(rill_drag_body(h, 3, 0.0, 0.0, 0.7, 0.7), 0);
         assert!(last_error().starts_with("bodies[3]"), "{}", last_error());
-        assert_eq!(unsafe { rill_drag_body(h, 0, f32::NAN, 0.0, 0.7, 0.7) }, 0);
+        assert_eq!(rill_drag_body(h, 0, f32::NAN, 0.0, 0.7, 0.7), 0);
         assert!(
             last_error().starts_with("bodies[0].drag.grab_local.x"),
             "{}",
             last_error()
         );
-        assert_eq!(unsafe { rill_release_body(h, 9) }, 0);
+        assert_eq!(rill_release_body(h, 9), 0);
         assert!(last_error().starts_with("bodies[9]"), "{}", last_error());
         // Let go: it falls, into the water, to the floor.
-        assert_eq!(unsafe { rill_release_body(h, 0) }, 1);
+        assert_eq!(rill_release_body(h, 0), 1);
         for _ in 0..120 {
-            assert_eq!(unsafe { crate::rill_step(h, 1.0 / 60.0) }, 1);
+            assert_eq!(crate::rill_step(h, 1.0 / 60.0), 1);
         }
         let s = unsafe { std::slice::from_raw_parts(rill_bodies(h), BODY_FLOATS) };
         assert!(s[1] < 0.1, "y = {} after release", s[1]);
-        assert_eq!(unsafe { rill_clear_bodies(h) }, 1);
-        assert_eq!(unsafe { rill_body_count(h) }, 0);
-        assert_eq!(unsafe { crate::rill_step(h, 1.0 / 60.0) }, 1);
-        unsafe { crate::rill_world_free(h) };
+        assert_eq!(rill_clear_bodies(h), 1);
+        assert_eq!(rill_body_count(h), 0);
+        assert_eq!(crate::rill_step(h, 1.0 / 60.0), 1);
+        crate::rill_world_free(h);
     }
 }

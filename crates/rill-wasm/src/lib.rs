@@ -5,8 +5,13 @@
 //! few typed-array views (see `web/src/worker/engine.ts`).
 //!
 //! Conventions:
-//! - A world is a pointer to a [`Handle`] returned by [`rill_world_new`];
-//!   null means failure.
+//! - A world is a [`WorldId`] returned by [`rill_world_new`], an index into
+//!   the module's table of worlds with a generation; 0 means failure. Every
+//!   call checks it: a freed or made-up handle is refused with an error.
+//! - Buffers the caller writes for the module (scene and body JSON) come
+//!   from [`rill_alloc`], which records them; calls that read one check
+//!   that it lies inside such a buffer, and [`rill_free`] frees only a
+//!   recorded one, once.
 //! - Calls that can fail return `1` for success and `0` for failure (or a
 //!   count, with `-1` for failure). The reason is then the UTF-8 text at
 //!   [`rill_last_error_ptr`] / [`rill_last_error_len`], e.g.
@@ -134,19 +139,87 @@ impl Handle {
     }
 }
 
-/// Borrows the handle behind `h`, recording an error for null.
-///
-/// # Safety
-/// `h` must be null or a pointer returned by [`rill_world_new`] and not yet
-/// passed to [`rill_world_free`].
-unsafe fn handle<'a>(h: *mut Handle) -> Option<&'a mut Handle> {
-    if h.is_null() {
-        set_error("no world (null handle)");
-        None
-    } else {
-        // SAFETY: the caller guarantees `h` came from `rill_world_new`.
-        Some(unsafe { &mut *h })
+/// A world as the exports know it: a slot of the module's table of worlds
+/// (low 16 bits, counted from 1) and that slot's generation (high 16 bits).
+/// 0 is no world. A freed world's slot gets a new generation, so its old
+/// handle, a second free or a number that was never a handle is refused
+/// with an error instead of being dereferenced.
+pub type WorldId = u32;
+
+/// One slot of the table: the world, or none, and its generation.
+struct Slot {
+    generation: u16,
+    world: Option<Box<Handle>>,
+}
+
+/// Most worlds alive at once (the slot index has 16 bits).
+const MAX_WORLDS: usize = u16::MAX as usize;
+
+thread_local! {
+    static WORLDS: RefCell<Vec<Slot>> = const { RefCell::new(Vec::new()) };
+    /// Buffers handed out by [`rill_alloc`] and not yet freed: start
+    /// address → length. Calls that read a caller's buffer check it here.
+    static BUFFERS: RefCell<std::collections::BTreeMap<usize, usize>> =
+        const { RefCell::new(std::collections::BTreeMap::new()) };
+}
+
+/// (slot, generation) of a handle, if it has the form of one.
+fn split(h: WorldId) -> Option<(usize, u16)> {
+    let slot = (h & 0xffff) as usize;
+    (slot > 0).then(|| (slot - 1, (h >> 16) as u16))
+}
+
+/// The world behind `h`, or `None` with the error set: no world (0), a
+/// world already freed, or a number that is no handle.
+fn handle<'a>(h: WorldId) -> Option<&'a mut Handle> {
+    let found = WORLDS.with(|w| {
+        let mut w = w.borrow_mut();
+        let (slot, generation) = split(h)?;
+        let s = w.get_mut(slot)?;
+        if s.generation != generation {
+            return None;
+        }
+        // The box's address is stable while it is in the table.
+        s.world.as_deref_mut().map(|b| b as *mut Handle)
+    });
+    match found {
+        // SAFETY: the world stays in the table until `rill_world_free`,
+        // which no export calls while it holds this borrow (the module is
+        // single-threaded and no export calls another's entry point).
+        Some(p) => Some(unsafe { &mut *p }),
+        None => {
+            set_error(if h == 0 {
+                "no world (handle 0)".to_string()
+            } else {
+                format!("no world with handle {h}: freed already, or never one")
+            });
+            None
+        }
     }
+}
+
+/// The `len` bytes at `ptr`, if they lie inside one buffer from
+/// [`rill_alloc`] that is not freed; otherwise `None` with the error set,
+/// naming `what`.
+fn registered<'a>(ptr: *const u8, len: usize, what: &str) -> Option<&'a [u8]> {
+    let start = ptr as usize;
+    let inside = BUFFERS.with(|b| {
+        b.borrow()
+            .range(..=start)
+            .next_back()
+            .is_some_and(|(&s, &n)| start.checked_add(len).is_some_and(|end| end <= s + n))
+    });
+    if !inside {
+        set_error(format!(
+            "{what}: {len} bytes at {start:#x} are not inside a buffer from rill_alloc"
+        ));
+        return None;
+    }
+    if len == 0 {
+        return Some(&[]);
+    }
+    // SAFETY: the range lies inside a live allocation of `rill_alloc`.
+    Some(unsafe { std::slice::from_raw_parts(ptr, len) })
 }
 
 /// Installs a panic hook that keeps the panic message as the last error
@@ -163,75 +236,112 @@ pub extern "C" fn rill_init() {
     }));
 }
 
-/// Allocates `len` bytes for the caller to write into (a scene's JSON text).
-/// Free with [`rill_free`] and the same `len`.
+/// Allocates `len` bytes for the caller to write into (a scene's JSON text),
+/// registered so that calls reading it can check it. Free with
+/// [`rill_free`] and the same `len`.
 #[no_mangle]
 pub extern "C" fn rill_alloc(len: usize) -> *mut u8 {
     let mut v = Vec::<u8>::with_capacity(len.max(1));
     let p = v.as_mut_ptr();
     std::mem::forget(v);
+    BUFFERS.with(|b| b.borrow_mut().insert(p as usize, len));
     p
 }
 
-/// Frees memory from [`rill_alloc`].
-///
-/// # Safety
-/// `ptr` must come from `rill_alloc(len)` with the same `len`, once.
+/// Frees memory from [`rill_alloc`]. Returns 1, or 0 with the error set
+/// (and nothing freed) when `ptr` and `len` are not those of a buffer from
+/// `rill_alloc` that is not freed yet.
 #[no_mangle]
-pub unsafe extern "C" fn rill_free(ptr: *mut u8, len: usize) {
-    if !ptr.is_null() {
-        // SAFETY: allocated by `rill_alloc` as a Vec of capacity len.max(1).
-        drop(unsafe { Vec::from_raw_parts(ptr, 0, len.max(1)) });
+// Safe to call with any pointer: it is looked up among `rill_alloc`'s live
+// buffers before it is touched.
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
+pub extern "C" fn rill_free(ptr: *mut u8, len: usize) -> i32 {
+    let known = BUFFERS.with(|b| {
+        let mut b = b.borrow_mut();
+        if b.get(&(ptr as usize)) == Some(&len) {
+            b.remove(&(ptr as usize));
+            true
+        } else {
+            false
+        }
+    });
+    if !known {
+        set_error(format!(
+            "rill_free: {len} bytes at {:#x} are not a buffer from rill_alloc (freed already, or another length)",
+            ptr as usize
+        ));
+        return 0;
     }
+    // SAFETY: allocated by `rill_alloc` as a Vec of capacity len.max(1),
+    // and taken out of the registry, so freed once.
+    drop(unsafe { Vec::from_raw_parts(ptr, 0, len.max(1)) });
+    1
 }
 
-/// Builds a world from scene JSON (`len` bytes of UTF-8 at `ptr`), the same
-/// format as `scenes/*.json`. Returns null, with the error text set, if the
-/// scene is refused.
-///
-/// # Safety
-/// `ptr` must point at `len` readable bytes.
+/// Builds a world from scene JSON (`len` bytes of UTF-8 at `ptr`, inside a
+/// buffer from [`rill_alloc`]), the same format as `scenes/*.json`. Returns
+/// its handle, or 0 with the error text set if the scene is refused.
 #[no_mangle]
-pub unsafe extern "C" fn rill_world_new(ptr: *const u8, len: usize) -> *mut Handle {
-    let bytes: &[u8] = if len == 0 {
-        &[]
-    } else {
-        // SAFETY: the caller guarantees `len` readable bytes at `ptr`.
-        unsafe { std::slice::from_raw_parts(ptr, len) }
+pub extern "C" fn rill_world_new(ptr: *const u8, len: usize) -> WorldId {
+    let Some(bytes) = registered(ptr, len, "(scene)") else {
+        return 0;
     };
     let Ok(text) = std::str::from_utf8(bytes) else {
         set_error("(scene): is not UTF-8 text");
-        return std::ptr::null_mut();
+        return 0;
     };
     let built = rill_scene::from_json(text).and_then(|def| World::new(&def));
-    match built {
-        Ok(world) => Box::into_raw(Box::new(Handle::new(world))),
+    let world = match built {
+        Ok(world) => Box::new(Handle::new(world)),
         Err(e) => {
             set_error(e.to_string());
-            std::ptr::null_mut()
+            return 0;
         }
-    }
+    };
+    WORLDS.with(|w| {
+        let mut w = w.borrow_mut();
+        let slot = match w.iter().position(|s| s.world.is_none()) {
+            Some(k) => k,
+            None if w.len() < MAX_WORLDS => {
+                w.push(Slot {
+                    generation: 0,
+                    world: None,
+                });
+                w.len() - 1
+            }
+            None => {
+                set_error(format!("(scene): {MAX_WORLDS} worlds are alive already"));
+                return 0;
+            }
+        };
+        w[slot].world = Some(world);
+        ((w[slot].generation as u32) << 16) | (slot as u32 + 1)
+    })
 }
 
-/// Frees a world.
-///
-/// # Safety
-/// `h` must be null or from [`rill_world_new`], freed once.
+/// Frees a world. Returns 1, or 0 with the error set for a handle that is
+/// no live world (0, freed already, or never one).
 #[no_mangle]
-pub unsafe extern "C" fn rill_world_free(h: *mut Handle) {
-    if !h.is_null() {
-        // SAFETY: created by Box::into_raw in rill_world_new.
-        drop(unsafe { Box::from_raw(h) });
+pub extern "C" fn rill_world_free(h: WorldId) -> i32 {
+    if handle(h).is_none() {
+        return 0;
     }
+    let freed = WORLDS.with(|w| {
+        let mut w = w.borrow_mut();
+        let (slot, _) = split(h).expect("checked by handle");
+        let s = &mut w[slot];
+        // The next world in this slot gets a handle the old one is not.
+        s.generation = s.generation.wrapping_add(1);
+        s.world.take()
+    });
+    drop(freed);
+    1
 }
 
 /// Advances by `dt` seconds (in as many substeps as stability needs).
-///
-/// # Safety
-/// `h` as for [`rill_world_free`], not yet freed.
 #[no_mangle]
-pub unsafe extern "C" fn rill_step(h: *mut Handle, dt: f32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_step(h: WorldId, dt: f32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     match h.world.step(dt) {
@@ -244,163 +354,114 @@ pub unsafe extern "C" fn rill_step(h: *mut Handle, dt: f32) -> i32 {
 }
 
 /// Substeps of the last step.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_last_substeps(h: *mut Handle) -> u32 {
-    unsafe { handle(h) }.map_or(0, |h| h.world.last_frame().substeps)
+pub extern "C" fn rill_last_substeps(h: WorldId) -> u32 {
+    handle(h).map_or(0, |h| h.world.last_frame().substeps)
 }
 
 /// Longest substep of the last step, s.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_last_dt_max(h: *mut Handle) -> f32 {
-    unsafe { handle(h) }.map_or(0.0, |h| h.world.last_frame().dt_max)
+pub extern "C" fn rill_last_dt_max(h: WorldId) -> f32 {
+    handle(h).map_or(0.0, |h| h.world.last_frame().dt_max)
 }
 
 /// The substep the engine would take next, s ([`World::stable_dt`]): the
 /// worker sizes the pieces it steps from this.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_stable_dt(h: *mut Handle) -> f32 {
-    unsafe { handle(h) }.map_or(0.0, |h| h.world.stable_dt())
+pub extern "C" fn rill_stable_dt(h: WorldId) -> f32 {
+    handle(h).map_or(0.0, |h| h.world.stable_dt())
 }
 
 /// Wall-guard corrections of the last step (should stay near zero).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_last_guard_corrections(h: *mut Handle) -> u32 {
-    unsafe { handle(h) }.map_or(0, |h| h.world.last_frame().guard_corrections)
+pub extern "C" fn rill_last_guard_corrections(h: WorldId) -> u32 {
+    handle(h).map_or(0, |h| h.world.last_frame().guard_corrections)
 }
 
 /// Simulated time, s.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_time(h: *mut Handle) -> f64 {
-    unsafe { handle(h) }.map_or(0.0, |h| h.world.time())
+pub extern "C" fn rill_time(h: WorldId) -> f64 {
+    handle(h).map_or(0.0, |h| h.world.time())
 }
 
 /// Fluid particles now.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_count(h: *mut Handle) -> u32 {
-    unsafe { handle(h) }.map_or(0, |h| h.world.particle_count() as u32)
+pub extern "C" fn rill_count(h: WorldId) -> u32 {
+    handle(h).map_or(0, |h| h.world.particle_count() as u32)
 }
 
 /// Particle capacity (the scene's `max_particles`).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_capacity(h: *mut Handle) -> u32 {
-    unsafe { handle(h) }.map_or(0, |h| h.world.capacity() as u32)
+pub extern "C" fn rill_capacity(h: WorldId) -> u32 {
+    handle(h).map_or(0, |h| h.world.capacity() as u32)
 }
 
 /// Particle spacing dx, m.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_spacing(h: *mut Handle) -> f32 {
-    unsafe { handle(h) }.map_or(0.0, |h| h.world.params().spacing)
+pub extern "C" fn rill_spacing(h: WorldId) -> f32 {
+    handle(h).map_or(0.0, |h| h.world.params().spacing)
 }
 
 /// Rest density ρ₀, kg/m³.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_rest_density(h: *mut Handle) -> f32 {
-    unsafe { handle(h) }.map_or(0.0, |h| h.world.params().rest_density)
+pub extern "C" fn rill_rest_density(h: WorldId) -> f32 {
+    handle(h).map_or(0.0, |h| h.world.params().rest_density)
 }
 
 /// Volume of one particle, m² (per metre of depth): m/ρ₀.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_particle_volume(h: *mut Handle) -> f32 {
-    unsafe { handle(h) }.map_or(0.0, |h| {
+pub extern "C" fn rill_particle_volume(h: WorldId) -> f32 {
+    handle(h).map_or(0.0, |h| {
         h.world.fluid().mass / h.world.params().rest_density
     })
 }
 
 /// Positions: `2·count` interleaved f32 (x, y), m.
 ///
-/// # Safety
-/// As for [`rill_step`]; see the module notes on pointer validity.
+/// See the module notes on pointer validity.
 #[no_mangle]
-pub unsafe extern "C" fn rill_positions(h: *mut Handle) -> *const f32 {
-    unsafe { handle(h) }.map_or(std::ptr::null(), |h| h.world.fluid().x.as_ptr().cast())
+pub extern "C" fn rill_positions(h: WorldId) -> *const f32 {
+    handle(h).map_or(std::ptr::null(), |h| h.world.fluid().x.as_ptr().cast())
 }
 
 /// Velocities: `2·count` interleaved f32 (vx, vy), m/s.
-///
-/// # Safety
-/// As for [`rill_positions`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_velocities(h: *mut Handle) -> *const f32 {
-    unsafe { handle(h) }.map_or(std::ptr::null(), |h| h.world.fluid().v.as_ptr().cast())
+pub extern "C" fn rill_velocities(h: WorldId) -> *const f32 {
+    handle(h).map_or(std::ptr::null(), |h| h.world.fluid().v.as_ptr().cast())
 }
 
 /// Densities: `count` f32, kg/m³.
-///
-/// # Safety
-/// As for [`rill_positions`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_densities(h: *mut Handle) -> *const f32 {
-    unsafe { handle(h) }.map_or(std::ptr::null(), |h| h.world.fluid().rho.as_ptr())
+pub extern "C" fn rill_densities(h: WorldId) -> *const f32 {
+    handle(h).map_or(std::ptr::null(), |h| h.world.fluid().rho.as_ptr())
 }
 
 /// Wall segments as f32 quadruples (ax, ay, bx, by), m, at the containers'
 /// current poses, open outlets left out. They are made anew after every
 /// step in which a container moved and after an outlet changed:
 /// [`rill_walls_version`] tells when.
-///
-/// # Safety
-/// As for [`rill_positions`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_walls(h: *mut Handle) -> *const f32 {
-    unsafe { handle(h) }.map_or(std::ptr::null(), |h| h.walls.as_ptr())
+pub extern "C" fn rill_walls(h: WorldId) -> *const f32 {
+    handle(h).map_or(std::ptr::null(), |h| h.walls.as_ptr())
 }
 
 /// Number of f32 at [`rill_walls`] (4 per segment).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_walls_len(h: *mut Handle) -> u32 {
-    unsafe { handle(h) }.map_or(0, |h| h.walls.len() as u32)
+pub extern "C" fn rill_walls_len(h: WorldId) -> u32 {
+    handle(h).map_or(0, |h| h.walls.len() as u32)
 }
 
 /// Changes whenever the walls at [`rill_walls`] are made anew (a container
 /// moved, an outlet opened, closed or changed width).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_walls_version(h: *mut Handle) -> u32 {
-    unsafe { handle(h) }.map_or(0, |h| h.walls_version)
+pub extern "C" fn rill_walls_version(h: WorldId) -> u32 {
+    handle(h).map_or(0, |h| h.walls_version)
 }
 
 /// Sets gravity, m/s² (each component in [−100, 100]).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_set_gravity(h: *mut Handle, gx: f32, gy: f32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_set_gravity(h: WorldId, gx: f32, gy: f32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     h.world
@@ -409,24 +470,18 @@ pub unsafe extern "C" fn rill_set_gravity(h: *mut Handle, gx: f32, gy: f32) -> i
 }
 
 /// Sets the dynamic viscosity μ, Pa·s.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_set_viscosity(h: *mut Handle, mu: f32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_set_viscosity(h: WorldId, mu: f32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     h.world.set_viscosity(mu).map_or_else(|e| fail(&e), |()| 1)
 }
 
 /// Sets the pour rate of emitter `index`, particles/s.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_set_emitter_rate(h: *mut Handle, index: u32, rate: f32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_set_emitter_rate(h: WorldId, index: u32, rate: f32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     h.world
@@ -436,12 +491,9 @@ pub unsafe extern "C" fn rill_set_emitter_rate(h: *mut Handle, index: u32, rate:
 
 /// Adds a disc of liquid of `radius` m at (x, y) m. Returns the particles
 /// added (0 where the place is full or the capacity is reached), or −1.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_burst(h: *mut Handle, x: f32, y: f32, radius: f32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_burst(h: WorldId, x: f32, y: f32, radius: f32) -> i32 {
+    let Some(h) = handle(h) else {
         return -1;
     };
     match h.world.burst(Vec2::new(x, y), radius) {
@@ -455,19 +507,9 @@ pub unsafe extern "C" fn rill_burst(h: *mut Handle, x: f32, y: f32, radius: f32)
 
 /// User force: adds a velocity change (dvx, dvy) m/s, with smooth falloff,
 /// to the liquid within `radius` m of (x, y).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_push(
-    h: *mut Handle,
-    x: f32,
-    y: f32,
-    radius: f32,
-    dvx: f32,
-    dvy: f32,
-) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_push(h: WorldId, x: f32, y: f32, radius: f32, dvx: f32, dvy: f32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     h.world
@@ -476,58 +518,43 @@ pub unsafe extern "C" fn rill_push(
 }
 
 /// SPH estimate of the pressure at (x, y), Pa; NaN where no liquid is near.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_pressure_at(h: *mut Handle, x: f32, y: f32) -> f32 {
-    unsafe { handle(h) }.map_or(f32::NAN, |h| {
+pub extern "C" fn rill_pressure_at(h: WorldId, x: f32, y: f32) -> f32 {
+    handle(h).map_or(f32::NAN, |h| {
         measure::pressure_at(&h.world, Vec2::new(x, y)).unwrap_or(f32::NAN)
     })
 }
 
 /// Largest particle speed, m/s.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_max_speed(h: *mut Handle) -> f32 {
-    unsafe { handle(h) }.map_or(0.0, |h| measure::max_speed(&h.world))
+pub extern "C" fn rill_max_speed(h: WorldId) -> f32 {
+    handle(h).map_or(0.0, |h| measure::max_speed(&h.world))
 }
 
 /// Largest compression max(ρ − ρ₀, 0)/ρ₀ over particles.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_max_density_error(h: *mut Handle) -> f32 {
-    unsafe { handle(h) }.map_or(0.0, |h| measure::density_error(&h.world).1)
+pub extern "C" fn rill_max_density_error(h: WorldId) -> f32 {
+    handle(h).map_or(0.0, |h| measure::density_error(&h.world).1)
 }
 
 /// Number of containers.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_container_count(h: *mut Handle) -> u32 {
-    unsafe { handle(h) }.map_or(0, |h| h.world.containers().len() as u32)
+pub extern "C" fn rill_container_count(h: WorldId) -> u32 {
+    handle(h).map_or(0, |h| h.world.containers().len() as u32)
 }
 
 /// Turns and scales container `index` towards `tilt_deg` (degrees
 /// counter-clockwise, [−180, 180]) and `scale` ([0.5, 2]): the walls move
 /// there while the world steps, at the container's tilt rate and 0.5/s in
 /// scale. Refused if the liquid inside would not fit at the new scale.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_set_container_pose(
-    h: *mut Handle,
+pub extern "C" fn rill_set_container_pose(
+    h: WorldId,
     index: u32,
     tilt_deg: f32,
     scale: f32,
 ) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+    let Some(h) = handle(h) else {
         return 0;
     };
     h.container(index)
@@ -538,12 +565,9 @@ pub unsafe extern "C" fn rill_set_container_pose(
 /// Readout: the pose of container `index`, 7 values: position x, y (m),
 /// tilt (degrees), scale, the target tilt (degrees) and scale it is moving
 /// towards, and 1 while it moves (else 0).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_container_pose(h: *mut Handle, index: u32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_container_pose(h: WorldId, index: u32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     let i = match h.container(index) {
@@ -567,12 +591,9 @@ pub unsafe extern "C" fn rill_container_pose(h: *mut Handle, index: u32) -> i32 
 /// Readout: the outline of container `index` at its current pose, world
 /// m: x, y per vertex, in the order of its local outline (a closed
 /// preset's lid is its last edge, from the last vertex to the first).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_container_outline(h: *mut Handle, index: u32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_container_outline(h: WorldId, index: u32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     let i = match h.container(index) {
@@ -586,12 +607,9 @@ pub unsafe extern "C" fn rill_container_outline(h: *mut Handle, index: u32) -> i
 /// Readout: the outlets of container `index`, 4 values each: the centre
 /// x, y in the container's local frame (m), the width (m, local) and 1 if
 /// open (else 0).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_outlets(h: *mut Handle, index: u32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_outlets(h: WorldId, index: u32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     let i = match h.container(index) {
@@ -616,18 +634,15 @@ pub unsafe extern "C" fn rill_outlets(h: *mut Handle, index: u32) -> i32 {
 /// Opens (`open` ≠ 0) or closes outlet `outlet` of container `index` and
 /// sets its width, m (local, at least one particle spacing). The walls are
 /// made anew (see [`rill_walls_version`]).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_set_outlet(
-    h: *mut Handle,
+pub extern "C" fn rill_set_outlet(
+    h: WorldId,
     index: u32,
     outlet: u32,
     open: i32,
     width: f32,
 ) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+    let Some(h) = handle(h) else {
         return 0;
     };
     let i = match h.container(index) {
@@ -647,13 +662,10 @@ pub unsafe extern "C" fn rill_set_outlet(
 /// (any length > 0), width m, exit speed m/s and rate particles/s, checked
 /// as a scene's emitter is (the centre inside a closed container, the rate
 /// no more than the nozzle can pass).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
-pub unsafe extern "C" fn rill_set_emitter(
-    h: *mut Handle,
+pub extern "C" fn rill_set_emitter(
+    h: WorldId,
     index: u32,
     x: f32,
     y: f32,
@@ -663,7 +675,7 @@ pub unsafe extern "C" fn rill_set_emitter(
     speed: f32,
     rate: f32,
 ) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+    let Some(h) = handle(h) else {
         return 0;
     };
     // The nozzle's other settings (such as a total to pour) stay as they are.
@@ -685,12 +697,9 @@ pub unsafe extern "C" fn rill_set_emitter(
 
 /// Sets the particle capacity: at least the particles there are, at most
 /// 4,000,000. Raising it allocates once, here.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_set_max_particles(h: *mut Handle, max: u32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_set_max_particles(h: WorldId, max: u32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     h.world
@@ -702,12 +711,9 @@ pub unsafe extern "C" fn rill_set_max_particles(h: *mut Handle, max: u32) -> i32
 /// bursts) and removed (left the domain) since the start, inflow and
 /// outflow in particles/s over the last 0.5 s, and the volume of one
 /// particle, m² per metre of depth.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_flow(h: *mut Handle) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_flow(h: WorldId) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     let f = h.world.flow();
@@ -724,12 +730,9 @@ pub unsafe extern "C" fn rill_flow(h: *mut Handle) -> i32 {
 /// height of the free surface of the main body of liquid above the
 /// container's lowest point, measured against gravity, m; NaN when the
 /// container holds no liquid.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_fill_level(h: *mut Handle, index: u32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_fill_level(h: WorldId, index: u32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     let i = match h.closed_container(index, "the fill level") {
@@ -743,12 +746,9 @@ pub unsafe extern "C" fn rill_fill_level(h: *mut Handle, index: u32) -> i32 {
 
 /// Readout: the liquid inside closed container `index`, 1 value: m² per
 /// metre of depth (particles inside × dx²).
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_liquid_volume(h: *mut Handle, index: u32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_liquid_volume(h: WorldId, index: u32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     let i = match h.closed_container(index, "liquid volume") {
@@ -762,12 +762,9 @@ pub unsafe extern "C" fn rill_liquid_volume(h: *mut Handle, index: u32) -> i32 {
 /// Readout: the SPH pressure at each probe of container `index` (the
 /// scene's `probes`, at the current pose), Pa, one value per probe; NaN
 /// where no liquid is near a probe.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_probe_pressures(h: *mut Handle, index: u32) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_probe_pressures(h: WorldId, index: u32) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     let i = match h.container(index) {
@@ -784,12 +781,9 @@ pub unsafe extern "C" fn rill_probe_pressures(h: *mut Handle, index: u32) -> i32
 /// Readout: the domain, 4 values: min x, min y, max x, max y, m. Liquid
 /// that leaves it (through an outlet, and falling) is removed and counted;
 /// it grows when a container turns or grows past it.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_domain(h: *mut Handle) -> i32 {
-    let Some(h) = (unsafe { handle(h) }) else {
+pub extern "C" fn rill_domain(h: WorldId) -> i32 {
+    let Some(h) = handle(h) else {
         return 0;
     };
     let (lo, hi) = h.world.neighbourhood().grid.bounds();
@@ -798,21 +792,15 @@ pub unsafe extern "C" fn rill_domain(h: *mut Handle) -> i32 {
 
 /// Values of the last readout (`f64`), valid until the next readout or
 /// the world is freed.
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_out(h: *mut Handle) -> *const f64 {
-    unsafe { handle(h) }.map_or(std::ptr::null(), |h| h.out.as_ptr())
+pub extern "C" fn rill_out(h: WorldId) -> *const f64 {
+    handle(h).map_or(std::ptr::null(), |h| h.out.as_ptr())
 }
 
 /// Number of values at [`rill_out`].
-///
-/// # Safety
-/// As for [`rill_step`].
 #[no_mangle]
-pub unsafe extern "C" fn rill_out_len(h: *mut Handle) -> u32 {
-    unsafe { handle(h) }.map_or(0, |h| h.out.len() as u32)
+pub extern "C" fn rill_out_len(h: WorldId) -> u32 {
+    handle(h).map_or(0, |h| h.out.len() as u32)
 }
 
 /// Pointer to the last error's UTF-8 text.
@@ -830,7 +818,7 @@ pub extern "C" fn rill_last_error_len() -> usize {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     fn last_error() -> String {
@@ -839,15 +827,19 @@ mod tests {
         String::from_utf8_lossy(unsafe { std::slice::from_raw_parts(p, n) }).into_owned()
     }
 
-    fn world(json: &str) -> *mut Handle {
-        let p = rill_alloc(json.len());
-        // SAFETY: `p` has room for json.len() bytes.
-        unsafe {
-            std::ptr::copy_nonoverlapping(json.as_ptr(), p, json.len());
-            let h = rill_world_new(p, json.len());
-            rill_free(p, json.len());
-            h
-        }
+    /// Calls `f` with `text` copied into a buffer from `rill_alloc`, as
+    /// JavaScript passes text, and frees the buffer.
+    pub(crate) fn with_buffer<R>(text: &str, f: impl FnOnce(*const u8, usize) -> R) -> R {
+        let p = rill_alloc(text.len());
+        // SAFETY: `p` has room for text.len() bytes.
+        unsafe { std::ptr::copy_nonoverlapping(text.as_ptr(), p, text.len()) };
+        let r = f(p, text.len());
+        assert_eq!(rill_free(p, text.len()), 1);
+        r
+    }
+
+    pub(crate) fn world(json: &str) -> WorldId {
+        with_buffer(json, |p, n| rill_world_new(p, n))
     }
 
     const POUR: &str = r#"{
@@ -859,14 +851,14 @@ mod tests {
     }"#;
 
     /// The values of the last readout.
-    unsafe fn out(h: *mut Handle) -> Vec<f64> {
-        let n = unsafe { rill_out_len(h) } as usize;
+    unsafe fn out(h: WorldId) -> Vec<f64> {
+        let n = rill_out_len(h) as usize;
         // SAFETY: rill_out points at rill_out_len f64 of the handle.
         unsafe { std::slice::from_raw_parts(rill_out(h), n) }.to_vec()
     }
 
-    unsafe fn walls(h: *mut Handle) -> Vec<f32> {
-        let n = unsafe { rill_walls_len(h) } as usize;
+    unsafe fn walls(h: WorldId) -> Vec<f32> {
+        let n = rill_walls_len(h) as usize;
         // SAFETY: rill_walls points at rill_walls_len f32 of the handle.
         unsafe { std::slice::from_raw_parts(rill_walls(h), n) }.to_vec()
     }
@@ -897,7 +889,7 @@ mod tests {
     #[test]
     fn tilting_turns_the_walls_and_keeps_the_liquid_inside() {
         let h = world(TANK);
-        assert!(!h.is_null(), "{}", last_error());
+        assert!(h != 0, "{}", last_error());
         unsafe {
             assert_eq!(rill_container_count(h), 1);
             let v0 = rill_walls_version(h);
@@ -1092,8 +1084,8 @@ mod tests {
             assert_refused(rill_container_outline(h, 1), "containers[1]");
             assert_refused(rill_outlets(h, 1), "containers[1]");
             assert_eq!(out(h), f);
-            assert_eq!(rill_out(std::ptr::null_mut()), std::ptr::null());
-            assert_eq!(rill_fill_level(std::ptr::null_mut(), 0), 0);
+            assert_eq!(rill_out(0), std::ptr::null());
+            assert_eq!(rill_fill_level(0, 0), 0);
             rill_world_free(h);
         }
     }
@@ -1105,7 +1097,7 @@ mod tests {
                 "containers": [{"shape": {"cone": {"top_width": 0.3, "bottom_width": 0.1,
                                                     "height": 0.4, "opening": 0.03}}}]}"#,
         );
-        assert!(!h.is_null(), "{}", last_error());
+        assert!(h != 0, "{}", last_error());
         unsafe {
             assert_eq!(rill_outlets(h, 0), 1);
             assert_eq!(out(h).len(), 4);
@@ -1205,7 +1197,7 @@ mod tests {
     #[test]
     fn max_particles_can_be_raised_not_set_below_the_count() {
         let h = world(TANK);
-        unsafe {
+        {
             let n = rill_count(h);
             assert_eq!(n, 300);
             assert_eq!(rill_set_max_particles(h, 5000), 1, "{}", last_error());
@@ -1241,19 +1233,19 @@ mod tests {
     #[test]
     fn a_refused_scene_returns_null_and_names_the_field() {
         let h = world(&POUR.replace("0.01", "-1"));
-        assert!(h.is_null());
+        assert!(h == 0);
         let e = last_error();
         assert!(e.starts_with("fluid.spacing:"), "{e}");
         assert!(e.contains("out of range"), "{e}");
         let h = world("{ not json");
-        assert!(h.is_null());
+        assert!(h == 0);
         assert!(!last_error().is_empty());
     }
 
     #[test]
     fn pouring_adds_particles_at_the_rate_and_views_cover_them() {
         let h = world(POUR);
-        assert!(!h.is_null(), "{}", last_error());
+        assert!(h != 0, "{}", last_error());
         unsafe {
             assert_eq!(rill_count(h), 0);
             assert_eq!(rill_capacity(h), 2000);
@@ -1286,7 +1278,7 @@ mod tests {
     #[test]
     fn setters_refuse_bad_values_and_change_nothing() {
         let h = world(POUR);
-        unsafe {
+        {
             assert_eq!(rill_set_gravity(h, 0.0, -1000.0), 0);
             assert!(last_error().starts_with("gravity[1]:"), "{}", last_error());
             assert_eq!(rill_set_viscosity(h, -1.0), 0);
@@ -1339,12 +1331,90 @@ mod tests {
     }
 
     #[test]
-    fn null_handle_is_an_error_not_a_crash() {
-        unsafe {
-            assert_eq!(rill_step(std::ptr::null_mut(), 0.01), 0);
-            assert!(last_error().contains("null"));
-            assert!(rill_positions(std::ptr::null_mut()).is_null());
+    fn no_world_is_an_error_not_a_crash() {
+        assert_eq!(rill_step(0, 0.01), 0);
+        assert!(
+            last_error().contains("no world (handle 0)"),
+            "{}",
+            last_error()
+        );
+        assert!(rill_positions(0).is_null());
+    }
+
+    /// Regression: `handle()` checked only for null, so a freed or made-up
+    /// handle was dereferenced (natively a SIGSEGV; in wasm memory corrupted
+    /// silently) and a second `rill_world_free` aborted with "double free".
+    /// Handles are now table slots with a generation, checked by every call.
+    #[test]
+    fn stale_garbage_and_twice_freed_handles_are_refused() {
+        let h = world(TANK);
+        assert_ne!(h, 0, "{}", last_error());
+        assert_eq!(rill_step(h, 1.0 / 60.0), 1);
+        assert_eq!(rill_world_free(h), 1);
+        // Freed: refused, by every kind of call, and freed only once.
+        assert_eq!(rill_step(h, 1.0 / 60.0), 0);
+        assert!(
+            last_error().contains(&format!("no world with handle {h}")),
+            "{}",
+            last_error()
+        );
+        assert_eq!(rill_count(h), 0);
+        assert!(rill_positions(h).is_null());
+        assert_eq!(rill_world_free(h), 0);
+        // Garbage: never a handle.
+        for g in [1, 0xdead_beef, u32::MAX, h + 1] {
+            assert_eq!(rill_step(g, 1.0 / 60.0), 0, "handle {g}");
+            assert_eq!(rill_world_free(g), 0, "handle {g}");
         }
+        // A new world may reuse the slot, under a handle the old one is not.
+        let h2 = world(TANK);
+        assert_ne!(h2, 0);
+        assert_ne!(h2, h);
+        assert_eq!(rill_step(h, 1.0 / 60.0), 0);
+        assert_eq!(rill_step(h2, 1.0 / 60.0), 1);
+        assert_eq!(rill_world_free(h2), 1);
+    }
+
+    /// Regression: `rill_free`, `rill_world_new` and `rill_add_body`
+    /// trusted the caller's pointer and length. Buffers are now recorded by
+    /// `rill_alloc`, and calls are checked against that record.
+    #[test]
+    fn buffers_not_from_rill_alloc_are_refused() {
+        let text = TANK.as_bytes();
+        // A buffer of the caller's own, not from rill_alloc.
+        assert_eq!(rill_world_new(text.as_ptr(), text.len()), 0);
+        assert!(
+            last_error().contains("not inside a buffer from rill_alloc"),
+            "{}",
+            last_error()
+        );
+        let p = rill_alloc(text.len());
+        // SAFETY: `p` has room for text.len() bytes.
+        unsafe { std::ptr::copy_nonoverlapping(text.as_ptr(), p, text.len()) };
+        // Past the buffer's end.
+        assert_eq!(rill_world_new(p, text.len() + 1), 0);
+        assert_eq!(rill_world_new(p.wrapping_add(1), text.len()), 0);
+        // Inside it: accepted.
+        let h = rill_world_new(p, text.len());
+        assert_ne!(h, 0, "{}", last_error());
+        // Freed with another length, or twice: refused, freed once.
+        assert_eq!(rill_free(p, text.len() + 8), 0);
+        assert_eq!(rill_free(p, text.len()), 1);
+        assert_eq!(rill_free(p, text.len()), 0);
+        assert!(
+            last_error().contains("not a buffer from rill_alloc"),
+            "{}",
+            last_error()
+        );
+        // Freed: no longer readable through the exports.
+        assert_eq!(rill_world_new(p, text.len()), 0);
+        let body = r#"{"shape": {"ball": {"radius": 0.02}}, "density": 500, "position": [0, 0.3]}"#;
+        assert_eq!(
+            crate::bodies::rill_add_body(h, body.as_ptr(), body.len()),
+            -1
+        );
+        assert!(last_error().starts_with("body:"), "{}", last_error());
+        assert_eq!(rill_world_free(h), 1);
     }
 
     #[test]
@@ -1359,8 +1429,8 @@ mod tests {
             }
             seen += 1;
             let h = world(&std::fs::read_to_string(&path).unwrap());
-            assert!(!h.is_null(), "{name}: {}", last_error());
-            unsafe {
+            assert!(h != 0, "{name}: {}", last_error());
+            {
                 for _ in 0..6 {
                     assert_eq!(rill_step(h, 1.0 / 60.0), 1, "{name}: {}", last_error());
                 }

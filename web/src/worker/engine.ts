@@ -14,9 +14,9 @@ interface RillExports {
   memory: WebAssembly.Memory;
   rill_init(): void;
   rill_alloc(len: number): number;
-  rill_free(ptr: number, len: number): void;
+  rill_free(ptr: number, len: number): number;
   rill_world_new(ptr: number, len: number): number;
-  rill_world_free(h: number): void;
+  rill_world_free(h: number): number;
   rill_step(h: number, dt: number): number;
   rill_last_substeps(h: number): number;
   rill_last_dt_max(h: number): number;
