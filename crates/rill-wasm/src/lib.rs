@@ -12,6 +12,10 @@
 //!   from [`rill_alloc`], which records them; calls that read one check
 //!   that it lies inside such a buffer, and [`rill_free`] frees only a
 //!   recorded one, once.
+//! - The module has a memory budget (1 GiB unless [`rill_set_memory_budget`]
+//!   sets another): a world, or a capacity change, whose buffers would take
+//!   the live worlds past it is refused with the figures in the message,
+//!   before anything of its size is allocated.
 //! - Calls that can fail return `1` for success and `0` for failure (or a
 //!   count, with `-1` for failure). The reason is then the UTF-8 text at
 //!   [`rill_last_error_ptr`] / [`rill_last_error_len`], e.g.
@@ -69,16 +73,19 @@ pub struct Handle {
     walls_version: u32,
     /// Values of the last readout (see [`rill_out`]).
     out: Vec<f64>,
+    /// Cells of its neighbour grid, for the memory budget.
+    cells: f64,
 }
 
 impl Handle {
-    fn new(world: World) -> Handle {
+    fn new(world: World, cells: f64) -> Handle {
         let mut h = Handle {
             world,
             walls: Vec::new(),
             wall_poses: Vec::new(),
             walls_version: 0,
             out: Vec::new(),
+            cells,
         };
         h.refresh_walls(true);
         h
@@ -161,6 +168,97 @@ thread_local! {
     /// address → length. Calls that read a caller's buffer check it here.
     static BUFFERS: RefCell<std::collections::BTreeMap<usize, usize>> =
         const { RefCell::new(std::collections::BTreeMap::new()) };
+}
+
+/// Bytes a world is taken to hold per particle of its capacity: above the
+/// most measured (1,636 with PBF's coarse projection on the 10k dam break,
+/// `rill bench`; DFSPH 733).
+pub const BYTES_PER_PARTICLE: f64 = 2048.0;
+
+/// The module's memory budget unless set (`rill_set_memory_budget`), bytes:
+/// 1 GiB, which a browser reliably gives a page's module.
+pub const DEFAULT_MEMORY_BUDGET: f64 = (1u64 << 30) as f64;
+
+thread_local! {
+    static BUDGET: std::cell::Cell<f64> = const { std::cell::Cell::new(DEFAULT_MEMORY_BUDGET) };
+}
+
+/// What a world of `capacity` particles over a neighbour grid of `cells`
+/// cells is taken to need, bytes (the grid: a start per cell, for the
+/// liquid's grid and the walls').
+fn world_bytes(capacity: u64, cells: f64) -> f64 {
+    capacity as f64 * BYTES_PER_PARTICLE + 8.0 * cells
+}
+
+/// The estimate of every live world but `except` (a slot), bytes.
+fn live_bytes(except: Option<usize>) -> f64 {
+    WORLDS.with(|w| {
+        w.borrow()
+            .iter()
+            .enumerate()
+            .filter(|&(k, _)| Some(k) != except)
+            .filter_map(|(_, s)| s.world.as_ref())
+            .map(|h| world_bytes(h.world.capacity() as u64, h.cells))
+            .sum()
+    })
+}
+
+/// Refuses, naming `field`, a world of `capacity` particles and `cells`
+/// grid cells that would take the module past its budget with the other
+/// live worlds (all but slot `except`).
+fn check_budget(
+    field: &str,
+    capacity: u64,
+    cells: f64,
+    except: Option<usize>,
+) -> Result<(), DefError> {
+    let need = world_bytes(capacity, cells);
+    let others = live_bytes(except);
+    let budget = BUDGET.with(|b| b.get());
+    if need + others > budget {
+        let mb = |b: f64| b / 1e6;
+        return Err(DefError {
+            field: field.into(),
+            message: format!(
+                "{capacity} particles need about {:.0} MB ({BYTES_PER_PARTICLE} B each{}), over the module's memory budget of {:.0} MB{} (rill_set_memory_budget)",
+                mb(need),
+                if cells > 0.0 { ", with the grid" } else { "" },
+                mb(budget),
+                if others > 0.0 { format!(" with {:.0} MB for the other worlds", mb(others)) } else { String::new() }
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Sets the module's memory budget, bytes, in [16 MiB, 4 GiB] (WebAssembly's
+/// 32-bit memory): worlds and capacity changes whose buffers would exceed
+/// it, with the other live worlds, are refused. Returns 1, or 0 with the
+/// error set.
+#[no_mangle]
+pub extern "C" fn rill_set_memory_budget(bytes: f64) -> i32 {
+    let (lo, hi) = ((16u64 << 20) as f64, (4u64 << 30) as f64);
+    if !(lo..=hi).contains(&bytes) {
+        set_error(format!(
+            "memory budget: {bytes} bytes is out of range [{lo}, {hi}] bytes"
+        ));
+        return 0;
+    }
+    BUDGET.with(|b| b.set(bytes));
+    1
+}
+
+/// Cells of the neighbour grid over the scene's containers (as
+/// `rill::def::check_grid_size` counts them).
+fn grid_cells(def: &rill::SceneDef) -> f64 {
+    let (lo, hi) = def.containers_bounds();
+    let cell = def.fluid.support_ratio * def.fluid.spacing / rill::world::GRID_SPLIT as f32;
+    let (w, h) = ((hi.x - lo.x) / cell + 10.0, (hi.y - lo.y) / cell + 10.0);
+    if w.is_finite() && h.is_finite() {
+        w.max(0.0) as f64 * h.max(0.0) as f64
+    } else {
+        0.0
+    }
 }
 
 /// (slot, generation) of a handle, if it has the form of one.
@@ -290,9 +388,17 @@ pub extern "C" fn rill_world_new(ptr: *const u8, len: usize) -> WorldId {
         set_error("(scene): is not UTF-8 text");
         return 0;
     };
-    let built = rill_scene::from_json(text).and_then(|def| World::new(&def));
+    // The budget before anything of the size of the world is allocated.
+    let built = rill_scene::from_json(text).and_then(|def| {
+        let capacity = def
+            .max_particles
+            .map_or(def.initial_particles(), |m| m as u64);
+        let cells = grid_cells(&def);
+        check_budget("max_particles", capacity, cells, None)?;
+        World::new(&def).map(|w| (w, cells))
+    });
     let world = match built {
-        Ok(world) => Box::new(Handle::new(world)),
+        Ok((world, cells)) => Box::new(Handle::new(world, cells)),
         Err(e) => {
             set_error(e.to_string());
             return 0;
@@ -696,12 +802,17 @@ pub extern "C" fn rill_set_emitter(
 }
 
 /// Sets the particle capacity: at least the particles there are, at most
-/// 4,000,000. Raising it allocates once, here.
+/// 4,000,000, and within the module's memory budget
+/// ([`rill_set_memory_budget`]). Raising it allocates once, here.
 #[no_mangle]
-pub extern "C" fn rill_set_max_particles(h: WorldId, max: u32) -> i32 {
-    let Some(h) = handle(h) else {
+pub extern "C" fn rill_set_max_particles(id: WorldId, max: u32) -> i32 {
+    let Some(h) = handle(id) else {
         return 0;
     };
+    let slot = split(id).map(|(s, _)| s);
+    if let Err(e) = check_budget("max_particles", max as u64, h.cells, slot) {
+        return fail(&e);
+    }
     h.world
         .set_max_particles(max)
         .map_or_else(|e| fail(&e), |()| 1)
@@ -1373,6 +1484,48 @@ pub(crate) mod tests {
         assert_eq!(rill_step(h, 1.0 / 60.0), 0);
         assert_eq!(rill_step(h2, 1.0 / 60.0), 1);
         assert_eq!(rill_world_free(h2), 1);
+    }
+
+    /// Regression: `rill_set_max_particles(4_000_000)` was accepted though
+    /// its buffers (about 2.5 GB) exceed what a browser gives a page. The
+    /// module now has a memory budget (1 GiB unless set), which worlds and
+    /// capacity changes are checked against, with the other live worlds.
+    #[test]
+    fn worlds_and_capacities_past_the_memory_budget_are_refused() {
+        let h = world(TANK);
+        assert_ne!(h, 0, "{}", last_error());
+        assert_eq!(rill_set_max_particles(h, 4_000_000), 0);
+        let e = last_error();
+        assert!(
+            e.starts_with("max_particles: 4000000 particles need about 8192 MB")
+                && e.contains("memory budget of 1074 MB"),
+            "{e}"
+        );
+        assert_eq!(rill_capacity(h), 3000, "a refused change changes nothing");
+        assert_eq!(rill_set_max_particles(h, 100_000), 1);
+        // A scene asking for as many: refused before it is built.
+        let big = TANK.replace("\"max_particles\": 3000", "\"max_particles\": 4000000");
+        assert_eq!(world(&big), 0);
+        assert!(last_error().contains("memory budget"), "{}", last_error());
+        // Two worlds share the budget.
+        let near = TANK.replace("\"max_particles\": 3000", "\"max_particles\": 450000");
+        assert_eq!(
+            world(&near),
+            0,
+            "450k beside the 100k world: 922 MB + 205 MB > 1,074 MB"
+        );
+        assert!(
+            last_error().contains("for the other worlds"),
+            "{}",
+            last_error()
+        );
+        // A smaller budget refuses what the default allowed; out of range is refused.
+        assert_eq!(rill_set_memory_budget(1.0), 0);
+        assert_eq!(rill_set_memory_budget(f64::NAN), 0);
+        assert_eq!(rill_set_memory_budget((16u64 << 20) as f64), 1);
+        assert_eq!(rill_set_max_particles(h, 50_000), 0);
+        assert_eq!(rill_set_memory_budget(DEFAULT_MEMORY_BUDGET), 1);
+        assert_eq!(rill_world_free(h), 1);
     }
 
     /// Regression: `rill_free`, `rill_world_new` and `rill_add_body`
