@@ -176,5 +176,100 @@ pub fn check(path: &Path) -> Result<(), CliError> {
         def.containers.len(),
         def.duration
     );
+    let e = estimate(&def);
+    println!(
+        "estimated cost: about {:.1} ms per {:.4} s frame on one core ({} particles × {:.0} substeps × {:.2} µs, \
+         as measured on the 10k dam break on this project's 2-core machine): {:.2}× real time",
+        1e3 * e.seconds_per_frame,
+        def.frame_dt,
+        e.particles,
+        e.substeps,
+        1e6 * e.seconds_per_particle_substep,
+        e.real_time
+    );
+    if e.real_time < 0.1 {
+        println!(
+            "warning: this scene would run about {:.0}× slower than real time on one core",
+            1.0 / e.real_time
+        );
+    }
     Ok(())
+}
+
+/// What a scene is expected to cost before it is built.
+pub struct Estimate {
+    /// The most particles it holds (`max_particles`, or its blocks').
+    pub particles: u64,
+    /// Substeps per frame from the time-step limits at the scene's
+    /// reference speed √(2gH) (a splash may be faster: more substeps).
+    pub substeps: f64,
+    /// Seconds of one particle through one substep on one core.
+    pub seconds_per_particle_substep: f64,
+    /// Seconds per frame on one core.
+    pub seconds_per_frame: f64,
+    /// Simulated over wall-clock time (1: real time).
+    pub real_time: f64,
+}
+
+/// The expected cost of a scene from its particle count, the substeps its
+/// limits ask for and the cost per particle-substep that `rill bench`
+/// measured (10k dam break, one thread, README's Benchmarks: DFSPH 88 ms
+/// at 21 substeps, WCSPH 525 ms at 209.5, PBF with the coarse projection
+/// 21 ms at 2, with the depth limit 58 ms at 7, 9,879 particles).
+pub fn estimate(def: &rill::SceneDef) -> Estimate {
+    let p = rill::params::Params::from_def(def);
+    let particles = def
+        .max_particles
+        .map_or(def.initial_particles(), |m| m as u64);
+    let frame = def.frame_dt as f64;
+    let (h, g) = (p.h as f64, (p.gravity.length() as f64).max(1e-3));
+    let v = p.reference_speed as f64;
+    let alpha = p.artificial_viscosity.max(p.wall_artificial_viscosity) as f64;
+    let nu = p.viscosity as f64 / p.rest_density as f64 + alpha * p.sound_speed as f64 * h / 8.0;
+    let viscous = if nu > 0.0 {
+        0.125 * h * h / nu
+    } else {
+        f64::INFINITY
+    };
+    let force = p.force_limit as f64 * (h / g).sqrt();
+    let dx = p.spacing as f64;
+    let (dt, cost) = match def.solver.method {
+        SolverMethod::Pbf => {
+            let dt = (frame / def.solver.substeps.max(1) as f64).min(force);
+            let cost = if def.solver.coarse_projection {
+                21.0e-3 / (2.0 * 9879.0)
+            } else {
+                58.1e-3 / (7.0 * 9879.0)
+            };
+            (dt, cost)
+        }
+        SolverMethod::Dfsph => {
+            let dt = (p.cfl as f64 * dx / v.max(1e-6))
+                .min(dx / v.max(1e-6))
+                .min(p.max_dt as f64)
+                .min(viscous)
+                .min(force);
+            (dt, 88.0e-3 / (21.0 * 9879.0))
+        }
+        SolverMethod::Wcsph => {
+            let dt = (p.cfl as f64 * h / (p.sound_speed as f64 + v))
+                .min(p.max_dt as f64)
+                .min(viscous)
+                .min(force);
+            (dt, 525.0e-3 / (209.5 * 9879.0))
+        }
+    };
+    let substeps = (frame / dt).ceil().max(1.0);
+    let seconds_per_frame = particles as f64 * substeps * cost;
+    Estimate {
+        particles,
+        substeps,
+        seconds_per_particle_substep: cost,
+        seconds_per_frame,
+        real_time: if seconds_per_frame > 0.0 {
+            frame / seconds_per_frame
+        } else {
+            f64::INFINITY
+        },
+    }
 }

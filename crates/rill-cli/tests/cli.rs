@@ -192,3 +192,41 @@ fn an_interrupted_run_leaves_the_frames_done() {
         );
     }
 }
+
+/// Regression: a 4,000,000-particle scene passed `rill check` with no word
+/// of its cost, and its first frame took minutes. `check` now prints the
+/// expected cost per frame, and a warning far from real time.
+#[test]
+fn check_estimates_the_cost_and_warns_far_from_real_time() {
+    let path = temp("huge.json");
+    std::fs::write(
+        &path,
+        r#"{
+            "fluid": { "spacing": 0.001 },
+            "solver": { "method": "dfsph" },
+            "containers": [ { "outline": [[0, 0], [2.1, 0], [2.1, 2.1], [0, 2.1]] } ],
+            "blocks": [ { "min": [0, 0], "max": [2, 2] } ]
+        }"#,
+    )
+    .unwrap();
+    let o = rill().arg("check").arg(&path).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("4000000 particles,"), "{text}");
+    assert!(text.contains("estimated cost: about"), "{text}");
+    assert!(
+        text.contains("warning: this scene would run about"),
+        "{text}"
+    );
+    // The dam break of the tests runs near real time: no warning.
+    let o = rill()
+        .arg("check")
+        .arg(scene("dam-break.json"))
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("estimated cost") && !text.contains("warning"),
+        "{text}"
+    );
+}
