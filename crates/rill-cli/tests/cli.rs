@@ -149,9 +149,13 @@ fn help_documents_every_option() {
 }
 
 /// Regression: `rill run` buffered its CSV, so a run stopped with Ctrl-C
-/// left nothing, or a file cut off mid-row. Interrupted after a second and
-/// a half, the file now holds the header and every frame done, whole.
-#[cfg(unix)]
+/// left nothing, or a file cut off mid-row. Stopped after a second and a
+/// half, the file now holds the header and every frame done, whole.
+///
+/// Ctrl-C and a kill end the process alike, running none of its code (it
+/// has no handler), so the test kills it: SIGINT is ignored by a process
+/// that a shell without job control started in the background, as a CI
+/// runner may, and the run then went on for its hour.
 #[test]
 fn an_interrupted_run_leaves_the_frames_done() {
     let out = temp("interrupted.csv");
@@ -169,11 +173,7 @@ fn an_interrupted_run_leaves_the_frames_done() {
         .spawn()
         .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1500));
-    let st = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(st.success());
+    child.kill().unwrap();
     child.wait().unwrap();
     let text = std::fs::read_to_string(&out).unwrap();
     assert!(text.ends_with('\n'), "the file ends mid-row");
