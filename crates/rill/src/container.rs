@@ -110,6 +110,16 @@ impl Container {
         self.local.iter().fold(0.0, |r: Real, p| r.max(p.length()))
     }
 
+    /// Fastest any point of the outline moves under the planned motion
+    /// (turning at ω about the pivot and scaling at ṡ), m/s:
+    /// (|ω|·s + |ṡ|)·r for the outline's radius r at scale 1.
+    pub fn max_wall_speed(&self) -> Real {
+        if !self.is_moving() {
+            return 0.0;
+        }
+        (self.rate.omega.abs() * self.pose.scale + self.rate.scale_rate.abs()) * self.radius()
+    }
+
     /// World vertices at the current pose.
     pub fn world_outline(&self) -> Vec<Vec2> {
         self.local.iter().map(|&p| self.pose.apply(p)).collect()

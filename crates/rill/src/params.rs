@@ -67,6 +67,15 @@ pub struct Params {
 /// substeps per frame instead of 4.
 pub const PBF_FORCE_LIMIT: Real = 0.35;
 
+/// How far a container wall may move in one substep, in particle spacings
+/// (`Sim::stability_limit`): a wall that jumps further than the liquid
+/// next to it can follow pushes particles through the wall guard's
+/// corrections instead of through pressure, and feeds energy in. DFSPH's
+/// and WCSPH's CFL limits count wall speeds already and are tighter (0.48
+/// and ≤ 0.3 spacings); PBF's fixed substeps are not, so this binds there,
+/// while a container turns or grows fast at a fine spacing.
+pub const WALL_STEP: Real = 0.5;
+
 impl Params {
     pub fn from_def(def: &SceneDef) -> Params {
         let f = &def.fluid;

@@ -310,8 +310,9 @@ impl Sim {
     /// per unit mass the solver integrates explicitly; the viscous limit
     /// dt ≤ 0.125 h²/ν, with ν the physical kinematic viscosity plus the
     /// artificial one (α c₀ h/8 in 2D, Monaghan 1992), and the force limit
-    /// dt ≤ c √(h/|a|) (c = `Params::force_limit`, 0.25; PBF's 0.35) apply
-    /// to every solver. The result divides
+    /// dt ≤ c √(h/|a|) (c = `Params::force_limit`, 0.25; PBF's 0.35) and
+    /// the wall limit dt ≤ `WALL_STEP`·dx/|v_wall| (a moving container's
+    /// fastest wall point) apply to every solver. The result divides
     /// `remaining` into equal parts, so a frame never ends with a sliver.
     pub fn substep_length(&self, velocity_limit: Real, max_accel: Real, remaining: Real) -> Real {
         let dt = self.stability_limit(velocity_limit, max_accel);
@@ -330,6 +331,14 @@ impl Sim {
         }
         if max_accel > 0.0 {
             dt = dt.min(p.force_limit * (p.h / max_accel).sqrt());
+        }
+        let wall = self
+            .containers
+            .iter()
+            .map(Container::max_wall_speed)
+            .fold(0.0, Real::max);
+        if wall > 0.0 {
+            dt = dt.min(crate::params::WALL_STEP * p.spacing / wall);
         }
         dt
     }
