@@ -56,6 +56,12 @@ fn set_error(message: impl Into<String>) {
     LAST_ERROR.with(|e| *e.borrow_mut() = message.into());
 }
 
+/// Empties the last error's text. Not an export: native callers (the
+/// fuzz test) use it to tell a refusal's own message from an older one.
+pub fn clear_last_error() {
+    set_error(String::new());
+}
+
 fn fail(e: &DefError) -> i32 {
     set_error(e.to_string());
     0
@@ -444,7 +450,8 @@ pub extern "C" fn rill_world_free(h: WorldId) -> i32 {
     1
 }
 
-/// Advances by `dt` seconds (in as many substeps as stability needs).
+/// Advances by `dt` seconds, in [1e-5, 1] s (`rill::MIN_STEP`), in as many
+/// substeps as stability needs.
 #[no_mangle]
 pub extern "C" fn rill_step(h: WorldId, dt: f32) -> i32 {
     let Some(h) = handle(h) else {
@@ -816,6 +823,19 @@ pub extern "C" fn rill_set_max_particles(id: WorldId, max: u32) -> i32 {
     h.world
         .set_max_particles(max)
         .map_or_else(|e| fail(&e), |()| 1)
+}
+
+/// Readout: the state hash (`World::state_hash`, FNV-1a over every
+/// particle's id, position and velocity in id order and every body's pose
+/// and velocity), 2 values: its high and low 32 bits. Equal hashes mean
+/// bit-identical states, here and in a native build of the same scene.
+#[no_mangle]
+pub extern "C" fn rill_state_hash(h: WorldId) -> i32 {
+    let Some(h) = handle(h) else {
+        return 0;
+    };
+    let x = h.world.state_hash();
+    h.put([(x >> 32) as f64, (x & 0xffff_ffff) as f64])
 }
 
 /// Readout: liquid in and out, 5 values: particles added (by nozzles and

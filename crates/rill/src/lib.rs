@@ -38,4 +38,4 @@ pub use def::{
 };
 pub use kernel::KernelKind;
 pub use math::{Real, Vec2};
-pub use world::{FrameStats, World, WorldBuilder};
+pub use world::{FrameStats, World, WorldBuilder, MIN_STEP};

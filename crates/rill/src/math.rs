@@ -67,6 +67,54 @@ impl Vec2 {
     }
 }
 
+/// Transcendental functions from one portable implementation, the `libm`
+/// crate (a port of musl's libm), instead of each platform's own math
+/// library: glibc, macOS and the WebAssembly runtime may round `sin`, `cos`
+/// or `exp` differently in the last bit, and one bit is enough to make two
+/// lockstep runs drift apart. `crates/rill/clippy.toml` refuses the `std`
+/// methods in this crate. Square roots need no such care: IEEE 754 rounds
+/// them correctly everywhere.
+pub trait Portable: Copy {
+    /// Sine, radians.
+    fn sin_p(self) -> Self;
+    /// Cosine, radians.
+    fn cos_p(self) -> Self;
+    /// e^x.
+    fn exp_p(self) -> Self;
+    /// √(x² + y²) without undue overflow.
+    fn hypot_p(self, y: Self) -> Self;
+}
+
+impl Portable for f32 {
+    fn sin_p(self) -> f32 {
+        libm::sinf(self)
+    }
+    fn cos_p(self) -> f32 {
+        libm::cosf(self)
+    }
+    fn exp_p(self) -> f32 {
+        libm::expf(self)
+    }
+    fn hypot_p(self, y: f32) -> f32 {
+        libm::hypotf(self, y)
+    }
+}
+
+impl Portable for f64 {
+    fn sin_p(self) -> f64 {
+        libm::sin(self)
+    }
+    fn cos_p(self) -> f64 {
+        libm::cos(self)
+    }
+    fn exp_p(self) -> f64 {
+        libm::exp(self)
+    }
+    fn hypot_p(self, y: f64) -> f64 {
+        libm::hypot(self, y)
+    }
+}
+
 /// Largest length in `v` (0 for none).
 pub fn max_length(v: &[Vec2]) -> Real {
     v.iter()

@@ -8,13 +8,23 @@ use crate::fluid::Fluid;
 use crate::force::NonPressureForce;
 use crate::geometry::Segment;
 use crate::grid::Grid;
-use crate::math::{Real, Vec2};
+use crate::math::{Portable, Real, Vec2};
 use crate::sim::{Params, Sim};
 use crate::solver::dfsph::Dfsph;
 use crate::solver::pbf::Pbf;
 use crate::solver::wcsph::Wcsph;
 use crate::solver::PressureSolver;
 use crate::viscosity::Viscosity;
+
+/// The shortest step [`World::step`] takes, s. Position-based velocity
+/// updates (PBF's v = (x* − x)/dt, and the wall guard's corrections) divide
+/// a displacement by the step: when the step's motion is below what an f32
+/// position resolves (1.5e-8 m at 0.2 m from the origin), that rounding
+/// becomes the velocity. The fuzz test found steps of 1e-9 s giving 7 m/s
+/// and 1e-30 s NaN; at 1e-5 s the rounding is below 2e-3 m/s. A solver's
+/// own substeps may be shorter (they move particles by a CFL fraction of a
+/// spacing, far above the rounding).
+pub const MIN_STEP: Real = 1e-5;
 
 /// What one frame did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -196,12 +206,13 @@ impl World {
         })
     }
 
-    /// Advances by `frame_dt` seconds in as many substeps as stability needs.
+    /// Advances by `frame_dt` seconds, in [`MIN_STEP`, 1] s, in as many
+    /// substeps as stability needs.
     pub fn step(&mut self, frame_dt: Real) -> Result<FrameStats, DefError> {
-        if !frame_dt.is_finite() || frame_dt <= 0.0 || frame_dt > 1.0 {
+        if !frame_dt.is_finite() || !(MIN_STEP..=1.0).contains(&frame_dt) {
             return Err(DefError {
                 field: "frame_dt".into(),
-                message: format!("{frame_dt} s is not in (0, 1] s"),
+                message: format!("{frame_dt} s is not in [{MIN_STEP}, 1] s"),
             });
         }
         let mut stats = FrameStats {
@@ -264,7 +275,7 @@ impl World {
         let g = Vec2::new(self.def.gravity[0], self.def.gravity[1]);
         let ramp = self.def.gravity_ramp as f64;
         if ramp > 0.0 && self.time < ramp {
-            let s = 0.5 * (1.0 + (core::f64::consts::PI * (self.time / ramp - 0.5)).sin());
+            let s = 0.5 * (1.0 + (core::f64::consts::PI * (self.time / ramp - 0.5)).sin_p());
             g * s as Real
         } else {
             g

@@ -2,6 +2,7 @@
 //! lets no liquid into it, the liquid's momentum change balances the
 //! body's, bad definitions are refused with the field named.
 
+use rill::math::Portable;
 use rill::measure::bodies as measure;
 use rill::{BlockDef, BodyDef, BodyShapeDef, ContainerDef, SceneDef, SolverMethod, World};
 
@@ -164,7 +165,7 @@ fn the_liquids_momentum_change_balances_the_bodys() {
     let df = [f1[0] - f0[0], f1[1] - f0[1]];
     let db = [b1[0] - b0[0], b1[1] - b0[1]];
     let lost = (db[0] * db[0] + db[1] * db[1]).sqrt();
-    let imbalance = ((df[0] + db[0]).powi(2) + (df[1] + db[1]).powi(2)).sqrt();
+    let imbalance = (df[0] + db[0]).hypot_p(df[1] + db[1]);
     eprintln!(
         "momentum over 0.3 s: body {:?} → {:?} (Δ = ({:.4}, {:.4})), liquid Δ = ({:.4}, {:.4}) N·s/m; imbalance {:.2} % of the body's change",
         b0,

@@ -74,7 +74,7 @@ fn a_tank_71_layers_deep_settles_at_the_scenes_substeps() {
     for (x, &p) in f.x.iter().zip(&f.p) {
         if x.x > margin && x.x < width - margin && x.y > margin && x.y < level - margin {
             let want = rho0 * g * (level - x.y);
-            se += ((p - want) as f64).powi(2);
+            se += ((p - want) as f64) * ((p - want) as f64);
             count += 1;
         }
     }

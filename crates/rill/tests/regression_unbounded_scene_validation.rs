@@ -5,6 +5,7 @@
 //! list now has a cap, checked before anything proportional to it runs,
 //! and the particle cap comes before the blocks' particles are visited.
 
+use rill::math::Portable;
 use rill::{BlockDef, ContainerDef, SceneDef, World};
 
 fn tank() -> SceneDef {
@@ -30,7 +31,7 @@ fn an_outline_of_100000_vertices_is_refused_by_its_count() {
     let outline: Vec<[f32; 2]> = (0..n)
         .map(|k| {
             let a = std::f32::consts::TAU * k as f32 / n as f32;
-            [0.5 + 0.5 * a.cos(), 0.5 + 0.5 * a.sin()]
+            [0.5 + 0.5 * a.cos_p(), 0.5 + 0.5 * a.sin_p()]
         })
         .collect();
     def.containers[0] = ContainerDef {

@@ -105,7 +105,10 @@ fn check_pressure(method: SolverMethod) {
     let se: f64 = t
         .probes
         .iter()
-        .map(|(x, p)| (p - rho * g * (h - x.y as f64)).powi(2))
+        .map(|(x, p)| {
+            let e = p - rho * g * (h - x.y as f64);
+            e * e
+        })
         .sum();
     let rms = (se / t.probes.len() as f64).sqrt() / (rho * g * h);
     eprintln!(

@@ -61,6 +61,7 @@ interface RillExports {
   ): number;
   rill_set_max_particles(h: number, max: number): number;
   rill_flow(h: number): number;
+  rill_state_hash(h: number): number;
   rill_fill_level(h: number, index: number): number;
   rill_liquid_volume(h: number, index: number): number;
   rill_probe_pressures(h: number, index: number): number;
@@ -119,6 +120,7 @@ const FUNCTIONS = [
   'rill_set_emitter',
   'rill_set_max_particles',
   'rill_flow',
+  'rill_state_hash',
   'rill_fill_level',
   'rill_liquid_volume',
   'rill_probe_pressures',
@@ -404,6 +406,12 @@ export class World {
   }
   setMaxParticles(max: number): void {
     this.ok(this.engine.call((x) => x.rill_set_max_particles(this.h, max)));
+  }
+  /** The state hash (16 hex digits): equal for bit-identical states, in
+   * this module and in a native build of the same scene and calls. */
+  stateHash(): string {
+    const [hi = 0, lo = 0] = this.readout((e) => e.rill_state_hash(this.h));
+    return hi.toString(16).padStart(8, '0') + lo.toString(16).padStart(8, '0');
   }
   flow(): Flow {
     const [added = 0, removed = 0, inflow = 0, outflow = 0, particleVolume = 0] = this.readout((e) =>

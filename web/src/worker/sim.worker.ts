@@ -236,7 +236,8 @@ function tick(): void {
       // One whole stable substep at least, sized from the state now: sizing
       // from the last substep taken ratchets down (a piece a little longer
       // than a substep is split in two halves, and the next piece is half).
-      () => 0.999 * w.stableDt,
+      // Never under the engine's shortest step, 1e-5 s (rill::MIN_STEP).
+      () => Math.max(0.999 * w.stableDt, 1e-5),
       (dt) => stepOnce(w, dt),
       () => performance.now(),
     );

@@ -49,7 +49,7 @@ use crate::def::DefError;
 use crate::geometry::{point_in_polygon, Segment};
 use crate::grid::Grid;
 use crate::guard::WallGuard;
-use crate::math::{Real, Vec2};
+use crate::math::{Portable, Real, Vec2};
 use crate::neighbourhood::Neighbourhood;
 use crate::par::Scatter;
 use crate::params::Params;
@@ -148,8 +148,8 @@ impl Frame {
         let a = s.angle as f64;
         Frame {
             c: s.position,
-            cos: a.cos() as Real,
-            sin: a.sin() as Real,
+            cos: a.cos_p() as Real,
+            sin: a.sin_p() as Real,
         }
     }
     #[inline]
@@ -889,7 +889,7 @@ fn pull(b: &mut Body, dt: Real) {
         -(k11 * rhs[1] - k12 * rhs[0]) / det,
     ];
     let most = h * DRAG_MAX_ACCELERATION * m;
-    let len = p[0].hypot(p[1]);
+    let len = p[0].hypot_p(p[1]);
     if len > most {
         p = [p[0] * most / len, p[1] * most / len];
     }

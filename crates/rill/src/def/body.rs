@@ -3,7 +3,7 @@
 
 use super::{check_range, err, DefError};
 use crate::geometry::{outline_segments, signed_area};
-use crate::math::{Real, Vec2};
+use crate::math::{Portable, Real, Vec2};
 
 #[cfg(feature = "serde")]
 use serde::{Deserialize, Serialize};
@@ -128,8 +128,8 @@ impl BodyDef {
                     .map(|k| {
                         let t = core::f64::consts::TAU * k as f64 / n as f64;
                         Vec2::new(
-                            (*radius as f64 * t.cos()) as Real,
-                            (*radius as f64 * t.sin()) as Real,
+                            (*radius as f64 * t.cos_p()) as Real,
+                            (*radius as f64 * t.sin_p()) as Real,
                         )
                     })
                     .collect()
@@ -162,8 +162,8 @@ impl BodyDef {
     pub fn centre(&self) -> Vec2 {
         let c = self.shape_centroid();
         let (s, co) = (
-            self.angle_deg.to_radians().sin(),
-            self.angle_deg.to_radians().cos(),
+            self.angle_deg.to_radians().sin_p(),
+            self.angle_deg.to_radians().cos_p(),
         );
         Vec2::new(
             self.position[0] + co * c.x - s * c.y,
@@ -289,7 +289,7 @@ impl BodyDef {
     pub fn world_outline(&self, dx: Real) -> Vec<Vec2> {
         let c = self.centre();
         let t = self.angle_deg.to_radians();
-        let (s, co) = (t.sin(), t.cos());
+        let (s, co) = (t.sin_p(), t.cos_p());
         self.local_outline(dx)
             .into_iter()
             .map(|p| c + Vec2::new(co * p.x - s * p.y, s * p.x + co * p.y))

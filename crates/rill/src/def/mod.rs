@@ -10,7 +10,7 @@ pub mod shape;
 
 use crate::geometry::outline_segments;
 use crate::kernel::KernelKind;
-use crate::math::{Real, Vec2};
+use crate::math::{Portable, Real, Vec2};
 pub use body::{BodyDef, BodyShapeDef};
 
 #[cfg(feature = "serde")]
@@ -528,13 +528,14 @@ impl ContainerDef {
                     "°",
                 )?;
                 let t = angle_deg.to_radians();
-                if length * t.cos() >= width - 2.0 * dx || length * t.sin() >= height - 2.0 * dx {
+                if length * t.cos_p() >= width - 2.0 * dx || length * t.sin_p() >= height - 2.0 * dx
+                {
                     return Err(err(
                         format!("{field}.shape.length"),
                         format!(
                             "a {length} m ramp at {angle_deg}° spans {:.3} m × {:.3} m and does not fit in the {width} m × {height} m basin",
-                            length * t.cos(),
-                            length * t.sin()
+                            length * t.cos_p(),
+                            length * t.sin_p()
                         ),
                     ));
                 }

@@ -8,7 +8,7 @@
 
 use super::{OutletDef, ShapeDef};
 use crate::geometry::Segment;
-use crate::math::{Real, Vec2};
+use crate::math::{Portable, Real, Vec2};
 
 /// Edges on the round bottom of the cylindrical preset (even, so that a
 /// vertex sits at the lowest point, where a drain usually goes).
@@ -53,7 +53,7 @@ pub fn preset_outline(shape: &ShapeDef) -> Vec<Vec2> {
             let mut pts = Vec::with_capacity(ROUND_SEGMENTS + 3);
             for k in 0..=ROUND_SEGMENTS {
                 let t = core::f64::consts::PI * (1.0 + k as f64 / ROUND_SEGMENTS as f64);
-                pts.push(v(a * t.cos() as Real, -hb + r + r * (t.sin() as Real)));
+                pts.push(v(a * t.cos_p() as Real, -hb + r + r * (t.sin_p() as Real)));
             }
             pts.push(v(a, hb));
             pts.push(v(-a, hb));
@@ -79,7 +79,7 @@ pub fn preset_outline(shape: &ShapeDef) -> Vec<Vec2> {
             // `length·cos θ` from the left wall.
             let (a, hb) = (0.5 * width, 0.5 * height);
             let t = angle_deg.to_radians();
-            let (dx, dy) = (length * t.cos(), length * t.sin());
+            let (dx, dy) = (length * t.cos_p(), length * t.sin_p());
             vec![
                 v(-a, -hb + dy),
                 v(-a + dx, -hb),
@@ -129,8 +129,8 @@ impl Pose {
         let a = self.angle as f64;
         Frame {
             pose: *self,
-            cos: a.cos() as Real,
-            sin: a.sin() as Real,
+            cos: a.cos_p() as Real,
+            sin: a.sin_p() as Real,
         }
     }
     /// Local → world.

@@ -838,11 +838,11 @@ fn conjugate_gradients(
             // The left neighbour's couplings to its right (this unknown)
             // and up.
             let (pl, [_, r, _, u]) = (precon[l as usize], w[l as usize]);
-            e -= (r * pl).powi(2) + TAU * r * u * pl * pl;
+            e -= (r * pl) * (r * pl) + TAU * r * u * pl * pl;
         }
         if has(dn) {
             let (pd, [_, r, _, u]) = (precon[dn as usize], w[dn as usize]);
-            e -= (u * pd).powi(2) + TAU * u * r * pd * pd;
+            e -= (u * pd) * (u * pd) + TAU * u * r * pd * pd;
         }
         if e < SIGMA * diag[k] {
             e = diag[k];

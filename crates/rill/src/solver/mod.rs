@@ -5,7 +5,7 @@ pub mod dfsph;
 pub mod pbf;
 pub mod wcsph;
 
-use crate::math::{Real, Vec2};
+use crate::math::{Portable, Real, Vec2};
 use crate::neighbourhood::{at, Neighbourhood};
 use crate::sim::{Params, StepContext};
 use crate::simd::{gather, gather2, hsum, indices, load, F4, LANES};
@@ -87,7 +87,7 @@ pub(crate) fn relax_pressure_readout(
     dt: Real,
     now: impl Fn(usize) -> Real + Sync + Send,
 ) {
-    let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp();
+    let a = 1.0 - (-dt / PRESSURE_READOUT_TIME).exp_p();
     crate::par::update(p, |i, p| *p += a * (now(i) - *p));
 }
 

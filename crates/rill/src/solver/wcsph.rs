@@ -43,7 +43,11 @@ impl Wcsph {
             EquationOfState::Tait => {
                 let b = rho0 * c2 / 7.0;
                 par::map(&mut sim.fluid.p, |i| {
-                    (b * ((rho[i] / rho0).powi(7) - 1.0)).max(0.0)
+                    // (ρ/ρ₀)⁷ by explicit products, not `powi`, whose
+                    // expansion is the compiler's choice (portable bits).
+                    let r = rho[i] / rho0;
+                    let r2 = r * r;
+                    (b * (r2 * r2 * r2 * r - 1.0)).max(0.0)
                 })
             }
         }
