@@ -3,6 +3,7 @@
 mod bench;
 mod bodies_csv;
 mod run;
+mod snapshots;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

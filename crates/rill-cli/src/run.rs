@@ -27,6 +27,20 @@ pub struct RunArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Write the particles (position, velocity, density, pressure, id) to
+    /// this directory as VTK PolyData (.vtp, for ParaView) and CSV, with
+    /// snapshots.pvd listing them by time; the first is t = 0.
+    #[arg(long, value_name = "DIR")]
+    pub snapshots: Option<PathBuf>,
+    /// Simulated seconds between snapshots (whole frames, at least one)
+    /// [default: 0.1].
+    #[arg(
+        long,
+        value_name = "S",
+        requires = "snapshots",
+        allow_negative_numbers = true
+    )]
+    pub every: Option<f64>,
 }
 
 /// The CSV header: one column per measured quantity, with units.
@@ -105,6 +119,18 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
     let mut world =
         World::new(&def).map_err(|e| CliError::bad_input(format!("{}: {e}", a.scene.display())))?;
     let frames = (duration / def.frame_dt as f64).round().max(1.0) as u64;
+    let mut snapshots = match &a.snapshots {
+        Some(dir) => Some(crate::snapshots::Snapshots::new(
+            dir,
+            a.every.unwrap_or(0.1),
+            def.frame_dt as f64,
+            frames,
+        )?),
+        None => None,
+    };
+    if let Some(s) = &mut snapshots {
+        s.write(&world)?;
+    }
     let file = std::fs::File::create(&a.out)
         .map_err(|e| CliError::io(format!("cannot write {}: {e}", a.out.display())))?;
     // A row per frame, each written whole as it is done (a `LineWriter`
@@ -137,11 +163,14 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
     );
     let total_guard = with_threads(a.threads, || -> Result<u64, CliError> {
         let mut guard = 0u64;
-        for _ in 0..frames {
+        for frame in 1..=frames {
             let stats = world.step_frame();
             guard += stats.guard_corrections as u64;
             let row = csv_row(&world, &stats) + &crate::bodies_csv::row(&world);
             writeln!(out, "{row}").map_err(io_err)?;
+            if let Some(s) = snapshots.as_mut().filter(|s| s.due(frame)) {
+                s.write(&world)?;
+            }
             bar.set_message(format!(
                 "t = {:.3} s, {} substeps",
                 world.time(),
@@ -162,6 +191,9 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
         total_guard,
         a.out.display()
     );
+    if let (Some(s), Some(dir)) = (&snapshots, &a.snapshots) {
+        eprintln!("{} snapshots in {}", s.count(), dir.display());
+    }
     Ok(())
 }
 

@@ -143,7 +143,15 @@ fn too_many_threads_are_refused_before_any_output() {
 fn help_documents_every_option() {
     let o = rill().args(["run", "--help"]).output().unwrap();
     let text = String::from_utf8_lossy(&o.stdout);
-    for opt in ["--out", "--duration", "--solver", "--threads", "--quiet"] {
+    for opt in [
+        "--out",
+        "--duration",
+        "--solver",
+        "--threads",
+        "--quiet",
+        "--snapshots",
+        "--every",
+    ] {
         assert!(text.contains(opt), "{opt} missing from help:\n{text}");
     }
 }
@@ -229,4 +237,142 @@ fn check_estimates_the_cost_and_warns_far_from_real_time() {
         text.contains("estimated cost") && !text.contains("warning"),
         "{text}"
     );
+}
+
+/// Rows of a snapshot CSV: id, x, y, vx, vy, density, pressure.
+fn snapshot_rows(path: &std::path::Path) -> Vec<[f64; 7]> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("id,x_m,y_m,vx_m_per_s,vy_m_per_s,density_kg_per_m3,pressure_pa")
+    );
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+            v.try_into().unwrap()
+        })
+        .collect()
+}
+
+#[test]
+fn snapshots_write_vtk_and_csv_at_the_asked_times() {
+    let dir = temp("snaps");
+    let _ = std::fs::remove_dir_all(&dir);
+    let st = rill()
+        .args([
+            "run",
+            &scene("dam-break.json"),
+            "--duration",
+            "0.1",
+            "--every",
+            "0.05",
+            "--quiet",
+        ])
+        .args(["--out".as_ref(), temp("snaps.csv").as_os_str()])
+        .args(["--snapshots".as_ref(), dir.as_os_str()])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    // t = 0, 0.05 and 0.1 s (every 3 frames of 1/60 s).
+    let pvd = std::fs::read_to_string(dir.join("snapshots.pvd")).unwrap();
+    let times: Vec<f64> = pvd
+        .split("timestep=\"")
+        .skip(1)
+        .map(|s| s[..s.find('"').unwrap()].parse().unwrap())
+        .collect();
+    assert_eq!(times.len(), 3, "{pvd}");
+    for (t, want) in times.iter().zip([0.0, 0.05, 0.1]) {
+        assert!((t - want).abs() < 1e-6, "{times:?}");
+    }
+    assert!(pvd.contains("file=\"snapshot_00002.vtp\""), "{pvd}");
+    // The start: the block's 25 × 50 lattice at rest, inside 0.5 m × 1 m.
+    let start = snapshot_rows(&dir.join("snapshot_00000.csv"));
+    assert_eq!(start.len(), 1250);
+    let mut ids: Vec<u64> = start.iter().map(|r| r[0] as u64).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    assert_eq!(ids.len(), 1250, "ids are unique");
+    assert!(start.iter().all(|r| (0.0..=0.5).contains(&r[1])
+        && (0.0..=1.0).contains(&r[2])
+        && r[3] == 0.0
+        && r[4] == 0.0));
+    // 0.1 s later: water is nearly incompressible (median density within
+    // 3 % of 1000 kg/m³); WCSPH's linear equation of state clamps pressure
+    // at 0 and the column's weight has built some up. (Not ρgH yet: the
+    // run starts from zero pressure, and 0.1 s is a few sound crossings.)
+    let end = snapshot_rows(&dir.join("snapshot_00002.csv"));
+    assert_eq!(end.len(), 1250);
+    let mut rho: Vec<f64> = end.iter().map(|r| r[5]).collect();
+    rho.sort_by(f64::total_cmp);
+    let median = rho[rho.len() / 2];
+    assert!((median - 1000.0).abs() < 30.0, "median density {median}");
+    assert!(end.iter().all(|r| r[6].is_finite() && r[6] >= 0.0));
+    assert!(end.iter().map(|r| r[6]).fold(0.0, f64::max) > 1000.0);
+    // The VTK file holds the same particles with the same fields.
+    let vtp = std::fs::read_to_string(dir.join("snapshot_00002.vtp")).unwrap();
+    assert!(
+        vtp.contains("<Piece NumberOfPoints=\"1250\" NumberOfVerts=\"1250\""),
+        "{}",
+        &vtp[..400]
+    );
+    for name in [
+        "velocity",
+        "density",
+        "pressure",
+        "id",
+        "connectivity",
+        "offsets",
+        "TimeValue",
+    ] {
+        assert!(vtp.contains(&format!("Name=\"{name}\"")), "no {name}");
+    }
+    let first_pressure = vtp
+        .split("Name=\"pressure\" format=\"ascii\">\n")
+        .nth(1)
+        .unwrap();
+    let p0: f64 = first_pressure.lines().next().unwrap().parse().unwrap();
+    assert_eq!(p0, end[0][6], "the .vtp and .csv agree");
+}
+
+#[test]
+fn bad_snapshot_options_are_refused() {
+    let run = |extra: &[&str]| {
+        let o = rill()
+            .args(["run", &scene("dam-break.json"), "--quiet"])
+            .args(["--out".as_ref(), temp("snapbad.csv").as_os_str()])
+            .args(extra)
+            .output()
+            .unwrap();
+        (
+            o.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let dir = temp("snapbad").to_string_lossy().into_owned();
+    for every in ["0", "-1", "NaN", "inf", "0.001"] {
+        let (code, err) = run(&["--duration", "0.1", "--snapshots", &dir, "--every", every]);
+        assert_eq!(code, 2, "--every {every}: {err}");
+        assert!(err.contains("--every"), "--every {every}: {err}");
+    }
+    // 3,600 s at one snapshot a frame: 216,001 files.
+    let (code, err) = run(&[
+        "--snapshots",
+        &dir,
+        "--every",
+        "0.0166667",
+        "--duration",
+        "3600",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("more than 10000"), "{err}");
+    // --every means nothing without --snapshots.
+    let (code, err) = run(&["--duration", "0.1", "--every", "0.1"]);
+    assert_eq!(code, 2, "{err}");
+    // A file where the directory should be.
+    let file = temp("snapfile");
+    std::fs::write(&file, "x").unwrap();
+    let (code, err) = run(&["--duration", "0.1", "--snapshots", &file.to_string_lossy()]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("--snapshots: cannot create"), "{err}");
 }
