@@ -104,6 +104,30 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
     )
 }
 
+/// The wave gauges' columns: `surface_y_m_at_X` for each of the scene's
+/// `gauges` (world x, m).
+pub fn gauge_header(def: &rill::SceneDef) -> String {
+    def.gauges
+        .iter()
+        .map(|x| format!(",surface_y_m_at_{x}"))
+        .collect()
+}
+
+/// The free-surface height at each gauge, m (empty where no liquid is).
+pub fn gauge_row(w: &World) -> String {
+    if w.def().gauges.is_empty() {
+        return String::new();
+    }
+    let body = measure::main_body(w, 2.0 * w.params().spacing);
+    w.def()
+        .gauges
+        .iter()
+        .map(|&x| {
+            measure::surface_height(w, &body, x).map_or(",".to_string(), |y| format!(",{y:.6}"))
+        })
+        .collect()
+}
+
 pub fn run(a: RunArgs) -> Result<(), CliError> {
     crate::check_threads(a.threads)?;
     let mut def = load_scene(&a.scene)?;
@@ -140,7 +164,7 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
     let mut out = std::io::LineWriter::new(file);
     let io_err = |e: std::io::Error| CliError::io(format!("writing {}: {e}", a.out.display()));
     let body_header = crate::bodies_csv::header(world.bodies().len());
-    writeln!(out, "{CSV_HEADER}{body_header}").map_err(io_err)?;
+    writeln!(out, "{CSV_HEADER}{}{body_header}", gauge_header(&def)).map_err(io_err)?;
     let bar = if a.quiet {
         ProgressBar::hidden()
     } else {
@@ -166,7 +190,8 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
         for frame in 1..=frames {
             let stats = world.step_frame();
             guard += stats.guard_corrections as u64;
-            let row = csv_row(&world, &stats) + &crate::bodies_csv::row(&world);
+            let row =
+                csv_row(&world, &stats) + &gauge_row(&world) + &crate::bodies_csv::row(&world);
             writeln!(out, "{row}").map_err(io_err)?;
             if let Some(s) = snapshots.as_mut().filter(|s| s.due(frame)) {
                 s.write(&world)?;

@@ -44,6 +44,17 @@ fn run_writes_a_time_series() {
     assert_eq!(last.len(), header.split(',').count());
     assert!((last[0].parse::<f64>().unwrap() - 0.1).abs() < 1e-6);
     assert_eq!(last[9], "1250", "particle count");
+    // The scene's gauges at x = 0.25, 1 and 2 m: in the column, whose top
+    // falls slower than free fall (1 − ½·g·t² = 0.951 m at 0.1 s); the
+    // front, 0.5 m from the wall at the start, has not reached 1 or 2 m.
+    assert!(
+        header.ends_with(",surface_y_m_at_0.25,surface_y_m_at_1,surface_y_m_at_2"),
+        "{header}"
+    );
+    let n = last.len();
+    let top: f64 = last[n - 3].parse().unwrap();
+    assert!((0.951..=1.0 + 1e-6).contains(&top), "column top {top} m");
+    assert_eq!((last[n - 2], last[n - 1]), ("", ""));
 }
 
 fn refused(json: &str) -> (i32, String) {

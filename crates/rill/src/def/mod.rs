@@ -774,6 +774,10 @@ pub struct SceneDef {
     /// Particle capacity. Default: the particles of the blocks (emitters and
     /// bursts then add nothing); range [1, 4,000,000].
     pub max_particles: Option<u32>,
+    /// Wave gauges: world x positions, m, where the free-surface height is
+    /// measured (`measure::surface_height`; `rill run` writes a column for
+    /// each). Default none; at most 256, each in [−10⁴, 10⁴] m.
+    pub gauges: Vec<Real>,
 }
 
 impl Default for SceneDef {
@@ -791,6 +795,7 @@ impl Default for SceneDef {
             emitters: Vec::new(),
             bodies: Vec::new(),
             max_particles: None,
+            gauges: Vec::new(),
         }
     }
 }
@@ -813,6 +818,8 @@ pub const MAX_EMITTERS: usize = 64;
 pub const MAX_OUTLETS: usize = 64;
 /// See [`MAX_CONTAINERS`].
 pub const MAX_PROBES: usize = 256;
+/// See [`MAX_CONTAINERS`].
+pub const MAX_GAUGES: usize = 256;
 
 /// Refuses a list longer than `max`, before anything proportional to it runs.
 fn check_count(field: &str, n: usize, max: usize, what: &str) -> Result<(), DefError> {
@@ -978,6 +985,10 @@ impl SceneDef {
         )?;
         check_count("blocks", self.blocks.len(), MAX_BLOCKS, "blocks")?;
         check_count("emitters", self.emitters.len(), MAX_EMITTERS, "emitters")?;
+        check_count("gauges", self.gauges.len(), MAX_GAUGES, "gauges")?;
+        for (k, &x) in self.gauges.iter().enumerate() {
+            check_range(&format!("gauges[{k}]"), x, -1e4, 1e4, "m")?;
+        }
         for (i, c) in self.containers.iter().enumerate() {
             c.validate(&format!("containers[{i}]"), f.spacing)?;
         }

@@ -111,6 +111,20 @@ pub fn surge_front(w: &World, body: &[bool]) -> Real {
         .fold(Real::MIN, Real::max)
 }
 
+/// Free-surface height at the world x position `x` (a wave gauge), m: the
+/// top of the highest particle of the main body of liquid (half a spacing
+/// above its centre) in the column two spacings wide centred on `x`.
+/// `None` where that column holds none of it.
+pub fn surface_height(w: &World, body: &[bool], x: Real) -> Option<Real> {
+    let f = w.fluid();
+    let dx = w.params().spacing;
+    (0..f.len())
+        .filter(|&i| body.get(i).copied().unwrap_or(false) && (f.x[i].x - x).abs() < dx)
+        .map(|i| f.x[i].y)
+        .reduce(Real::max)
+        .map(|y| y + 0.5 * dx)
+}
+
 /// Residual column height at a wall at `wall_x`: the highest particle of
 /// the main body within two spacings of the wall, m above `floor_y`.
 pub fn column_height(w: &World, body: &[bool], wall_x: Real, floor_y: Real) -> Real {
