@@ -104,28 +104,40 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
     )
 }
 
-/// The wave gauges' columns: `surface_y_m_at_X` for each of the scene's
-/// `gauges` (world x, m).
+/// The columns after the fixed ones: `surface_y_m_at_X` for each of the
+/// scene's `gauges` (world x, m), then `probe_pa_cC_K` for every probe K
+/// of every container C but the first one's first (that is
+/// `probe_pressure_pa`).
 pub fn gauge_header(def: &rill::SceneDef) -> String {
-    def.gauges
-        .iter()
-        .map(|x| format!(",surface_y_m_at_{x}"))
-        .collect()
+    let gauges = def.gauges.iter().map(|x| format!(",surface_y_m_at_{x}"));
+    let probes = def.containers.iter().enumerate().flat_map(|(c, cd)| {
+        (0..cd.probes.len())
+            .filter(move |&k| (c, k) != (0, 0))
+            .map(move |k| format!(",probe_pa_c{c}_{k}"))
+    });
+    gauges.chain(probes).collect()
 }
 
-/// The free-surface height at each gauge, m (empty where no liquid is).
+/// The values of [`gauge_header`]'s columns: the free-surface height at
+/// each gauge, m, and the pressure at each further probe, Pa (empty where
+/// no liquid is).
 pub fn gauge_row(w: &World) -> String {
-    if w.def().gauges.is_empty() {
-        return String::new();
+    let empty_or = |v: Option<String>| v.map_or(",".to_string(), |v| format!(",{v}"));
+    let mut row = String::new();
+    if !w.def().gauges.is_empty() {
+        let body = measure::main_body(w, 2.0 * w.params().spacing);
+        for &x in &w.def().gauges {
+            row += &empty_or(measure::surface_height(w, &body, x).map(|y| format!("{y:.6}")));
+        }
     }
-    let body = measure::main_body(w, 2.0 * w.params().spacing);
-    w.def()
-        .gauges
-        .iter()
-        .map(|&x| {
-            measure::surface_height(w, &body, x).map_or(",".to_string(), |y| format!(",{y:.6}"))
-        })
-        .collect()
+    for c in 0..w.containers().len() {
+        for (k, p) in measure::probe_pressures(w, c).into_iter().enumerate() {
+            if (c, k) != (0, 0) {
+                row += &empty_or(p.map(|p| format!("{p:.3}")));
+            }
+        }
+    }
+    row
 }
 
 pub fn run(a: RunArgs) -> Result<(), CliError> {

@@ -387,3 +387,55 @@ fn bad_snapshot_options_are_refused() {
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("--snapshots: cannot create"), "{err}");
 }
+
+/// Every probe of every container has its column (issue 14: "any number
+/// of probes in any container"); in a tank at rest each reads about
+/// ρg(h − y).
+#[test]
+fn every_probe_has_a_column() {
+    let text = std::fs::read_to_string(scene("hydrostatic.json")).unwrap().replace(
+        r#""outline": [[0.0, 0.0], [0.5, 0.0], [0.5, 0.8], [0.0, 0.8]]"#,
+        r#""outline": [[0.0, 0.0], [0.5, 0.0], [0.5, 0.8], [0.0, 0.8]], "probes": [[0.25, 0.1], [0.25, 0.25], [0.25, 0.4]]"#,
+    );
+    assert!(text.contains("probes"));
+    let (path, out) = (temp("probes.json"), temp("probes.csv"));
+    std::fs::write(&path, text).unwrap();
+    let st = rill()
+        .args([
+            "run",
+            "--quiet",
+            "--duration",
+            "4",
+            "--solver",
+            "dfsph",
+            "--out",
+        ])
+        .arg(&out)
+        .arg(&path)
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let last: Vec<&str> = csv.lines().last().unwrap().split(',').collect();
+    let col = |name: &str| -> f64 {
+        let k = header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("no {name}"));
+        last[k].parse().unwrap()
+    };
+    // 0.5 m of water (the fill level column says how much exactly).
+    let h = col("fill_level_m");
+    for (name, y) in [
+        ("probe_pressure_pa", 0.1),
+        ("probe_pa_c0_1", 0.25),
+        ("probe_pa_c0_2", 0.4),
+    ] {
+        let (p, want) = (col(name), 1000.0 * 9.81 * (h - y));
+        assert!(
+            (p - want).abs() < 0.1 * want,
+            "{name}: {p} Pa against ρg(h − y) = {want} Pa"
+        );
+    }
+}

@@ -170,7 +170,9 @@ pub fn outline_segments(vertices: &[Vec2], closed: bool) -> Result<Vec<Segment>,
         // threshold (1.2e-4 m²) refused a 1 cm cup at any spacing. The
         // scene's validation refuses outlines smaller than a few particles.
         let area = signed_area(v);
-        let (lo, hi) = v.iter().fold((v[0], v[0]), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let (lo, hi) = v
+            .iter()
+            .fold((v[0], v[0]), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
         let extent = (hi.x - lo.x).max(hi.y - lo.y);
         if area.abs() <= 1e-6 * extent * extent {
             return Err(OutlineError::ZeroArea);
