@@ -32,6 +32,7 @@ pub mod viscosity;
 pub mod world;
 
 pub use def::body::{BodyDef, BodyShapeDef};
+pub use def::fill::FillDef;
 pub use def::{
     BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, FluidDef, OutletDef, SceneDef,
     ShapeDef, SolverDef, SolverMethod,

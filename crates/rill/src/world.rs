@@ -168,16 +168,20 @@ impl World {
             .blocks
             .first()
             .map(|b| Vec2::new(b.min[0], b.min[1]))
+            .or_else(|| def.fills.first().map(|f| f.extent(def).0))
             .unwrap_or(lo);
         let n0 = def.initial_particles() as usize;
         let capacity = def.max_particles.map(|m| m as usize).unwrap_or(n0).max(n0);
         let bodies = crate::bodies::Bodies::new(&def.bodies, &params, &containers, engine)?;
         let mut fluid = Fluid::with_capacity(capacity, params.mass);
-        for b in &def.blocks {
-            // A body displaces the blocks' liquid it covers.
-            for p in b.lattice(dx).filter(|&p| !bodies.covers(p, 0.5 * dx)) {
-                fluid.push(p, Vec2::ZERO, params.rest_density);
-            }
+        // A body displaces the liquid it covers.
+        let sites = def
+            .blocks
+            .iter()
+            .flat_map(|b| b.lattice(dx))
+            .chain(def.fill_sites());
+        for p in sites.filter(|&p| !bodies.covers(p, 0.5 * dx)) {
+            fluid.push(p, Vec2::ZERO, params.rest_density);
         }
         let mut solver: Box<dyn PressureSolver> = match params.method {
             SolverMethod::Dfsph => Box::new(Dfsph::default()),

@@ -6,6 +6,7 @@
 //! reason, never clamped.
 
 pub mod body;
+pub mod fill;
 pub mod shape;
 
 use crate::geometry::outline_segments;
@@ -774,6 +775,10 @@ pub struct SceneDef {
     /// Particle capacity. Default: the particles of the blocks (emitters and
     /// bursts then add nothing); range [1, 4,000,000].
     pub max_particles: Option<u32>,
+    /// Containers filled up to a level (`fill::FillDef`): any shape, where
+    /// blocks would need a staircase. Default none; at most 64, none over
+    /// a block or another fill.
+    pub fills: Vec<fill::FillDef>,
     /// Wave gauges: world x positions, m, where the free-surface height is
     /// measured (`measure::surface_height`; `rill run` writes a column for
     /// each). Default none; at most 256, each in [−10⁴, 10⁴] m.
@@ -795,6 +800,7 @@ impl Default for SceneDef {
             emitters: Vec::new(),
             bodies: Vec::new(),
             max_particles: None,
+            fills: Vec::new(),
             gauges: Vec::new(),
         }
     }
@@ -820,6 +826,8 @@ pub const MAX_OUTLETS: usize = 64;
 pub const MAX_PROBES: usize = 256;
 /// See [`MAX_CONTAINERS`].
 pub const MAX_GAUGES: usize = 256;
+/// See [`MAX_CONTAINERS`].
+pub const MAX_FILLS: usize = 64;
 
 /// Refuses a list longer than `max`, before anything proportional to it runs.
 fn check_count(field: &str, n: usize, max: usize, what: &str) -> Result<(), DefError> {
@@ -883,12 +891,27 @@ impl BlockDef {
 }
 
 impl SceneDef {
-    /// Particles the blocks create.
+    /// Particles the blocks and fills create.
     pub fn initial_particles(&self) -> u64 {
-        self.blocks
+        let blocks: u64 = self
+            .blocks
             .iter()
             .map(|b| b.count(self.fluid.spacing))
-            .sum()
+            .sum();
+        blocks + self.fill_sites().len() as u64
+    }
+
+    /// The particles of the fills (at valid fills: call after
+    /// [`SceneDef::validate`]), m.
+    pub fn fill_sites(&self) -> Vec<Vec2> {
+        self.fills
+            .iter()
+            .filter_map(|f| {
+                let c = self.containers.get(f.container as usize)?;
+                Some(f.lattice(&c.vertices(), self.fluid.spacing))
+            })
+            .flatten()
+            .collect()
     }
 
     /// Gravity magnitude, m/s².
@@ -1011,6 +1034,32 @@ impl SceneDef {
                 return Err(err(
                     format!("blocks[{i}]"),
                     "is thinner than one particle spacing",
+                ));
+            }
+        }
+        check_count("fills", self.fills.len(), MAX_FILLS, "fills")?;
+        for (k, fl) in self.fills.iter().enumerate() {
+            let field = format!("fills[{k}]");
+            fl.validate(&field, self)?;
+            // One source of liquid per region: a fill over a block or
+            // another fill would stack particles (as overlapping blocks).
+            let (lo, hi) = fl.extent(self);
+            let over = |a: [Real; 2], b: [Real; 2]| {
+                a[0] < hi.x && lo.x < b[0] && a[1] < hi.y && lo.y < b[1]
+            };
+            if let Some(i) = self.blocks.iter().position(|b| over(b.min, b.max)) {
+                return Err(err(
+                    field,
+                    format!("overlaps blocks[{i}]: their particles would sit on the same sites"),
+                ));
+            }
+            if let Some(i) = self.fills[..k].iter().position(|g| {
+                let (l, h) = g.extent(self);
+                over([l.x, l.y], [h.x, h.y])
+            }) {
+                return Err(err(
+                    field,
+                    format!("overlaps fills[{i}]: their particles would sit on the same sites"),
                 ));
             }
         }

@@ -1,0 +1,204 @@
+//! Liquid that fills a container up to a level (`SceneDef::fills`): the
+//! container's area below the level as lattice sites, for any shape, where
+//! rectangular blocks would need a staircase of them.
+
+use super::{check_range, err, DefError, SceneDef};
+use crate::geometry::Segment;
+use crate::math::{Real, Vec2};
+#[cfg(feature = "serde")]
+use serde::{Deserialize, Serialize};
+
+/// Fills closed container `container` with liquid up to `level` m above
+/// its lowest point (world y, at its starting pose).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct FillDef {
+    /// Index into `containers`.
+    pub container: u32,
+    /// Height of the liquid's surface above the container's lowest point,
+    /// m; (0, the container's height].
+    pub level: Real,
+}
+
+/// Where a horizontal line at height `y` is inside the polygon `v`: the
+/// intervals between successive crossings (even-odd rule, half-open in y).
+fn row_intervals(v: &[Vec2], y: Real) -> Vec<(Real, Real)> {
+    let n = v.len();
+    let mut xs: Vec<Real> = (0..n)
+        .filter_map(|i| {
+            let (a, b) = (v[i], v[(i + 1) % n]);
+            ((a.y > y) != (b.y > y)).then(|| a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y))
+        })
+        .collect();
+    xs.sort_by(Real::total_cmp);
+    xs.chunks_exact(2).map(|c| (c[0], c[1])).collect()
+}
+
+impl FillDef {
+    /// The lattice of the fill: sites on a lattice of spacing `dx` from
+    /// the outline's lowest and leftmost points, half a spacing in, inside
+    /// the outline and at most half a spacing below the level; of those,
+    /// the ones farthest from the walls, as many as the outline's area
+    /// below the level holds (area ÷ dx², so the liquid has the volume it
+    /// was asked for), and none nearer a wall than a quarter spacing.
+    /// Along a wall aligned with the lattice that is the row half a
+    /// spacing in, as a block would have. Along a curved or slanted wall
+    /// a half-spacing inset would lose half a spacing's width of liquid
+    /// (8 % of a round bottom 0.3 m wide at dx = 1 cm); the quarter-spacing
+    /// clearance loses about a quarter. `outline` is the container's world
+    /// outline; ties go by lattice order.
+    pub fn lattice(&self, outline: &[Vec2], dx: Real) -> Vec<Vec2> {
+        let (lo, hi) = bounds(outline);
+        let top = (lo.y + self.level).min(hi.y);
+        let rows = ((top - lo.y) / dx + 1e-3).floor().max(0.0) as usize;
+        let n = outline.len();
+        let edges: Vec<Segment> = (0..n)
+            .map(|i| Segment {
+                a: outline[i],
+                b: outline[(i + 1) % n],
+            })
+            .collect();
+        let reach = 0.5 * dx;
+        let mut sites: Vec<(Real, Vec2)> = Vec::new();
+        for j in 0..rows {
+            let y = lo.y + (j as Real + 0.5) * dx;
+            // Only edges within half a spacing of the row count: a site
+            // farther than that from every wall is as good as any.
+            let near: Vec<&Segment> = edges
+                .iter()
+                .filter(|s| s.a.y.min(s.b.y) < y + reach && s.a.y.max(s.b.y) > y - reach)
+                .collect();
+            for (x0, x1) in row_intervals(outline, y) {
+                let mut i = ((x0 - lo.x) / dx - 0.5).ceil().max(0.0) as usize;
+                loop {
+                    let p = Vec2::new(lo.x + (i as Real + 0.5) * dx, y);
+                    if p.x > x1 {
+                        break;
+                    }
+                    let d = near
+                        .iter()
+                        .map(|s| (p - s.closest_point(p)).length())
+                        .fold(reach, Real::min);
+                    if d >= 0.25 * dx {
+                        sites.push((d, p));
+                    }
+                    i += 1;
+                }
+            }
+        }
+        let want = (area_below(outline, top) / (dx * dx)).round() as usize;
+        if want < sites.len() {
+            // Stable: equal distances keep lattice order.
+            sites.sort_by(|a, b| b.0.total_cmp(&a.0));
+            sites.truncate(want);
+            sites.sort_by(|a, b| {
+                (a.1.y, a.1.x)
+                    .partial_cmp(&(b.1.y, b.1.x))
+                    .unwrap_or(core::cmp::Ordering::Equal)
+            });
+        }
+        sites.into_iter().map(|(_, p)| p).collect()
+    }
+
+    /// Checks the fill against the scene (`field` names it): a closed
+    /// container, a level within its height, at least one particle, and
+    /// the lattice's size bounded before it is built.
+    pub fn validate(&self, field: &str, scene: &SceneDef) -> Result<(), DefError> {
+        let Some(c) = scene.containers.get(self.container as usize) else {
+            return Err(err(
+                format!("{field}.container"),
+                format!(
+                    "{} but the scene has {} containers",
+                    self.container,
+                    scene.containers.len()
+                ),
+            ));
+        };
+        if !c.closed {
+            return Err(err(
+                format!("{field}.container"),
+                "is open: only a closed container holds a fill",
+            ));
+        }
+        let outline = c.vertices();
+        let (lo, hi) = bounds(&outline);
+        check_range(
+            &format!("{field}.level"),
+            self.level,
+            1e-9,
+            hi.y - lo.y,
+            "m (the container's height)",
+        )?;
+        let dx = scene.fluid.spacing;
+        let rows = (self.level / dx).ceil() as f64;
+        let cells = ((hi.x - lo.x) / dx).ceil() as f64 * rows;
+        if cells > super::MAX_PARTICLES as f64 {
+            return Err(err(
+                format!("{field}.level"),
+                format!(
+                    "would make up to {cells:.0} particles, more than {}",
+                    super::MAX_PARTICLES
+                ),
+            ));
+        }
+        // Each row crosses every edge: bounded work (a fraction of a second).
+        if rows * outline.len() as f64 > 5e7 {
+            return Err(err(
+                format!("{field}.level"),
+                format!(
+                    "{rows:.0} rows of particles across a {}-vertex outline: too much to lay out",
+                    outline.len()
+                ),
+            ));
+        }
+        if self.lattice(&outline, dx).is_empty() {
+            return Err(err(
+                format!("{field}.level"),
+                format!(
+                    "{} m holds no particle of spacing {dx} m in this container",
+                    self.level
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The box the fill can occupy: the container's bounds up to the level.
+    pub fn extent(&self, scene: &SceneDef) -> (Vec2, Vec2) {
+        let (lo, hi) = scene
+            .containers
+            .get(self.container as usize)
+            .map_or((Vec2::ZERO, Vec2::ZERO), |c| bounds(&c.vertices()));
+        (lo, Vec2::new(hi.x, (lo.y + self.level).min(hi.y)))
+    }
+}
+
+/// Area of the polygon `v` below the height `y` (Sutherland–Hodgman clip
+/// by the half-plane, then the shoelace formula), m².
+fn area_below(v: &[Vec2], y: Real) -> Real {
+    let n = v.len();
+    let mut clipped = Vec::with_capacity(n + 2);
+    for k in 0..n {
+        let (a, b) = (v[k], v[(k + 1) % n]);
+        let (ina, inb) = (a.y <= y, b.y <= y);
+        if ina {
+            clipped.push(a);
+        }
+        if ina != inb {
+            let t = (y - a.y) / (b.y - a.y);
+            clipped.push(a + (b - a) * t);
+        }
+    }
+    crate::geometry::signed_area(&clipped).abs()
+}
+
+fn bounds(v: &[Vec2]) -> (Vec2, Vec2) {
+    v.iter().fold(
+        (
+            Vec2::new(Real::MAX, Real::MAX),
+            Vec2::new(Real::MIN, Real::MIN),
+        ),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    )
+}
