@@ -64,6 +64,14 @@ fn seeds() -> Vec<Value> {
             "emitters": [{"position": [0.1, 0.35], "direction": [0.3, -1], "width": 0.05, "speed": 1.5, "rate": 100}],
             "max_particles": 200
         }),
+        json!({
+            "fluid": {"spacing": 0.02},
+            "solver": {"method": "dfsph"},
+            "containers": [{"shape": {"cone": {"top_width": 0.3, "bottom_width": 0.1, "height": 0.4}}, "position": [0, 0.2],
+                "probes": [[0, -0.15], [0.05, -0.1]]}],
+            "fills": [{"container": 0, "level": 0.15}],
+            "gauges": [0.0, 0.1]
+        }),
     ]
 }
 
