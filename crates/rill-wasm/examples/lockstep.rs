@@ -50,6 +50,7 @@ fn apply(h: WorldId, op: &str, v: &Value) -> Result<(), String> {
         "tilt" => rill_set_container_pose(h, u(0), f(1), f(2)) == 1,
         "burst" => rill_burst(h, f(0), f(1), f(2)) >= 0,
         "push" => rill_push(h, f(0), f(1), f(2), f(3), f(4)) == 1,
+        "explode" => rill_explode(h, f(0), f(1), f(2), f(3)) >= 0,
         "outlet" => rill_set_outlet(h, u(0), u(1), u(2) as i32, f(3)) == 1,
         "viscosity" => rill_set_viscosity(h, f(0)) == 1,
         "gravity" => rill_set_gravity(h, f(0), f(1)) == 1,

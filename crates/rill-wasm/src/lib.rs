@@ -602,6 +602,23 @@ pub extern "C" fn rill_set_emitter_rate(h: WorldId, index: u32, rate: f32) -> i3
         .map_or_else(|e| fail(&e), |()| 1)
 }
 
+/// An explosion at (x, y) m (`World::explode`): `impulse` N·s per metre
+/// of depth, radially, over the particles within `radius` m. Returns the
+/// particles pushed, or −1 with the error set (nothing changed).
+#[no_mangle]
+pub extern "C" fn rill_explode(h: WorldId, x: f32, y: f32, impulse: f32, radius: f32) -> i32 {
+    let Some(h) = handle(h) else {
+        return -1;
+    };
+    match h.world.explode(Vec2::new(x, y), impulse, radius) {
+        Ok(n) => n as i32,
+        Err(e) => {
+            set_error(e.to_string());
+            -1
+        }
+    }
+}
+
 /// Adds a disc of liquid of `radius` m at (x, y) m. Returns the particles
 /// added (0 where the place is full or the capacity is reached), or −1.
 #[no_mangle]

@@ -56,6 +56,7 @@ enum Call {
     Gravity(u8, f32, f32),
     Viscosity(u8, f32),
     Burst(u8, f32, f32, f32),
+    Explode(u8, [f32; 4]),
     Push(u8, [f32; 5]),
     Pose(u8, u32, f32, f32),
     Outlet(u8, u32, u32, i32, f32),
@@ -100,6 +101,7 @@ fn call() -> impl Strategy<Value = Call> {
         1 => (h, real()).prop_map(|(h, m)| Call::Viscosity(h, m)),
         1 => (h, real(), real(), real()).prop_map(|(h, x, y, r)| Call::Burst(h, x, y, r)),
         1 => (h, [real(), real(), real(), real(), real()]).prop_map(|(h, a)| Call::Push(h, a)),
+        1 => (h, [real(), real(), real(), real()]).prop_map(|(h, a)| Call::Explode(h, a)),
         1 => (h, index(), real(), real()).prop_map(|(h, i, t, s)| Call::Pose(h, i, t, s)),
         1 => (h, index(), index(), -1i32..3, real()).prop_map(|(h, i, o, p, w)| Call::Outlet(h, i, o, p, w)),
         1 => (h, index(), [real(), real(), real(), real(), real(), real(), real()]).prop_map(|(h, i, a)| Call::Emitter(h, i, a)),
@@ -233,6 +235,10 @@ fn run(calls: &[Call]) -> Result<(), TestCaseError> {
             Call::Burst(k, x, y, r) => {
                 refused_with_reason(rill_burst(hs.pick(k), x, y, r) >= 0, "rill_burst")?
             }
+            Call::Explode(k, a) => refused_with_reason(
+                rill_explode(hs.pick(k), a[0], a[1], a[2], a[3]) >= 0,
+                "rill_explode",
+            )?,
             Call::Push(k, a) => refused_with_reason(
                 rill_push(hs.pick(k), a[0], a[1], a[2], a[3], a[4]) == 1,
                 "rill_push",

@@ -34,9 +34,9 @@ pub mod world;
 pub use def::body::{BodyDef, BodyShapeDef};
 pub use def::fill::FillDef;
 pub use def::{
-    BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, FluidDef, OutletDef, SceneDef,
-    ShapeDef, SolverDef, SolverMethod,
+    BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, EventDef, ExplosionDef,
+    FluidDef, OutletDef, SceneDef, ShapeDef, SolverDef, SolverMethod,
 };
 pub use kernel::KernelKind;
 pub use math::{Real, Vec2};
-pub use world::{FrameStats, World, WorldBuilder, MIN_STEP};
+pub use world::{FrameStats, World, WorldBuilder, MAX_EXPLOSION_SPEED, MIN_STEP};

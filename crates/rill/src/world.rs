@@ -26,6 +26,11 @@ use crate::viscosity::Viscosity;
 /// spacing, far above the rounding).
 pub const MIN_STEP: Real = 1e-5;
 
+/// The fastest an explosion may push a particle, m/s (as a push's
+/// largest Δv): faster, the next substeps would be spent on a few
+/// particles flying through the walls' guard.
+pub const MAX_EXPLOSION_SPEED: Real = 50.0;
+
 /// What one frame did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FrameStats {
@@ -54,6 +59,17 @@ fn check_radius(field: &str, radius: Real) -> Result<(), DefError> {
             field: field.into(),
             message: format!("{radius} m is not in (0, 10] m"),
         })
+    }
+}
+
+/// An explosion's weight at `x`: 1 − r/radius within reach, 0 at the
+/// centre itself (no direction) and beyond.
+fn explosion_weight(x: Vec2, centre: Vec2, radius: Real) -> Real {
+    let r = (x - centre).length();
+    if r < radius && r > 0.0 {
+        1.0 - r / radius
+    } else {
+        0.0
     }
 }
 
@@ -219,6 +235,7 @@ impl World {
                 message: format!("{frame_dt} s is not in [{MIN_STEP}, 1] s"),
             });
         }
+        self.apply_events(frame_dt)?;
         let mut stats = FrameStats {
             dt_min: Real::INFINITY,
             ..FrameStats::default()
@@ -342,6 +359,88 @@ impl World {
         let n = emit::burst(&mut self.sim, centre, radius);
         self.added += n as u64;
         Ok(n)
+    }
+
+    /// An explosion (`ExplosionDef`): gives the particles within
+    /// `radius` m of `centre` a push away from it, Δvᵢ = J·wᵢ/(Σⱼ m wⱼ)·r̂ᵢ
+    /// with wᵢ = 1 − rᵢ/radius, so the radial momentum it adds, Σ m Δv·r̂,
+    /// is the impulse J (N·s per metre of depth); a particle exactly at the
+    /// centre has no direction and gets nothing. Refused, with nothing
+    /// changed, where it would push a particle faster than
+    /// [`MAX_EXPLOSION_SPEED`] (too much impulse for the liquid there).
+    /// Returns the particles pushed.
+    pub fn explode(
+        &mut self,
+        centre: Vec2,
+        impulse: Real,
+        radius: Real,
+    ) -> Result<usize, DefError> {
+        let per = self.explosion_share(centre, impulse, radius)?;
+        let f = &mut self.sim.fluid;
+        let mut pushed = 0;
+        for i in 0..f.len() {
+            let w = explosion_weight(f.x[i], centre, radius);
+            if w > 0.0 {
+                let d = f.x[i] - centre;
+                f.v[i] += d * (per * w / d.length());
+                pushed += 1;
+            }
+        }
+        Ok(pushed)
+    }
+
+    /// J/(Σⱼ m wⱼ) of [`World::explode`], m/s, after its checks (0 where no
+    /// particle is within reach). Reads only positions and masses.
+    fn explosion_share(&self, centre: Vec2, impulse: Real, radius: Real) -> Result<Real, DefError> {
+        let e = crate::def::ExplosionDef {
+            position: [centre.x, centre.y],
+            impulse,
+            radius,
+        };
+        e.validate("explosion")?;
+        let f = &self.sim.fluid;
+        let w = |x: Vec2| explosion_weight(x, centre, radius);
+        let total: f64 = f.x.iter().map(|&x| (f.mass * w(x)) as f64).sum();
+        if total == 0.0 {
+            return Ok(0.0);
+        }
+        let per = (impulse as f64 / total) as Real;
+        let fastest = per * f.x.iter().map(|&x| w(x)).fold(0.0, Real::max);
+        if fastest > MAX_EXPLOSION_SPEED {
+            return Err(DefError {
+                field: "explosion.impulse".into(),
+                message: format!(
+                    "{impulse} N·s/m over the {total:.3} kg/m of weighted liquid within {radius} m would push particles at up to {fastest:.1} m/s, more than {MAX_EXPLOSION_SPEED} m/s"
+                ),
+            });
+        }
+        Ok(per)
+    }
+
+    /// The scene's events due in the frame [t, t + frame_dt), in their
+    /// order in the scene; a refused one stops the step before it changes
+    /// anything, with the event named.
+    fn apply_events(&mut self, frame_dt: Real) -> Result<(), DefError> {
+        let (t0, t1) = (self.time, self.time + frame_dt as f64);
+        let due: Vec<(usize, crate::def::ExplosionDef)> = (self.def.events.iter().enumerate())
+            .filter(|(_, e)| (t0..t1).contains(&(e.time as f64)))
+            .map(|(k, e)| (k, e.explosion.clone()))
+            .collect();
+        // Every check first (they read positions only, which the events
+        // do not move), so a refused event leaves the world as it was.
+        for (k, e) in &due {
+            let c = Vec2::new(e.position[0], e.position[1]);
+            self.explosion_share(c, e.impulse, e.radius)
+                .map_err(|err| DefError {
+                    field: format!("events[{k}].{}", err.field),
+                    message: err.message,
+                })?;
+        }
+        for (_, e) in due {
+            let c = Vec2::new(e.position[0], e.position[1]);
+            self.explode(c, e.impulse, e.radius)?;
+        }
+        Ok(())
     }
 
     /// User force: adds `delta_v` (m/s) to the particles within `radius` m

@@ -62,6 +62,7 @@ interface RillExports {
   rill_set_max_particles(h: number, max: number): number;
   rill_flow(h: number): number;
   rill_state_hash(h: number): number;
+  rill_explode(h: number, x: number, y: number, impulse: number, radius: number): number;
   rill_fill_level(h: number, index: number): number;
   rill_liquid_volume(h: number, index: number): number;
   rill_probe_pressures(h: number, index: number): number;
@@ -121,6 +122,7 @@ const FUNCTIONS = [
   'rill_set_max_particles',
   'rill_flow',
   'rill_state_hash',
+  'rill_explode',
   'rill_fill_level',
   'rill_liquid_volume',
   'rill_probe_pressures',
@@ -492,6 +494,13 @@ export class World {
   /** Particles added. */
   burst(cx: number, cy: number, radius: number): number {
     const n = this.engine.call((x) => x.rill_burst(this.h, cx, cy, radius));
+    if (n < 0) throw new EngineError(this.engine.lastError(), false);
+    return n;
+  }
+  /** An explosion: `impulse` N·s per metre of depth, radially, over the
+   * liquid within `radius` m of (cx, cy); returns the particles pushed. */
+  explode(cx: number, cy: number, impulse: number, radius: number): number {
+    const n = this.engine.call((x) => x.rill_explode(this.h, cx, cy, impulse, radius));
     if (n < 0) throw new EngineError(this.engine.lastError(), false);
     return n;
   }

@@ -54,6 +54,9 @@ function apply(w: World, op: string, v: unknown): void {
     case 'push':
       w.push(a(0), a(1), a(2), a(3), a(4));
       break;
+    case 'explode':
+      w.explode(a(0), a(1), a(2), a(3));
+      break;
     case 'outlet':
       w.setOutlet(a(0), a(1), a(2) === 1, a(3));
       break;

@@ -779,6 +779,9 @@ pub struct SceneDef {
     /// blocks would need a staircase. Default none; at most 64, none over
     /// a block or another fill.
     pub fills: Vec<fill::FillDef>,
+    /// Timed events (`EventDef`): explosions at given times. Default none;
+    /// at most 1024.
+    pub events: Vec<EventDef>,
     /// Wave gauges: world x positions, m, where the free-surface height is
     /// measured (`measure::surface_height`; `rill run` writes a column for
     /// each). Default none; at most 256, each in [−10⁴, 10⁴] m.
@@ -801,6 +804,7 @@ impl Default for SceneDef {
             bodies: Vec::new(),
             max_particles: None,
             fills: Vec::new(),
+            events: Vec::new(),
             gauges: Vec::new(),
         }
     }
@@ -828,6 +832,56 @@ pub const MAX_PROBES: usize = 256;
 pub const MAX_GAUGES: usize = 256;
 /// See [`MAX_CONTAINERS`].
 pub const MAX_FILLS: usize = 64;
+/// See [`MAX_CONTAINERS`].
+pub const MAX_EVENTS: usize = 1024;
+
+/// An explosion: a radial impulse `impulse` N·s per metre of depth, shared
+/// by the particles within `radius` m of `position` (world m) with weights
+/// 1 − r/radius, so that Σ m·Δv·r̂ = impulse (`World::explode`).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct ExplosionDef {
+    /// Centre, world m; each coordinate in [−10⁴, 10⁴].
+    pub position: [Real; 2],
+    /// N·s per metre of depth; (0, 10⁴].
+    pub impulse: Real,
+    /// m; (0, 10].
+    pub radius: Real,
+}
+
+/// Something that happens at a time of the run: the first frame whose
+/// interval [t, t + frame_dt) holds `time` applies it before its substeps.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct EventDef {
+    /// Simulated time, s; [0, 3600].
+    pub time: Real,
+    pub explosion: ExplosionDef,
+}
+
+impl ExplosionDef {
+    /// Checks the values (not the liquid they act on), naming `field`.
+    pub fn validate(&self, field: &str) -> Result<(), DefError> {
+        for (a, &v) in self.position.iter().enumerate() {
+            check_range(&format!("{field}.position[{a}]"), v, -1e4, 1e4, "m")?;
+        }
+        if !(self.impulse.is_finite() && self.impulse > 0.0 && self.impulse <= 1e4) {
+            return Err(err(
+                format!("{field}.impulse"),
+                format!("{} N·s/m is not in (0, 10000] N·s/m", self.impulse),
+            ));
+        }
+        if !(self.radius.is_finite() && self.radius > 0.0 && self.radius <= 10.0) {
+            return Err(err(
+                format!("{field}.radius"),
+                format!("{} m is not in (0, 10] m", self.radius),
+            ));
+        }
+        Ok(())
+    }
+}
 
 /// Refuses a list longer than `max`, before anything proportional to it runs.
 fn check_count(field: &str, n: usize, max: usize, what: &str) -> Result<(), DefError> {
@@ -1036,6 +1090,11 @@ impl SceneDef {
                     "is thinner than one particle spacing",
                 ));
             }
+        }
+        check_count("events", self.events.len(), MAX_EVENTS, "events")?;
+        for (k, e) in self.events.iter().enumerate() {
+            check_range(&format!("events[{k}].time"), e.time, 0.0, 3600.0, "s")?;
+            e.explosion.validate(&format!("events[{k}].explosion"))?;
         }
         check_count("fills", self.fills.len(), MAX_FILLS, "fills")?;
         for (k, fl) in self.fills.iter().enumerate() {
