@@ -96,13 +96,7 @@ impl Container {
     }
 
     pub fn local_bounds(&self) -> (Vec2, Vec2) {
-        self.local.iter().fold(
-            (
-                Vec2::new(Real::MAX, Real::MAX),
-                Vec2::new(Real::MIN, Real::MIN),
-            ),
-            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-        )
+        crate::geometry::bounds(self.local.iter().copied())
     }
 
     /// Largest distance of the outline from the pivot at scale 1, m.

@@ -103,6 +103,18 @@ impl core::fmt::Display for OutlineError {
     }
 }
 
+/// Bounding box of `points`, (lower-left, upper-right), m; an empty set
+/// gives (MAX, MIN).
+pub fn bounds(points: impl IntoIterator<Item = Vec2>) -> (Vec2, Vec2) {
+    points.into_iter().fold(
+        (
+            Vec2::new(Real::MAX, Real::MAX),
+            Vec2::new(Real::MIN, Real::MIN),
+        ),
+        |(lo, hi), p| (lo.min(p), hi.max(p)),
+    )
+}
+
 /// Signed area (positive for counter-clockwise).
 pub fn signed_area(v: &[Vec2]) -> Real {
     let mut a = 0.0f64;
@@ -170,9 +182,7 @@ pub fn outline_segments(vertices: &[Vec2], closed: bool) -> Result<Vec<Segment>,
         // threshold (1.2e-4 m²) refused a 1 cm cup at any spacing. The
         // scene's validation refuses outlines smaller than a few particles.
         let area = signed_area(v);
-        let (lo, hi) = v
-            .iter()
-            .fold((v[0], v[0]), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let (lo, hi) = bounds(v.iter().copied());
         let extent = (hi.x - lo.x).max(hi.y - lo.y);
         if area.abs() <= 1e-6 * extent * extent {
             return Err(OutlineError::ZeroArea);

@@ -46,7 +46,7 @@ use crate::boundary::{sample_outline, Boundary, Outline};
 use crate::container::Container;
 use crate::def::body::BodyDef;
 use crate::def::DefError;
-use crate::geometry::{point_in_polygon, Segment};
+use crate::geometry::{bounds, point_in_polygon, Segment};
 use crate::grid::Grid;
 use crate::guard::WallGuard;
 use crate::math::{Portable, Real, Vec2};
@@ -222,7 +222,7 @@ impl Body {
             walls: edges.clone(),
             openings: Vec::new(),
         };
-        let (lo, hi) = bounds(&outline);
+        let (lo, hi) = bounds(outline.iter().copied());
         let (samples, psi) = sample_outline(&o, lo, dx, p.rest_density, p.kernel, p.support);
         let m = Vec2::new(2.0 * p.support, 2.0 * p.support);
         let grid = Grid::new(lo - m, hi + m, p.support);
@@ -303,16 +303,6 @@ impl Body {
             false
         }
     }
-}
-
-fn bounds(v: &[Vec2]) -> (Vec2, Vec2) {
-    v.iter().fold(
-        (
-            Vec2::new(Real::MAX, Real::MAX),
-            Vec2::new(Real::MIN, Real::MIN),
-        ),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-    )
 }
 
 /// What the solvers and forces see of the rigid coupling: the reaction of

@@ -3,7 +3,7 @@
 //! rectangular blocks would need a staircase of them.
 
 use super::{check_range, err, DefError, SceneDef};
-use crate::geometry::Segment;
+use crate::geometry::{bounds, Segment};
 use crate::math::{Real, Vec2};
 #[cfg(feature = "serde")]
 use serde::{Deserialize, Serialize};
@@ -49,7 +49,7 @@ impl FillDef {
     /// clearance loses about a quarter. `outline` is the container's world
     /// outline; ties go by lattice order.
     pub fn lattice(&self, outline: &[Vec2], dx: Real) -> Vec<Vec2> {
-        let (lo, hi) = bounds(outline);
+        let (lo, hi) = bounds(outline.iter().copied());
         let top = (lo.y + self.level).min(hi.y);
         let rows = ((top - lo.y) / dx + 1e-3).floor().max(0.0) as usize;
         let n = outline.len();
@@ -122,7 +122,7 @@ impl FillDef {
             ));
         }
         let outline = c.vertices();
-        let (lo, hi) = bounds(&outline);
+        let (lo, hi) = bounds(outline.iter().copied());
         check_range(
             &format!("{field}.level"),
             self.level,
@@ -169,7 +169,7 @@ impl FillDef {
         let (lo, hi) = scene
             .containers
             .get(self.container as usize)
-            .map_or((Vec2::ZERO, Vec2::ZERO), |c| bounds(&c.vertices()));
+            .map_or((Vec2::ZERO, Vec2::ZERO), |c| bounds(c.vertices()));
         (lo, Vec2::new(hi.x, (lo.y + self.level).min(hi.y)))
     }
 }
@@ -191,14 +191,4 @@ fn area_below(v: &[Vec2], y: Real) -> Real {
         }
     }
     crate::geometry::signed_area(&clipped).abs()
-}
-
-fn bounds(v: &[Vec2]) -> (Vec2, Vec2) {
-    v.iter().fold(
-        (
-            Vec2::new(Real::MAX, Real::MAX),
-            Vec2::new(Real::MIN, Real::MIN),
-        ),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-    )
 }

@@ -1212,13 +1212,7 @@ impl SceneDef {
 
     /// Bounding box of the containers at their starting poses, m.
     pub fn containers_bounds(&self) -> (Vec2, Vec2) {
-        self.containers.iter().flat_map(|c| c.vertices()).fold(
-            (
-                Vec2::new(Real::MAX, Real::MAX),
-                Vec2::new(Real::MIN, Real::MIN),
-            ),
-            |(lo, hi), p| (lo.min(p), hi.max(p)),
-        )
+        crate::geometry::bounds(self.containers.iter().flat_map(|c| c.vertices()))
     }
 
     pub fn inside_some_container(&self, p: Vec2) -> bool {
