@@ -14,25 +14,9 @@ use rill_wasm::bodies::{rill_add_body, rill_drag_body, rill_release_body};
 use rill_wasm::*;
 use serde_json::{Map, Value};
 
-fn error() -> String {
-    // SAFETY: pointer and length of the module's error text.
-    let s = unsafe { std::slice::from_raw_parts(rill_last_error_ptr(), rill_last_error_len()) };
-    String::from_utf8_lossy(s).into_owned()
-}
-
 fn fail(what: &str) -> ! {
-    eprintln!("{what}: {}", error());
+    eprintln!("{what}: {}", last_error());
     std::process::exit(1)
-}
-
-/// Calls `f` with a module buffer holding `text`, as JavaScript does.
-fn with_text<R>(text: &str, f: impl FnOnce(*const u8, usize) -> R) -> R {
-    let p = rill_alloc(text.len());
-    // SAFETY: `p` has room for text.len() bytes.
-    unsafe { std::ptr::copy_nonoverlapping(text.as_ptr(), p, text.len()) };
-    let r = f(p, text.len());
-    rill_free(p, text.len());
-    r
 }
 
 fn args(v: &Value) -> Vec<f64> {
@@ -62,7 +46,7 @@ fn apply(h: WorldId, op: &str, v: &Value) -> Result<(), String> {
     if ok {
         Ok(())
     } else {
-        Err(format!("{op}: {}", error()))
+        Err(format!("{op}: {}", last_error()))
     }
 }
 

@@ -30,15 +30,6 @@ const BODY: &str = r#"{"shape": {"box": {"width": 0.06, "height": 0.04}}, "densi
 /// Frames in one cycle of the script (20 s at 60 frames/s).
 const CYCLE: u64 = 1200;
 
-fn with_text<R>(text: &str, f: impl FnOnce(*const u8, usize) -> R) -> R {
-    let p = rill_alloc(text.len());
-    // SAFETY: `p` has room for text.len() bytes.
-    unsafe { std::ptr::copy_nonoverlapping(text.as_ptr(), p, text.len()) };
-    let r = f(p, text.len());
-    rill_free(p, text.len());
-    r
-}
-
 /// Resident memory of this process, MiB (Linux; NaN elsewhere).
 fn resident_mib() -> f64 {
     std::fs::read_to_string("/proc/self/status")

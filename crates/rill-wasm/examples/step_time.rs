@@ -22,32 +22,21 @@ fn main() {
         eprintln!("cannot read {path}: {e}");
         std::process::exit(1)
     });
-    let error = || {
-        // SAFETY: pointer and length of the module's error text.
-        let s = unsafe { std::slice::from_raw_parts(rill_last_error_ptr(), rill_last_error_len()) };
-        String::from_utf8_lossy(s).into_owned()
-    };
-    // SAFETY: `text` outlives the call; the handle is used until freed.
-    unsafe {
-        let p = rill_alloc(text.len());
-        std::ptr::copy_nonoverlapping(text.as_ptr(), p, text.len());
-        let h = rill_world_new(p, text.len());
-        rill_free(p, text.len());
-        if h == 0 {
-            eprintln!("{path}: {}", error());
-            std::process::exit(2);
-        }
-        let mut times = Vec::with_capacity(frames);
-        for _ in 0..frames {
-            let t = Instant::now();
-            if rill_step(h, 1.0 / 60.0) != 1 {
-                eprintln!("step: {}", error());
-                std::process::exit(1);
-            }
-            times.push(t.elapsed().as_secs_f64());
-        }
-        times.sort_by(f64::total_cmp);
-        println!("{frames},{:.6},{}", times[frames / 2], rill_count(h));
-        rill_world_free(h);
+    let h = with_text(&text, |p, n| rill_world_new(p, n));
+    if h == 0 {
+        eprintln!("{path}: {}", last_error());
+        std::process::exit(2);
     }
+    let mut times = Vec::with_capacity(frames);
+    for _ in 0..frames {
+        let t = Instant::now();
+        if rill_step(h, 1.0 / 60.0) != 1 {
+            eprintln!("step: {}", last_error());
+            std::process::exit(1);
+        }
+        times.push(t.elapsed().as_secs_f64());
+    }
+    times.sort_by(f64::total_cmp);
+    println!("{frames},{:.6},{}", times[frames / 2], rill_count(h));
+    rill_world_free(h);
 }

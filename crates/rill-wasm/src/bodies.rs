@@ -163,10 +163,11 @@ mod tests {
     /// Adds the body given as JSON, through a buffer from `rill_alloc` as
     /// JavaScript does.
     fn add_body(h: WorldId, json: &str) -> i32 {
-        crate::tests::with_buffer(json, |p, n| rill_add_body(h, p, n))
+        crate::with_text(json, |p, n| rill_add_body(h, p, n))
     }
 
     use super::*;
+    use crate::last_error;
 
     const SCENE: &str = r#"{
         "fluid": { "spacing": 0.02 },
@@ -185,12 +186,7 @@ mod tests {
         let wet =
             r#"{"shape": {"ball": {"radius": 0.05}}, "density": 500, "position": [0.5, 0.1]}"#;
         assert_eq!(add_body(h, wet), -1);
-        let err = unsafe {
-            std::slice::from_raw_parts(crate::rill_last_error_ptr(), crate::rill_last_error_len())
-        };
-        assert!(std::str::from_utf8(err)
-            .unwrap()
-            .starts_with("bodies[1].position"));
+        assert!(last_error().starts_with("bodies[1].position"));
         let bad = r#"{"shape": {"box": {"width": 0.2}}, "density": 500, "position": [0.5, 0.5]}"#;
         assert_eq!(add_body(h, bad), -1);
         assert_eq!(rill_body_count(h), 1);
@@ -203,13 +199,6 @@ mod tests {
         // surface (0.3 m), not on the floor.
         assert!(s[1] > 0.25 && s[1] < 0.4, "y = {}", s[1]);
         crate::rill_world_free(h);
-    }
-
-    fn last_error() -> String {
-        let err = unsafe {
-            std::slice::from_raw_parts(crate::rill_last_error_ptr(), crate::rill_last_error_len())
-        };
-        std::str::from_utf8(err).unwrap().to_owned()
     }
 
     #[test]

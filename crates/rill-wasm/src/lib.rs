@@ -62,6 +62,27 @@ pub fn clear_last_error() {
     set_error(String::new());
 }
 
+/// The last error's text, read through `rill_last_error_ptr` and
+/// `rill_last_error_len` as JavaScript reads it. Not an export: for native
+/// callers (tests, examples).
+pub fn last_error() -> String {
+    let (p, n) = (rill_last_error_ptr(), rill_last_error_len());
+    // SAFETY: the pointer and length describe the thread-local String.
+    String::from_utf8_lossy(unsafe { std::slice::from_raw_parts(p, n) }).into_owned()
+}
+
+/// Calls `f` with `text` copied into a buffer from `rill_alloc`, as
+/// JavaScript passes text, and frees the buffer. Not an export: for native
+/// callers (tests, examples).
+pub fn with_text<R>(text: &str, f: impl FnOnce(*const u8, usize) -> R) -> R {
+    let p = rill_alloc(text.len());
+    // SAFETY: `p` has room for text.len() bytes.
+    unsafe { std::ptr::copy_nonoverlapping(text.as_ptr(), p, text.len()) };
+    let r = f(p, text.len());
+    assert_eq!(rill_free(p, text.len()), 1, "a buffer just allocated");
+    r
+}
+
 fn fail(e: &DefError) -> i32 {
     set_error(e.to_string());
     0
@@ -969,25 +990,8 @@ pub extern "C" fn rill_last_error_len() -> usize {
 pub(crate) mod tests {
     use super::*;
 
-    fn last_error() -> String {
-        let (p, n) = (rill_last_error_ptr(), rill_last_error_len());
-        // SAFETY: the pointer and length describe the thread-local String.
-        String::from_utf8_lossy(unsafe { std::slice::from_raw_parts(p, n) }).into_owned()
-    }
-
-    /// Calls `f` with `text` copied into a buffer from `rill_alloc`, as
-    /// JavaScript passes text, and frees the buffer.
-    pub(crate) fn with_buffer<R>(text: &str, f: impl FnOnce(*const u8, usize) -> R) -> R {
-        let p = rill_alloc(text.len());
-        // SAFETY: `p` has room for text.len() bytes.
-        unsafe { std::ptr::copy_nonoverlapping(text.as_ptr(), p, text.len()) };
-        let r = f(p, text.len());
-        assert_eq!(rill_free(p, text.len()), 1);
-        r
-    }
-
     pub(crate) fn world(json: &str) -> WorldId {
-        with_buffer(json, |p, n| rill_world_new(p, n))
+        with_text(json, |p, n| rill_world_new(p, n))
     }
 
     const POUR: &str = r#"{

@@ -149,16 +149,6 @@ fn error_len() -> usize {
     rill_last_error_len()
 }
 
-/// Text in a module buffer, as JavaScript passes it.
-fn with_text<R>(text: &str, f: impl FnOnce(*const u8, usize) -> R) -> R {
-    let p = rill_alloc(text.len());
-    // SAFETY: `p` has room for text.len() bytes.
-    unsafe { std::ptr::copy_nonoverlapping(text.as_ptr(), p, text.len()) };
-    let r = f(p, text.len());
-    assert_eq!(rill_free(p, text.len()), 1);
-    r
-}
-
 /// `ok` is false for a refusal: then the error text must say why.
 fn refused_with_reason(ok: bool, what: &str) -> Result<(), TestCaseError> {
     prop_assert!(ok || error_len() > 0, "{} refused without a message", what);
