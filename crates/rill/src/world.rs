@@ -50,18 +50,6 @@ pub struct FrameStats {
     pub profile: crate::pipeline::Profile,
 }
 
-/// Radius of a burst or push: (0, 10] m.
-fn check_radius(field: &str, radius: Real) -> Result<(), DefError> {
-    if radius.is_finite() && radius > 0.0 && radius <= 10.0 {
-        Ok(())
-    } else {
-        Err(DefError {
-            field: field.into(),
-            message: format!("{radius} m is not in (0, 10] m"),
-        })
-    }
-}
-
 /// An explosion's weight at `x`: 1 − r/radius within reach, 0 at the
 /// centre itself (no direction) and beyond.
 fn explosion_weight(x: Vec2, centre: Vec2, radius: Real) -> Real {
@@ -186,7 +174,15 @@ impl World {
             .map(|b| Vec2::new(b.min[0], b.min[1]))
             .or_else(|| def.fills.first().map(|f| f.extent(def).0))
             .unwrap_or(lo);
-        let n0 = def.initial_particles() as usize;
+        // The fills' sites once (`initial_particles` would lay them out
+        // again).
+        let fill_sites = def.fill_sites();
+        let n0 = def
+            .blocks
+            .iter()
+            .map(|b| b.count(dx) as usize)
+            .sum::<usize>()
+            + fill_sites.len();
         let capacity = def.max_particles.map(|m| m as usize).unwrap_or(n0).max(n0);
         let bodies = crate::bodies::Bodies::new(&def.bodies, &params, &containers, engine)?;
         let mut fluid = Fluid::with_capacity(capacity, params.mass);
@@ -195,7 +191,7 @@ impl World {
             .blocks
             .iter()
             .flat_map(|b| b.lattice(dx))
-            .chain(def.fill_sites());
+            .chain(fill_sites);
         for p in sites.filter(|&p| !bodies.covers(p, 0.5 * dx)) {
             fluid.push(p, Vec2::ZERO, params.rest_density);
         }
@@ -355,7 +351,7 @@ impl World {
                 message: "must be finite".into(),
             });
         }
-        check_radius("burst.radius", radius)?;
+        crate::def::check_radius("burst.radius", radius)?;
         let n = emit::burst(&mut self.sim, centre, radius);
         self.added += n as u64;
         Ok(n)
@@ -376,6 +372,13 @@ impl World {
         radius: Real,
     ) -> Result<usize, DefError> {
         let per = self.explosion_share(centre, impulse, radius)?;
+        Ok(self.push_radially(centre, radius, per))
+    }
+
+    /// Adds per·wᵢ·r̂ᵢ to the velocities of the particles within `radius`
+    /// of `centre` (an explosion whose share `per` is checked); returns
+    /// how many.
+    fn push_radially(&mut self, centre: Vec2, radius: Real, per: Real) -> usize {
         let f = &mut self.sim.fluid;
         let mut pushed = 0;
         for i in 0..f.len() {
@@ -386,7 +389,7 @@ impl World {
                 pushed += 1;
             }
         }
-        Ok(pushed)
+        pushed
     }
 
     /// J/(Σⱼ m wⱼ) of [`World::explode`], m/s, after its checks (0 where no
@@ -428,17 +431,19 @@ impl World {
             .collect();
         // Every check first (they read positions only, which the events
         // do not move), so a refused event leaves the world as it was.
+        let mut shares = Vec::with_capacity(due.len());
         for (k, e) in &due {
             let c = Vec2::new(e.position[0], e.position[1]);
-            self.explosion_share(c, e.impulse, e.radius)
+            let per = self
+                .explosion_share(c, e.impulse, e.radius)
                 .map_err(|err| DefError {
                     field: format!("events[{k}].{}", err.field),
                     message: err.message,
                 })?;
+            shares.push((c, e.radius, per));
         }
-        for (_, e) in due {
-            let c = Vec2::new(e.position[0], e.position[1]);
-            self.explode(c, e.impulse, e.radius)?;
+        for (c, radius, per) in shares {
+            self.push_radially(c, radius, per);
         }
         Ok(())
     }
@@ -452,7 +457,7 @@ impl World {
                 message: "centre and velocity must be finite".into(),
             });
         }
-        check_radius("push.radius", radius)?;
+        crate::def::check_radius("push.radius", radius)?;
         if delta_v.length() > 50.0 {
             return Err(DefError {
                 field: "push.delta_v".into(),

@@ -40,6 +40,18 @@ pub(crate) fn err(field: impl Into<String>, message: impl Into<String>) -> DefEr
     }
 }
 
+/// Radius of a burst, a push or an explosion: (0, 10] m.
+pub(crate) fn check_radius(field: &str, radius: Real) -> Result<(), DefError> {
+    if radius.is_finite() && radius > 0.0 && radius <= 10.0 {
+        Ok(())
+    } else {
+        Err(DefError {
+            field: field.into(),
+            message: format!("{radius} m is not in (0, 10] m"),
+        })
+    }
+}
+
 /// Checks `lo ≤ v ≤ hi` and finiteness.
 pub(crate) fn check_range(
     field: &str,
@@ -873,13 +885,7 @@ impl ExplosionDef {
                 format!("{} N·s/m is not in (0, 10000] N·s/m", self.impulse),
             ));
         }
-        if !(self.radius.is_finite() && self.radius > 0.0 && self.radius <= 10.0) {
-            return Err(err(
-                format!("{field}.radius"),
-                format!("{} m is not in (0, 10] m", self.radius),
-            ));
-        }
-        Ok(())
+        check_radius(&format!("{field}.radius"), self.radius)
     }
 }
 
