@@ -69,18 +69,38 @@ pub fn wall_and_floor(def: &rill::SceneDef) -> (f32, f32) {
     (x, y)
 }
 
+/// The CSV header for `def`: [`CSV_HEADER`], then `surface_y_m_at_X` for
+/// each of the scene's `gauges` (world x, m), then `probe_pa_cC_K` for
+/// every probe K of every container C but the first one's first (that is
+/// `probe_pressure_pa`).
+pub fn csv_header(def: &rill::SceneDef) -> String {
+    let gauges = def.gauges.iter().map(|x| format!(",surface_y_m_at_{x}"));
+    let probes = def.containers.iter().enumerate().flat_map(|(c, cd)| {
+        (0..cd.probes.len())
+            .filter(move |&k| (c, k) != (0, 0))
+            .map(move |k| format!(",probe_pa_c{c}_{k}"))
+    });
+    String::from(CSV_HEADER) + &gauges.chain(probes).collect::<String>()
+}
+
+/// One row of [`csv_header`]'s columns (empty where a gauge or probe
+/// finds no liquid).
 pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
     let (wall, floor) = wall_and_floor(w.def());
     let body = measure::main_body(w, 2.0 * w.params().spacing);
     let (mean_err, max_err) = measure::density_error(w);
     let flow = w.flow();
     let fill = measure::fill_level(w, 0, &body).unwrap_or(0.0);
-    let probe = measure::probe_pressures(w, 0)
+    let probes: Vec<Vec<Option<rill::Real>>> = (0..w.containers().len())
+        .map(|c| measure::probe_pressures(w, c))
+        .collect();
+    let probe = probes
         .first()
+        .and_then(|p| p.first())
         .copied()
         .flatten()
         .map_or(String::new(), |p| format!("{p:.3}"));
-    format!(
+    let mut row = format!(
         "{:.6},{},{},{},{:.6e},{:.6e},{:.6e},{:.6},{:.6},{},{},{:.6},{:.6e},{:.3},{:.3},{},{},{:.3},{:.6e}",
         w.time(),
         stats.substeps,
@@ -101,37 +121,13 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
         probe,
         w.containers()[0].pose.angle.to_degrees(),
         measure::max_speed(w)
-    )
-}
-
-/// The columns after the fixed ones: `surface_y_m_at_X` for each of the
-/// scene's `gauges` (world x, m), then `probe_pa_cC_K` for every probe K
-/// of every container C but the first one's first (that is
-/// `probe_pressure_pa`).
-pub fn gauge_header(def: &rill::SceneDef) -> String {
-    let gauges = def.gauges.iter().map(|x| format!(",surface_y_m_at_{x}"));
-    let probes = def.containers.iter().enumerate().flat_map(|(c, cd)| {
-        (0..cd.probes.len())
-            .filter(move |&k| (c, k) != (0, 0))
-            .map(move |k| format!(",probe_pa_c{c}_{k}"))
-    });
-    gauges.chain(probes).collect()
-}
-
-/// The values of [`gauge_header`]'s columns: the free-surface height at
-/// each gauge, m, and the pressure at each further probe, Pa (empty where
-/// no liquid is).
-pub fn gauge_row(w: &World) -> String {
+    );
     let empty_or = |v: Option<String>| v.map_or(",".to_string(), |v| format!(",{v}"));
-    let mut row = String::new();
-    if !w.def().gauges.is_empty() {
-        let body = measure::main_body(w, 2.0 * w.params().spacing);
-        for &x in &w.def().gauges {
-            row += &empty_or(measure::surface_height(w, &body, x).map(|y| format!("{y:.6}")));
-        }
+    for &x in &w.def().gauges {
+        row += &empty_or(measure::surface_height(w, &body, x).map(|y| format!("{y:.6}")));
     }
-    for c in 0..w.containers().len() {
-        for (k, p) in measure::probe_pressures(w, c).into_iter().enumerate() {
+    for (c, ps) in probes.iter().enumerate() {
+        for (k, p) in ps.iter().enumerate() {
             if (c, k) != (0, 0) {
                 row += &empty_or(p.map(|p| format!("{p:.3}")));
             }
@@ -176,7 +172,7 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
     let mut out = std::io::LineWriter::new(file);
     let io_err = |e: std::io::Error| CliError::io(format!("writing {}: {e}", a.out.display()));
     let body_header = crate::bodies_csv::header(world.bodies().len());
-    writeln!(out, "{CSV_HEADER}{}{body_header}", gauge_header(&def)).map_err(io_err)?;
+    writeln!(out, "{}{body_header}", csv_header(&def)).map_err(io_err)?;
     let bar = if a.quiet {
         ProgressBar::hidden()
     } else {
@@ -202,8 +198,7 @@ pub fn run(a: RunArgs) -> Result<(), CliError> {
         for frame in 1..=frames {
             let stats = world.step_frame();
             guard += stats.guard_corrections as u64;
-            let row =
-                csv_row(&world, &stats) + &gauge_row(&world) + &crate::bodies_csv::row(&world);
+            let row = csv_row(&world, &stats) + &crate::bodies_csv::row(&world);
             writeln!(out, "{row}").map_err(io_err)?;
             if let Some(s) = snapshots.as_mut().filter(|s| s.due(frame)) {
                 s.write(&world)?;
