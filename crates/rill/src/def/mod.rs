@@ -889,6 +889,12 @@ impl ExplosionDef {
     }
 }
 
+/// Do the boxes [a0, a1] and [b0, b1] overlap by more than `tol` on both
+/// axes (boxes that only meet edge to edge do not)?
+fn boxes_overlap(a: ([Real; 2], [Real; 2]), b: ([Real; 2], [Real; 2]), tol: Real) -> bool {
+    (0..2).all(|k| a.0[k] < b.1[k] - tol && b.0[k] < a.1[k] - tol)
+}
+
 /// Refuses a list longer than `max`, before anything proportional to it runs.
 fn check_count(field: &str, n: usize, max: usize, what: &str) -> Result<(), DefError> {
     if n > max {
@@ -1108,20 +1114,19 @@ impl SceneDef {
             fl.validate(&field, self)?;
             // One source of liquid per region: a fill over a block or
             // another fill would stack particles (as overlapping blocks).
-            let (lo, hi) = fl.extent(self);
-            let over = |a: [Real; 2], b: [Real; 2]| {
-                a[0] < hi.x && lo.x < b[0] && a[1] < hi.y && lo.y < b[1]
+            let region = |f: &fill::FillDef| {
+                let (lo, hi) = f.extent(self);
+                ([lo.x, lo.y], [hi.x, hi.y])
             };
-            if let Some(i) = self.blocks.iter().position(|b| over(b.min, b.max)) {
+            let here = region(fl);
+            let over = |b: ([Real; 2], [Real; 2])| boxes_overlap(here, b, 0.0);
+            if let Some(i) = self.blocks.iter().position(|b| over((b.min, b.max))) {
                 return Err(err(
                     field,
                     format!("overlaps blocks[{i}]: their particles would sit on the same sites"),
                 ));
             }
-            if let Some(i) = self.fills[..k].iter().position(|g| {
-                let (l, h) = g.extent(self);
-                over([l.x, l.y], [h.x, h.y])
-            }) {
+            if let Some(i) = self.fills[..k].iter().position(|g| over(region(g))) {
                 return Err(err(
                     field,
                     format!("overlaps fills[{i}]: their particles would sit on the same sites"),
@@ -1142,7 +1147,7 @@ impl SceneDef {
         let tol = 1e-3 * f.spacing;
         for (i, a) in self.blocks.iter().enumerate() {
             for (j, b) in self.blocks.iter().enumerate().skip(i + 1) {
-                if (0..2).all(|k| a.min[k] < b.max[k] - tol && b.min[k] < a.max[k] - tol) {
+                if boxes_overlap((a.min, a.max), (b.min, b.max), tol) {
                     return Err(err(
                         format!("blocks[{j}]"),
                         format!(
