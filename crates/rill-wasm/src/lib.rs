@@ -275,14 +275,13 @@ pub extern "C" fn rill_set_memory_budget(bytes: f64) -> i32 {
     1
 }
 
-/// Cells of the neighbour grid over the scene's containers (as
-/// `rill::def::check_grid_size` counts them).
+/// Cells of the neighbour grid over the scene's containers (as its
+/// validation counts them, `rill::def::grid_cells`).
 fn grid_cells(def: &rill::SceneDef) -> f64 {
     let (lo, hi) = def.containers_bounds();
-    let cell = def.fluid.support_ratio * def.fluid.spacing / rill::world::GRID_SPLIT as f32;
-    let (w, h) = ((hi.x - lo.x) / cell + 10.0, (hi.y - lo.y) / cell + 10.0);
-    if w.is_finite() && h.is_finite() {
-        w.max(0.0) as f64 * h.max(0.0) as f64
+    let cells = rill::def::grid_cells(lo, hi, def.fluid.support_ratio * def.fluid.spacing);
+    if cells.is_finite() {
+        cells.max(0.0)
     } else {
         0.0
     }

@@ -909,6 +909,13 @@ pub const MAX_PARTICLES: u32 = 4_000_000;
 /// Hard cap on neighbour-grid cells (4096²).
 pub const MAX_GRID_CELLS: u64 = 1 << 24;
 
+/// Cells of the neighbour grid over [lo, hi], with cells of
+/// support / `GRID_SPLIT` and its margin of 10 cells on each axis.
+pub fn grid_cells(lo: Vec2, hi: Vec2, support: Real) -> f64 {
+    let cell = support / crate::grid::GRID_SPLIT as Real;
+    ((hi.x - lo.x) / cell + 10.0) as f64 * ((hi.y - lo.y) / cell + 10.0) as f64
+}
+
 /// Refuses a neighbour grid over `[lo, hi]` (cells one `support` wide, plus
 /// the margins) that would not fit in memory.
 pub fn check_grid_size(
@@ -918,8 +925,7 @@ pub fn check_grid_size(
     support: Real,
     spacing: Real,
 ) -> Result<(), DefError> {
-    let cell = support / crate::grid::GRID_SPLIT as Real;
-    let cells = ((hi.x - lo.x) / cell + 10.0) as f64 * ((hi.y - lo.y) / cell + 10.0) as f64;
+    let cells = grid_cells(lo, hi, support);
     if cells > MAX_GRID_CELLS as f64 {
         return Err(err(
             field,
