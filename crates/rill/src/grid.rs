@@ -128,51 +128,88 @@ impl Grid {
     /// Counting sort of `positions` by cell (stable, so deterministic).
     /// Fills `order` and `cell_start`; the caller permutes its arrays.
     pub fn sort(&mut self, positions: &[Vec2]) {
-        self.sort_impl(positions, false);
+        self.sort_impl(positions, false, crate::par::threads());
     }
 
     /// Like [`Grid::sort`], but leaves the points outside the grid's box out
     /// of `order` (so permuting by it drops them). Returns how many were left
     /// out.
     pub fn sort_inside(&mut self, positions: &[Vec2]) -> usize {
-        self.sort_impl(positions, true)
+        self.sort_impl(positions, true, crate::par::threads())
     }
 
-    fn sort_impl(&mut self, positions: &[Vec2], drop_outside: bool) -> usize {
+    /// A stable counting sort, in parallel over bands of cells: each band
+    /// (a contiguous range of cells, one per thread) scans every point's
+    /// cell, counts and places only its own, and writes only its cells'
+    /// starts and its own slots of `order`. The stable order by cell is
+    /// unique and integer counts are exact, so `order` and `cell_start`
+    /// are the same for any number of bands, and so of threads.
+    fn sort_impl(&mut self, positions: &[Vec2], drop_outside: bool, bands: usize) -> usize {
         const OUT: u32 = u32::MAX;
         let n = positions.len();
+        let cells = self.nx * self.ny;
         self.cell_of.resize(n, 0);
-        self.cell_start.iter_mut().for_each(|c| *c = 0);
-        let mut dropped = 0;
-        for (i, p) in positions.iter().enumerate() {
-            if drop_outside && !self.contains(*p) {
-                self.cell_of[i] = OUT;
-                dropped += 1;
-                continue;
+        {
+            let mut cell_of = core::mem::take(&mut self.cell_of);
+            let g = &*self;
+            crate::par::map(&mut cell_of, |i| {
+                let p = positions[i];
+                if drop_outside && !g.contains(p) {
+                    OUT
+                } else {
+                    g.cell_index(p) as u32
+                }
+            });
+            self.cell_of = cell_of;
+        }
+        // Band k: cells lo.., its slice of `cell_start`, and its number of
+        // points (its slots' count in `order`).
+        let cell_of = &self.cell_of;
+        let mut bands: Vec<(usize, &mut [u32], u32)> =
+            crate::par::bands(&mut self.cell_start[..cells], bands.clamp(1, cells))
+                .into_iter()
+                .map(|(lo, b)| (lo, b, 0))
+                .collect();
+        // Counts: `starts[c − lo]` = points in cell c.
+        crate::par::for_each_item(&mut bands, |_, (lo, starts, count)| {
+            starts.iter_mut().for_each(|s| *s = 0);
+            let (lo, hi) = (*lo as u32, (*lo + starts.len()) as u32);
+            for &c in cell_of {
+                if c >= lo && c < hi {
+                    starts[(c - lo) as usize] += 1;
+                }
             }
-            let c = self.cell_index(*p);
-            self.cell_of[i] = c as u32;
-            self.cell_start[c + 1] += 1;
-        }
-        self.order.resize(n - dropped, 0);
-        for c in 0..self.nx * self.ny {
-            self.cell_start[c + 1] += self.cell_start[c];
-        }
-        // Scatter with a running cursor per cell; the cursor array is
-        // `cell_start` shifted, restored afterwards.
-        for i in 0..n {
-            if self.cell_of[i] == OUT {
-                continue;
+            *count = starts.iter().sum();
+        });
+        let placed: usize = bands.iter().map(|b| b.2 as usize).sum();
+        let dropped = n - placed;
+        self.order.resize(placed, 0);
+        let order = crate::par::Scatter::new(&mut self.order);
+        // Each band's slots begin after the bands before it.
+        let firsts = crate::par::offsets(bands.iter().map(|b| b.2));
+        crate::par::for_each_item(&mut bands, |k, (lo, starts, _)| {
+            // Inclusive prefix sums: `starts[c − lo]` = the end of cell c.
+            let mut end = firsts[k];
+            for s in starts.iter_mut() {
+                end += *s;
+                *s = end;
             }
-            let c = self.cell_of[i] as usize;
-            let slot = self.cell_start[c];
-            self.order[slot as usize] = i as u32;
-            self.cell_start[c] += 1;
-        }
-        for c in (1..=self.nx * self.ny).rev() {
-            self.cell_start[c] = self.cell_start[c - 1];
-        }
-        self.cell_start[0] = 0;
+            // Backwards, each point takes the slot before its cell's end,
+            // so the cell's points keep their order and its entry ends at
+            // its start.
+            let (lo, hi) = (*lo as u32, (*lo + starts.len()) as u32);
+            for i in (0..n).rev() {
+                let c = cell_of[i];
+                if c >= lo && c < hi {
+                    let s = &mut starts[(c - lo) as usize];
+                    *s -= 1;
+                    // SAFETY: slots firsts[k]..firsts[k] + count are band
+                    // k's alone, and each is taken once.
+                    unsafe { order.write(*s as usize, i as u32) };
+                }
+            }
+        });
+        self.cell_start[cells] = placed as u32;
         dropped
     }
 
@@ -344,6 +381,39 @@ mod tests {
         let mut v = vec![10, 11, 12, 13, 14];
         permute(&mut v, &mut Vec::new(), &g.order);
         assert_eq!(v, vec![12, 10]);
+    }
+
+    /// The banded sort against a plain stable sort by cell, for 1 to 7
+    /// bands (what thread counts give): the same order and cell starts,
+    /// with points outside the box dropped.
+    #[test]
+    fn banded_sort_is_the_stable_sort_for_any_band_count() {
+        let mut s = 0x2545F4914F6CDD1Du64;
+        let mut pts: Vec<Vec2> = (0..3000)
+            .map(|_| Vec2::new(rng(&mut s) * 1.2 - 0.1, rng(&mut s) * 1.2 - 0.1))
+            .collect();
+        pts[17] = Vec2::new(Real::NAN, 0.5);
+        let mut g = Grid::new(Vec2::ZERO, Vec2::new(1.0, 1.0), 0.07);
+        let inside: Vec<u32> = (0..pts.len() as u32)
+            .filter(|&i| g.contains(pts[i as usize]))
+            .collect();
+        let mut want = inside.clone();
+        want.sort_by_key(|&i| (g.cell_index(pts[i as usize]), i));
+        let (nx, ny) = g.dims();
+        let mut want_start = vec![0u32; nx * ny + 1];
+        for &i in &inside {
+            want_start[g.cell_index(pts[i as usize]) + 1] += 1;
+        }
+        for c in 0..nx * ny {
+            want_start[c + 1] += want_start[c];
+        }
+        assert!(inside.len() < pts.len() && inside.len() > 2000);
+        for bands in 1..=7 {
+            let dropped = g.sort_impl(&pts, true, bands);
+            assert_eq!(dropped, pts.len() - inside.len(), "{bands} bands");
+            assert_eq!(g.order, want, "{bands} bands");
+            assert_eq!(g.cell_start, want_start, "{bands} bands");
+        }
     }
 
     #[test]

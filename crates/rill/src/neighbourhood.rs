@@ -114,7 +114,8 @@ pub struct WallList {
     pub weight: Vec<Real>,
     /// Wall particles with at least one fluid neighbour.
     pub wet: Vec<u32>,
-    cursor: Vec<u32>,
+    /// Each band's wet wall particles (scratch of `build`).
+    wet_bands: Vec<Vec<u32>>,
 }
 
 impl WallList {
@@ -125,49 +126,109 @@ impl WallList {
     }
 
     /// The transpose of `bl` (fluid → wall) for `n_walls` wall particles,
-    /// in fluid order within each wall particle's list (serial, so the
-    /// order, and every sum over it, is the same for any thread count).
+    /// in fluid order within each wall particle's list, in parallel over
+    /// bands of wall particles (see [`Grid::sort`]'s bands): each band
+    /// scans every entry of `bl` and places only its own wall particles'
+    /// (backwards, each taking the slot before its list's end), so the
+    /// lists, and every sum over them, are the same for any thread count.
     fn build(&mut self, bl: &NeighbourList, n_walls: usize) {
+        self.build_in_bands(bl, n_walls, par::threads());
+    }
+
+    fn build_in_bands(&mut self, bl: &NeighbourList, n_walls: usize, bands: usize) {
+        let n = bl.len.len();
+        let n_bands = bands.clamp(1, n_walls.max(1));
         self.start.clear();
         self.start.resize(n_walls + 1, 0);
-        let n = bl.len.len();
-        for i in 0..n {
-            for e in bl.range(i) {
-                self.start[bl.index[e] as usize + 1] += 1;
+        // Band k: wall particles lo.., its slice of `start`, and its
+        // entries' count.
+        let mut bands: Vec<(usize, &mut [u32], u32)> =
+            par::bands(&mut self.start[..n_walls], n_bands)
+                .into_iter()
+                .map(|(lo, b)| (lo, b, 0))
+                .collect();
+        let in_band = |lo: usize, len: usize, b: u32| (b as usize).wrapping_sub(lo) < len;
+        par::for_each_item(&mut bands, |_, (lo, starts, count)| {
+            for i in 0..n {
+                for e in bl.range(i) {
+                    let b = bl.index[e];
+                    if in_band(*lo, starts.len(), b) {
+                        starts[b as usize - *lo] += 1;
+                    }
+                }
             }
-        }
-        for b in 0..n_walls {
-            self.start[b + 1] += self.start[b];
-        }
-        let total = self.start[n_walls] as usize;
+            *count = starts.iter().sum();
+        });
+        let total: usize = bands.iter().map(|b| b.2 as usize).sum();
         self.fluid.resize(total, 0);
         self.weight.resize(total, 0.0);
-        self.cursor.clear();
-        self.cursor.extend_from_slice(&self.start[..n_walls]);
-        for i in 0..n {
-            for e in bl.range(i) {
-                let b = bl.index[e] as usize;
-                let c = self.cursor[b] as usize;
-                self.fluid[c] = i as u32;
-                self.weight[c] = bl.w[e];
-                self.cursor[b] += 1;
+        let (fluid, weight) = (
+            Scatter::new(&mut self.fluid),
+            Scatter::new(&mut self.weight),
+        );
+        let firsts = par::offsets(bands.iter().map(|b| b.2));
+        par::for_each_item(&mut bands, |k, (lo, starts, _)| {
+            let mut end = firsts[k];
+            for s in starts.iter_mut() {
+                end += *s;
+                *s = end;
             }
+            for i in (0..n).rev() {
+                for e in bl.range(i).rev() {
+                    let b = bl.index[e];
+                    if in_band(*lo, starts.len(), b) {
+                        let s = &mut starts[b as usize - *lo];
+                        *s -= 1;
+                        // SAFETY: slots firsts[k].. of band k's count are
+                        // its alone, each taken once.
+                        unsafe {
+                            fluid.write(*s as usize, i as u32);
+                            weight.write(*s as usize, bl.w[e]);
+                        }
+                    }
+                }
+            }
+        });
+        let los: Vec<usize> = bands.iter().map(|b| b.0).collect();
+        drop(bands);
+        self.start[n_walls] = total as u32;
+        // Shepard weights and the wet list, per band of wall particles
+        // (their entries are contiguous), the bands' wet lists joined in
+        // order.
+        let start = &self.start;
+        self.wet_bands.resize_with(n_bands, Vec::new);
+        let mut pieces: Vec<(usize, usize, &mut [Real], &mut Vec<u32>)> =
+            Vec::with_capacity(n_bands);
+        let mut rest = &mut self.weight[..];
+        for (k, wet) in self.wet_bands[..n_bands].iter_mut().enumerate() {
+            let (lo, hi) = (los[k], los.get(k + 1).copied().unwrap_or(n_walls));
+            let len = (start[hi] - start[lo]) as usize;
+            let (piece, tail) = rest.split_at_mut(len);
+            wet.clear();
+            pieces.push((lo, hi, piece, wet));
+            rest = tail;
         }
-        self.wet.clear();
-        for b in 0..n_walls {
-            let r = self.range(b);
-            let sum: Real = self.weight[r.clone()].iter().sum();
-            // A listed pair may have W = 0: r² < R² with r/h rounded up to
-            // 2 (the cubic spline's edge). A wall particle whose only fluid
-            // neighbours are such pairs stays dry: its weights 1/0 would be
-            // NaN, and they made a particle's velocity NaN in a corner.
-            if sum <= 0.0 {
-                self.weight[r].iter_mut().for_each(|w| *w = 0.0);
-                continue;
+        par::for_each_item(&mut pieces, |_, (lo, hi, weight, wet)| {
+            let base = start[*lo] as usize;
+            for b in *lo..*hi {
+                let r = start[b] as usize - base..start[b + 1] as usize - base;
+                let sum: Real = weight[r.clone()].iter().sum();
+                // A listed pair may have W = 0: r² < R² with r/h rounded up to
+                // 2 (the cubic spline's edge). A wall particle whose only fluid
+                // neighbours are such pairs stays dry: its weights 1/0 would be
+                // NaN, and they made a particle's velocity NaN in a corner.
+                if sum <= 0.0 {
+                    weight[r].iter_mut().for_each(|w| *w = 0.0);
+                    continue;
+                }
+                wet.push(b as u32);
+                let inv = 1.0 / sum;
+                weight[r].iter_mut().for_each(|w| *w *= inv);
             }
-            self.wet.push(b as u32);
-            let inv = 1.0 / sum;
-            self.weight[r].iter_mut().for_each(|w| *w *= inv);
+        });
+        self.wet.clear();
+        for p in &pieces {
+            self.wet.extend_from_slice(p.3);
         }
     }
 
@@ -176,7 +237,7 @@ impl WallList {
             + self.fluid.capacity()
             + self.weight.capacity()
             + self.wet.capacity()
-            + self.cursor.capacity())
+            + self.wet_bands.iter().map(|w| w.capacity()).sum::<usize>())
             * 4
     }
 }
@@ -699,6 +760,60 @@ mod tests {
             pairs > 10 * x.len() && wall_pairs > 20,
             "{pairs} {wall_pairs}"
         );
+    }
+
+    /// The wall lists built in 1 to 6 bands (what thread counts give)
+    /// against a plain transpose: each wall particle's fluid neighbours in
+    /// fluid order, its weights W normalised to sum to 1, and the wet
+    /// list, for random fluid–wall lists with dry wall particles among
+    /// them.
+    #[test]
+    fn wall_lists_are_the_transpose_for_any_band_count() {
+        let (n, n_walls) = (500, 97);
+        let mut seed = 0x853c49e6748fea9bu64;
+        let mut bl = NeighbourList::default();
+        bl.start.push(0);
+        for _ in 0..n {
+            let mut walls: Vec<u32> = (0..n_walls as u32)
+                .filter(|&b| b % 7 != 3 && rng(&mut seed) < 0.03)
+                .collect();
+            walls.sort();
+            let padded = walls.len().div_ceil(LANES) * LANES;
+            bl.len.push(walls.len() as u32);
+            for k in 0..padded {
+                bl.index.push(walls.get(k).copied().unwrap_or(0));
+                bl.w.push(if k < walls.len() {
+                    0.1 + rng(&mut seed)
+                } else {
+                    0.0
+                });
+            }
+            bl.start.push(bl.index.len() as u32);
+        }
+        let mut want: Vec<Vec<(u32, Real)>> = vec![Vec::new(); n_walls];
+        for i in 0..n {
+            for e in bl.range(i) {
+                want[bl.index[e] as usize].push((i as u32, bl.w[e]));
+            }
+        }
+        let want_wet: Vec<u32> = (0..n_walls as u32)
+            .filter(|&b| !want[b as usize].is_empty())
+            .collect();
+        assert!(want_wet.len() > 50 && want_wet.len() < n_walls);
+        for bands in 1..=6 {
+            let mut wl = WallList::default();
+            wl.build_in_bands(&bl, n_walls, bands);
+            assert_eq!(wl.wet, want_wet, "{bands} bands");
+            for (b, list) in want.iter().enumerate() {
+                let r = wl.range(b);
+                let fluid: Vec<u32> = list.iter().map(|p| p.0).collect();
+                assert_eq!(wl.fluid[r.clone()], fluid[..], "wall {b}, {bands} bands");
+                let sum: Real = list.iter().map(|p| p.1).sum();
+                for (w, p) in wl.weight[r].iter().zip(list) {
+                    assert!((w - p.1 / sum).abs() < 1e-6, "wall {b}, {bands} bands");
+                }
+            }
+        }
     }
 
     /// A fluid particle whose pair with wall particle 0 has W = 0 (r/h

@@ -76,6 +76,56 @@ pub fn for_each_chunk<F: Fn(usize) + Sync + Send>(n: usize, f: F) {
     (0..n).for_each(f);
 }
 
+/// Worker threads the loops here run on (1 without the `parallel`
+/// feature). Only for splitting work whose result does not depend on the
+/// split (integer counts, disjoint copies): floating-point sums are cut
+/// into fixed chunks instead (see [`update_chunks_sum`]).
+#[inline]
+pub fn threads() -> usize {
+    #[cfg(feature = "parallel")]
+    return rayon::current_num_threads().max(1);
+    #[cfg(not(feature = "parallel"))]
+    1
+}
+
+/// `f(k, &mut items[k])` for every k, one task per item (for a few large
+/// pieces of work, such as the bands of [`crate::grid::Grid::sort`]).
+#[inline]
+pub fn for_each_item<T: Send, F: Fn(usize, &mut T) + Sync + Send>(items: &mut [T], f: F) {
+    #[cfg(feature = "parallel")]
+    items.par_iter_mut().enumerate().for_each(|(k, x)| f(k, x));
+    #[cfg(not(feature = "parallel"))]
+    items.iter_mut().enumerate().for_each(|(k, x)| f(k, x));
+}
+
+/// `s` cut into `n` consecutive bands of nearly equal length (at least
+/// one), each with the index of its first element: the pieces of work of
+/// [`for_each_item`] for a split that does not change the result.
+pub fn bands<T>(s: &mut [T], n: usize) -> Vec<(usize, &mut [T])> {
+    let (len, n) = (s.len(), n.max(1));
+    let mut out = Vec::with_capacity(n);
+    let mut rest = s;
+    for k in 0..n {
+        let (lo, hi) = (len * k / n, len * (k + 1) / n);
+        let (band, tail) = core::mem::take(&mut rest).split_at_mut(hi - lo);
+        out.push((lo, band));
+        rest = tail;
+    }
+    out
+}
+
+/// Where each of consecutive pieces of the given lengths begins.
+pub fn offsets(lengths: impl Iterator<Item = u32>) -> Vec<u32> {
+    let mut first = 0;
+    lengths
+        .map(|l| {
+            let f = first;
+            first += l;
+            f
+        })
+        .collect()
+}
+
 /// Deterministic sum in f64, in index order, whatever the thread count.
 #[inline]
 pub fn sum_f64(values: impl Iterator<Item = f64>) -> f64 {
