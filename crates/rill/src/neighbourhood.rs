@@ -32,9 +32,14 @@ pub(crate) use crate::simd::at;
 /// Compressed neighbour lists of one kind (fluid–fluid or fluid–wall).
 #[derive(Clone, Debug, Default)]
 pub struct NeighbourList {
-    /// Particle i's entries are `start[i]..start[i+1]`, a multiple of
-    /// [`LANES`] long, padding included.
+    /// Particle i's entries are `start[i]..end[i]`: its `len[i]` real
+    /// entries, then padding up to a multiple of [`LANES`]. Each work unit
+    /// of the build writes its particles' lists into its own region of the
+    /// arrays, so there may be unused slots between the last particle of
+    /// one unit and the first of the next.
     pub start: Vec<u32>,
+    /// The end of particle i's entries, padding included.
+    pub end: Vec<u32>,
     /// Particle i's real neighbours: the first `len[i]` entries.
     pub len: Vec<u32>,
     /// Index of the neighbour (fluid or boundary particle).
@@ -51,7 +56,7 @@ impl NeighbourList {
     /// Particle i's entries, padding included (for the vector loops).
     #[inline(always)]
     pub fn padded(&self, i: usize) -> core::ops::Range<usize> {
-        self.start[i] as usize..self.start[i + 1] as usize
+        self.start[i] as usize..self.end[i] as usize
     }
     /// Particle i's real entries.
     #[inline(always)]
@@ -76,21 +81,25 @@ impl NeighbourList {
     }
     /// Entries including padding (what the vector loops visit).
     pub fn entries(&self) -> usize {
+        self.start
+            .iter()
+            .zip(&self.end)
+            .map(|(&s, &e)| (e - s) as usize)
+            .sum()
+    }
+    /// Slots of the per-entry arrays (entries, padding and the unused
+    /// slots between work units): the length an array indexed like
+    /// `index` needs.
+    pub fn slots(&self) -> usize {
         self.index.len()
     }
-    /// End of the last particle's entries (a chunk's lists are built in
-    /// arrays that may be longer).
-    #[inline(always)]
-    fn end(&self) -> usize {
-        self.start.last().map_or(0, |&e| e as usize)
-    }
-    /// Empties the lists but keeps the arrays' sizes (see `candidates`).
-    fn clear(&mut self) {
-        self.start.clear();
-        self.len.clear();
+    /// End of the last particle's entries.
+    fn last_end(&self) -> u32 {
+        self.end.last().copied().unwrap_or(0)
     }
     fn bytes(&self) -> usize {
         (self.start.capacity()
+            + self.end.capacity()
             + self.len.capacity()
             + self.index.capacity()
             + self.gx.capacity()
@@ -247,12 +256,84 @@ impl WallList {
 /// the thread count.
 pub const CHUNK: usize = 1024;
 
-/// One work unit's lists, kept between steps so a step allocates nothing
-/// once the buffers have grown to the liquid's needs.
-#[derive(Clone, Debug, Default)]
-struct ChunkLists {
-    fluid: NeighbourList,
-    boundary: NeighbourList,
+/// Free slots a work unit's region keeps beyond its lists of the last
+/// build, besides an eighth more (see [`Neighbourhood::build`]): room for
+/// one particle's candidates, several times over.
+const REGION_MARGIN: usize = 64 * LANES;
+
+/// One work unit's region of one kind of lists (fluid or wall): the slots
+/// `base..base + index.len()` of the list arrays, and its particles' starts
+/// and lengths.
+struct Region<'a> {
+    base: usize,
+    index: &'a mut [u32],
+    gx: &'a mut [Real],
+    gy: &'a mut [Real],
+    /// Kernel values (wall lists only; empty for the fluid's).
+    w: &'a mut [Real],
+    start: &'a mut [u32],
+    end: &'a mut [u32],
+    len: &'a mut [u32],
+    /// Slots used so far, from the region's first.
+    used: usize,
+}
+
+impl<'a> Region<'a> {
+    /// `l`'s arrays cut into the regions of the work units, `caps[c]`
+    /// slots each, and its particles' starts and lengths into units of
+    /// [`CHUNK`].
+    fn split(l: &'a mut NeighbourList, caps: &[usize], with_w: bool) -> Vec<Region<'a>> {
+        /// The first `n` elements of `s`, which keeps the rest.
+        fn cut<'b, T>(s: &mut &'b mut [T], n: usize) -> &'b mut [T] {
+            let (head, tail) = core::mem::take(s).split_at_mut(n);
+            *s = tail;
+            head
+        }
+        let (mut index, mut gx, mut gy) = (&mut l.index[..], &mut l.gx[..], &mut l.gy[..]);
+        let mut w = &mut l.w[..];
+        let (mut start, mut end) = (&mut l.start[..], &mut l.end[..]);
+        let mut len = &mut l.len[..];
+        let mut base = 0;
+        let mut out = Vec::with_capacity(caps.len());
+        for &cap in caps {
+            let m = CHUNK.min(len.len());
+            out.push(Region {
+                base,
+                index: cut(&mut index, cap),
+                gx: cut(&mut gx, cap),
+                gy: cut(&mut gy, cap),
+                w: cut(&mut w, if with_w { cap } else { 0 }),
+                start: cut(&mut start, m),
+                end: cut(&mut end, m),
+                len: cut(&mut len, m),
+                used: 0,
+            });
+            base += cap;
+        }
+        out
+    }
+}
+
+/// A work unit of the build: its regions of the fluid and wall lists, its
+/// particles' densities and factor denominators, and whether its regions
+/// held its lists.
+struct Unit<'a> {
+    fluid: Region<'a>,
+    walls: Region<'a>,
+    rho: &'a mut [Real],
+    den: &'a mut [Real],
+    ok: bool,
+}
+
+/// The next build's region for a work unit that used `used` slots of
+/// `cap` in this one: kept while it has room and is not more than half
+/// empty, so the arrays seldom change size.
+fn next_cap(cap: usize, used: usize) -> usize {
+    if used + REGION_MARGIN / 2 > cap || 2 * cap > 3 * used + 2 * REGION_MARGIN {
+        used + used / 8 + REGION_MARGIN
+    } else {
+        cap
+    }
 }
 
 /// What the walk sums for each particle besides its lists.
@@ -278,7 +359,9 @@ pub struct Neighbourhood {
     pub wall: WallList,
     /// Per fluid particle: the DFSPH factor's denominator (see [`Sums`]).
     pub factor_denominator: Vec<Real>,
-    chunks: Vec<ChunkLists>,
+    /// Slots of each work unit's region, fluid and wall lists, from the
+    /// last build.
+    caps: Vec<(usize, usize)>,
 }
 
 impl Neighbourhood {
@@ -290,7 +373,7 @@ impl Neighbourhood {
             boundary: NeighbourList::default(),
             wall: WallList::default(),
             factor_denominator: Vec::new(),
-            chunks: Vec::new(),
+            caps: Vec::new(),
         }
     }
 
@@ -298,10 +381,11 @@ impl Neighbourhood {
     /// were appended since the build; see `Sim::extend_lists`).
     pub fn extend_empty(&mut self, n: usize) {
         for l in [&mut self.fluid, &mut self.boundary] {
-            let end = l.end() as u32;
+            let end = l.last_end();
             while l.len.len() < n {
                 l.len.push(0);
                 l.start.push(end);
+                l.end.push(end);
             }
         }
         self.factor_denominator.resize(n, 0.0);
@@ -313,11 +397,7 @@ impl Neighbourhood {
             + self.boundary.bytes()
             + self.wall.bytes()
             + self.factor_denominator.capacity() * 4
-            + self
-                .chunks
-                .iter()
-                .map(|c| c.fluid.bytes() + c.boundary.bytes())
-                .sum::<usize>()
+            + self.caps.capacity() * 16
     }
 
     /// Builds the lists for sorted fluid positions `x` and wall particles
@@ -340,6 +420,12 @@ impl Neighbourhood {
         self.wall.build(&self.boundary, bx.len());
     }
 
+    /// The build proper. Each work unit of [`CHUNK`] particles writes its
+    /// lists straight into its region of the list arrays, sized from its
+    /// last build (see [`next_cap`]). A unit whose region fills up stops;
+    /// then the regions that filled are enlarged (at least doubled) and
+    /// the whole build runs again. Where the lists lie in the arrays
+    /// changes nothing that is computed from them.
     #[allow(clippy::too_many_arguments)]
     fn build_with<K: SmoothingKernel>(
         &mut self,
@@ -353,111 +439,109 @@ impl Neighbourhood {
     ) {
         let n = x.len();
         let n_chunks = n.div_ceil(CHUNK);
-        self.chunks
-            .resize_with(n_chunks.max(self.chunks.len()), ChunkLists::default);
         self.factor_denominator.resize(n, 0.0);
-        let grid = &self.grid;
-        let chunks = &mut self.chunks[..n_chunks];
-        let fill = |c: usize, buf: &mut ChunkLists, rho: &mut [Real], den: &mut [Real]| {
-            buf.fluid.clear();
-            buf.boundary.clear();
-            buf.fluid.start.push(0);
-            buf.boundary.start.push(0);
-            // Particles are in cell order: consecutive ones mostly share a
-            // cell, and with it the rows to search.
-            let mut rows = Rows::default();
-            for (o, (r, d)) in rho.iter_mut().zip(den.iter_mut()).enumerate() {
-                let i = c * CHUNK + o;
-                rows.update(grid, bgrid, x[i]);
-                let s = walk(k, i, x, mass, &rows, bx, psi, buf);
-                *r = s.rho;
-                *d = s.factor_denominator;
-            }
+        // Units without a region of their own yet: as many slots per
+        // particle as the others used, or a lattice's worth.
+        let (known, used): (usize, (usize, usize)) = self
+            .caps
+            .iter()
+            .take(n_chunks)
+            .fold((0, (0, 0)), |(k, (f, b)), c| (k + 1, (f + c.0, b + c.1)));
+        let per = if known > 0 {
+            (used.0 / (known * CHUNK) + 1, used.1 / (known * CHUNK) + 1)
+        } else {
+            (32, 8)
         };
-        #[cfg(feature = "parallel")]
-        {
-            use rayon::prelude::*;
-            chunks
-                .par_iter_mut()
-                .zip(rho.par_chunks_mut(CHUNK))
-                .zip(self.factor_denominator.par_chunks_mut(CHUNK))
-                .enumerate()
-                .for_each(|(c, ((buf, r), d))| fill(c, buf, r, d));
-        }
-        #[cfg(not(feature = "parallel"))]
-        chunks
-            .iter_mut()
-            .zip(rho.chunks_mut(CHUNK))
-            .zip(self.factor_denominator.chunks_mut(CHUNK))
-            .enumerate()
-            .for_each(|(c, ((buf, r), d))| fill(c, buf, r, d));
-        // Offsets (serial: cheap and deterministic), then copy the chunks.
-        let (fl, bl) = (&mut self.fluid, &mut self.boundary);
-        fl.start.resize(n + 1, 0);
-        bl.start.resize(n + 1, 0);
-        let (mut sf, mut sb) = (0u32, 0u32);
-        let mut base = Vec::with_capacity(n_chunks);
-        for (c, buf) in chunks.iter().enumerate() {
-            base.push((sf, sb));
-            let m = buf.fluid.len.len();
-            for o in 0..m {
-                fl.start[c * CHUNK + o] = sf + buf.fluid.start[o];
-                bl.start[c * CHUNK + o] = sb + buf.boundary.start[o];
-            }
-            sf += buf.fluid.start[m];
-            sb += buf.boundary.start[m];
-        }
-        fl.start[n] = sf;
-        bl.start[n] = sb;
-        let (sf, sb) = (sf as usize, sb as usize);
-        fl.len.resize(n, 0);
-        bl.len.resize(n, 0);
-        fl.index.resize(sf, 0);
-        fl.gx.resize(sf, 0.0);
-        fl.gy.resize(sf, 0.0);
-        bl.index.resize(sb, 0);
-        bl.gx.resize(sb, 0.0);
-        bl.gy.resize(sb, 0.0);
-        bl.w.resize(sb, 0.0);
-        fl.w.clear();
-        let (fln, fi, fgx, fgy) = (
-            Scatter::new(&mut fl.len),
-            Scatter::new(&mut fl.index),
-            Scatter::new(&mut fl.gx),
-            Scatter::new(&mut fl.gy),
+        self.caps.resize(
+            n_chunks,
+            (per.0 * CHUNK + REGION_MARGIN, per.1 * CHUNK + REGION_MARGIN),
         );
-        let (bln, bi, bgx, bgy, bw) = (
-            Scatter::new(&mut bl.len),
-            Scatter::new(&mut bl.index),
-            Scatter::new(&mut bl.gx),
-            Scatter::new(&mut bl.gy),
-            Scatter::new(&mut bl.w),
-        );
-        let chunks: &[ChunkLists] = chunks;
-        let base = &base;
-        par::for_each_chunk(n_chunks, |c| {
-            let buf = &chunks[c];
-            let (f0, b0) = (base[c].0 as usize, base[c].1 as usize);
-            let (fe, be) = (buf.fluid.end(), buf.boundary.end());
-            // SAFETY: chunk c owns particles c·CHUNK.. and list entries
-            // from its base to the next chunk's.
-            unsafe {
-                fln.copy_from(c * CHUNK, &buf.fluid.len);
-                fi.copy_from(f0, &buf.fluid.index[..fe]);
-                fgx.copy_from(f0, &buf.fluid.gx[..fe]);
-                fgy.copy_from(f0, &buf.fluid.gy[..fe]);
-                bln.copy_from(c * CHUNK, &buf.boundary.len);
-                bi.copy_from(b0, &buf.boundary.index[..be]);
-                bgx.copy_from(b0, &buf.boundary.gx[..be]);
-                bgy.copy_from(b0, &buf.boundary.gy[..be]);
-                bw.copy_from(b0, &buf.boundary.w[..be]);
+        let grid = &self.grid;
+        loop {
+            let (fl, bl) = (&mut self.fluid, &mut self.boundary);
+            let total_f: usize = self.caps.iter().map(|c| c.0).sum();
+            let total_b: usize = self.caps.iter().map(|c| c.1).sum();
+            for l in [&mut *fl, &mut *bl] {
+                l.start.resize(n, 0);
+                l.end.resize(n, 0);
+                l.len.resize(n, 0);
             }
-        });
+            fl.index.resize(total_f, 0);
+            fl.gx.resize(total_f, 0.0);
+            fl.gy.resize(total_f, 0.0);
+            fl.w.clear();
+            bl.index.resize(total_b, 0);
+            bl.gx.resize(total_b, 0.0);
+            bl.gy.resize(total_b, 0.0);
+            bl.w.resize(total_b, 0.0);
+            let caps_f: Vec<usize> = self.caps.iter().map(|c| c.0).collect();
+            let caps_b: Vec<usize> = self.caps.iter().map(|c| c.1).collect();
+            let mut units: Vec<Unit> = Region::split(fl, &caps_f, false)
+                .into_iter()
+                .zip(Region::split(bl, &caps_b, true))
+                .zip(rho.chunks_mut(CHUNK))
+                .zip(self.factor_denominator.chunks_mut(CHUNK))
+                .map(|(((fluid, walls), rho), den)| Unit {
+                    fluid,
+                    walls,
+                    rho,
+                    den,
+                    ok: true,
+                })
+                .collect();
+            par::for_each_item(&mut units, |c, u| {
+                let Unit {
+                    fluid: f,
+                    walls: b,
+                    rho,
+                    den,
+                    ok,
+                } = u;
+                // Particles are in cell order: consecutive ones mostly
+                // share a cell, and with it the rows to search.
+                let mut rows = Rows::default();
+                for (o, (r, d)) in rho.iter_mut().zip(den.iter_mut()).enumerate() {
+                    let i = c * CHUNK + o;
+                    rows.update(grid, bgrid, x[i]);
+                    match walk(k, i, o, x, mass, &rows, bx, psi, f, b) {
+                        Some(s) => {
+                            *r = s.rho;
+                            *d = s.factor_denominator;
+                        }
+                        None => {
+                            *ok = false;
+                            return;
+                        }
+                    }
+                }
+            });
+            let mut full = false;
+            let next: Vec<(usize, usize)> = units
+                .iter()
+                .zip(&self.caps)
+                .map(|(u, &(cf, cb))| {
+                    if u.ok {
+                        (next_cap(cf, u.fluid.used), next_cap(cb, u.walls.used))
+                    } else {
+                        // Which of its regions filled up is not kept:
+                        // both grow.
+                        full = true;
+                        (2 * cf, 2 * cb)
+                    }
+                })
+                .collect();
+            drop(units);
+            self.caps = next;
+            if !full {
+                return;
+            }
+        }
     }
 }
 
-/// Particle i's walk: appends its fluid and wall lists to `buf` and returns
-/// its sums. The candidates within the support are found four at a time
+/// Particle i's walk (the `o`-th of its work unit): appends its fluid and
+/// wall lists to the unit's regions `fl` and `bl` and returns its sums, or
+/// `None` where a region has no room left for its candidates. The candidates within the support are found four at a time
 /// (`candidates`); then the kernel is evaluated four pairs at a time, at
 /// distances computed again from the gathered positions.
 #[allow(clippy::too_many_arguments)]
@@ -465,34 +549,35 @@ impl Neighbourhood {
 fn walk<K: SmoothingKernel>(
     k: &K,
     i: usize,
+    o: usize,
     x: &[Vec2],
     mass: Real,
     rows: &Rows,
     bx: &[Vec2],
     psi: &[Real],
-    buf: &mut ChunkLists,
-) -> Sums {
+    fl: &mut Region,
+    bl: &mut Region,
+) -> Option<Sums> {
     let r2max = k.support() * k.support();
     let xi = x[i];
     let (xix, xiy) = (F4::splat(xi.x), F4::splat(xi.y));
     let m = F4::splat(mass);
     // Fluid neighbours.
-    let fl = &mut buf.fluid;
-    let f0 = fl.end();
-    let nf = candidates(&rows.fluid, x, xi, r2max, Some(i), fl);
-    let f1 = fl.end();
+    let f0 = fl.used;
+    let nf = candidates(&rows.fluid, x, xi, r2max, Some(i), fl, o)?;
+    let f1 = fl.used;
     let (mut wsum, mut sx, mut sy, mut sq) = (F4::ZERO, F4::ZERO, F4::ZERO, F4::ZERO);
     let mut e = f0;
     while e < f1 {
         let valid = first_lanes(f0 + nf - e.min(f0 + nf));
-        let (xjx, xjy) = gather2(x, indices(&fl.index, e));
+        let (xjx, xjy) = gather2(x, indices(fl.index, e));
         let (dx, dy) = (xix - xjx, xiy - xjy);
         let (w, f) = k.w_grad4((dx * dx + dy * dy).sqrt());
         let (w, f) = (w & valid, f & valid);
         let gx = dx * f;
         let gy = dy * f;
-        store(&mut fl.gx, e, gx);
-        store(&mut fl.gy, e, gy);
+        store(fl.gx, e, gx);
+        store(fl.gy, e, gy);
         wsum += w;
         let (mx, my) = (gx * m, gy * m);
         sx += mx;
@@ -501,24 +586,23 @@ fn walk<K: SmoothingKernel>(
         e += LANES;
     }
     // Wall neighbours.
-    let bl = &mut buf.boundary;
-    let b0 = bl.end();
-    let nb = candidates(&rows.boundary, bx, xi, r2max, None, bl);
-    let b1 = bl.end();
+    let b0 = bl.used;
+    let nb = candidates(&rows.boundary, bx, xi, r2max, None, bl, o)?;
+    let b1 = bl.used;
     let (mut bsum, mut bsx, mut bsy) = (F4::ZERO, F4::ZERO, F4::ZERO);
     let mut e = b0;
     while e < b1 {
         let valid = first_lanes(b0 + nb - e.min(b0 + nb));
-        let b = indices(&bl.index, e);
+        let b = indices(bl.index, e);
         let (xbx, xby) = gather2(bx, b);
         let (dx, dy) = (xix - xbx, xiy - xby);
         let (w, f) = k.w_grad4((dx * dx + dy * dy).sqrt());
         let (w, f) = (w & valid, f & valid);
         let gx = dx * f;
         let gy = dy * f;
-        store(&mut bl.gx, e, gx);
-        store(&mut bl.gy, e, gy);
-        store(&mut bl.w, e, w);
+        store(bl.gx, e, gx);
+        store(bl.gy, e, gy);
+        store(bl.w, e, w);
         let ps = gather(psi, b);
         bsum += ps * w;
         bsx += ps * gx;
@@ -526,10 +610,10 @@ fn walk<K: SmoothingKernel>(
         e += LANES;
     }
     let (tx, ty) = (hsum(sx) + hsum(bsx), hsum(sy) + hsum(bsy));
-    Sums {
+    Some(Sums {
         rho: mass * (k.w(0.0) + hsum(wsum)) + hsum(bsum),
         factor_denominator: tx * tx + ty * ty + hsum(sq),
-    }
+    })
 }
 
 /// The rows of the fluid's and the walls' grids around the current cell.
@@ -593,11 +677,13 @@ const COUNT: [u8; 16] = [0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4];
 /// The mask of the first `n` lanes, n ≤ 4.
 const FIRST: [u32; LANES + 1] = [0b0000, 0b0001, 0b0011, 0b0111, 0b1111];
 
-/// Appends to `l` the points of `pts` within √`r2max` of `xi` (in the
-/// grid rows `rows`), leaving out `skip`, as a list entry: the indices,
-/// with room for the gradients, which the walk computes. Pads the entry to
-/// a multiple of [`LANES`] with the first neighbour's index (or `skip`'s,
-/// for the fluid). Returns the real count.
+/// Appends to the region `l`, as the list of its `o`-th particle, the
+/// points of `pts` within √`r2max` of `xi` (in the grid rows `rows`),
+/// leaving out `skip`: the indices, with room for the gradients, which the
+/// walk computes. Pads the list to a multiple of [`LANES`] with the first
+/// neighbour's index (or `skip`'s, for the fluid). Returns the real count,
+/// or `None` (writing nothing) if the region has no room for every
+/// candidate.
 ///
 /// About half of the 5×5 cells' candidates are within the support, in no
 /// predictable order, so the test is branch-free (below).
@@ -608,22 +694,14 @@ fn candidates(
     xi: Vec2,
     r2max: Real,
     skip: Option<usize>,
-    l: &mut NeighbourList,
-) -> usize {
-    let with_w = skip.is_none();
+    l: &mut Region,
+    o: usize,
+) -> Option<usize> {
     let skip_i = skip.unwrap_or(usize::MAX);
     let need = rows.total() + LANES;
-    let base = l.end();
-    if l.index.len() < base + need {
-        // Grows rarely: the arrays keep their size from chunk to chunk and
-        // from step to step, and are cut to the lists' end only when copied.
-        let grow = 2 * (base + need);
-        l.index.resize(grow, 0);
-        l.gx.resize(grow, 0.0);
-        l.gy.resize(grow, 0.0);
-        if with_w {
-            l.w.resize(grow, 0.0);
-        }
+    let base = l.used;
+    if base + need > l.index.len() {
+        return None;
     }
     let ci = &mut l.index[base..base + need];
     // Four candidates at a time: their squared distances in one vector, the
@@ -673,9 +751,11 @@ fn candidates(
         None => 0,
     };
     ci[n..padded].fill(pad_index);
-    l.len.push(n as u32);
-    l.start.push((base + padded) as u32);
-    n
+    l.len[o] = n as u32;
+    l.start[o] = (l.base + base) as u32;
+    l.end[o] = (l.base + base + padded) as u32;
+    l.used = base + padded;
+    Some(n)
 }
 
 #[cfg(test)]
@@ -690,31 +770,31 @@ mod tests {
         (*seed >> 40) as Real / (1u64 << 24) as Real
     }
 
-    /// The lists of random liquid and wall points against a brute-force
-    /// search: the same neighbours in ascending index order (the grid's
-    /// rows in order), gradients and densities as the scalar kernel gives
-    /// them, and zero gradients in the padding. Few wall points, and liquid
-    /// up to the grid's last cells, so the candidate scan's groups of four
-    /// run past the end of the arrays.
-    #[test]
-    fn lists_match_brute_force() {
+    /// Builds the lists of `raw` liquid and `raw_walls` wall points in `nb`
+    /// (a grid over `min`..`max` for `support`) and checks them against a
+    /// brute-force search: the same neighbours in ascending index order
+    /// (the grid's rows in order), gradients and densities as the scalar
+    /// kernel gives them, and zero gradients in the padding. Returns the
+    /// fluid and wall pairs found.
+    fn build_and_check(
+        nb: &mut Neighbourhood,
+        raw: &[Vec2],
+        raw_walls: &[Vec2],
+        support: Real,
+        (min, max): (Vec2, Vec2),
+    ) -> (usize, usize) {
         use crate::kernel::{CubicSpline, SmoothingKernel};
-        let (support, mass) = (0.1, 0.01);
-        let (min, max) = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.6));
-        let mut seed = 0x9e3779b97f4a7c15u64;
-        let pt = |s: &mut u64| Vec2::new(rng(s), 0.6 * rng(s));
-        let raw: Vec<Vec2> = (0..700).map(|_| pt(&mut seed)).collect();
-        let raw_walls: Vec<Vec2> = (0..6).map(|_| pt(&mut seed)).collect();
+        let mass = 0.01;
         let sorted = |pts: &[Vec2]| {
             let mut g = Grid::for_radius(min, max, support, crate::grid::GRID_SPLIT);
             g.sort(pts);
             let s: Vec<Vec2> = g.order.iter().map(|&o| pts[o as usize]).collect();
             (g, s)
         };
-        let (grid, x) = sorted(&raw);
-        let (bgrid, bx) = sorted(&raw_walls);
+        let (grid, x) = sorted(raw);
+        let (bgrid, bx) = sorted(raw_walls);
         let psi: Vec<Real> = (0..bx.len()).map(|b| 0.002 * (b + 1) as Real).collect();
-        let mut nb = Neighbourhood::new(grid);
+        nb.grid = grid;
         let mut rho = vec![0.0; x.len()];
         let kind = KernelKind::CubicSpline;
         nb.build(kind, support, &x, mass, &bx, &bgrid, &psi, &mut rho);
@@ -755,10 +835,62 @@ mod tests {
                 }
             }
         }
+        (pairs, wall_pairs)
+    }
+
+    /// The lists of random liquid and wall points against a brute-force
+    /// search (`build_and_check`). Few wall points, and liquid up to the
+    /// grid's last cells, so the candidate scan's groups of four run past
+    /// the end of the arrays.
+    #[test]
+    fn lists_match_brute_force() {
+        let box_ = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.6));
+        let mut seed = 0x9e3779b97f4a7c15u64;
+        let pt = |s: &mut u64| Vec2::new(rng(s), 0.6 * rng(s));
+        let raw: Vec<Vec2> = (0..700).map(|_| pt(&mut seed)).collect();
+        let raw_walls: Vec<Vec2> = (0..6).map(|_| pt(&mut seed)).collect();
+        let mut nb = Neighbourhood::new(Grid::new(box_.0, box_.1, 0.1));
+        let (pairs, wall_pairs) = build_and_check(&mut nb, &raw, &raw_walls, 0.1, box_);
         // The test has teeth: enough pairs of both kinds.
         assert!(
-            pairs > 10 * x.len() && wall_pairs > 20,
+            pairs > 10 * raw.len() && wall_pairs > 20,
             "{pairs} {wall_pairs}"
+        );
+    }
+
+    /// Work units whose lists outgrow their regions: 2,500 points (three
+    /// units) built spread out, then squeezed into a quarter of the box
+    /// (four times the neighbours: every region fills up and the build runs
+    /// again with larger ones), then spread out again (the regions shrink).
+    /// Each time the lists are the brute-force search's.
+    #[test]
+    fn lists_match_brute_force_when_work_units_outgrow_their_regions() {
+        let box_ = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.6));
+        let mut seed = 0x5851f42d4c957f2du64;
+        let raw: Vec<Vec2> = (0..2500)
+            .map(|_| Vec2::new(rng(&mut seed), 0.6 * rng(&mut seed)))
+            .collect();
+        let squeezed: Vec<Vec2> = raw.iter().map(|&p| p * 0.5).collect();
+        let walls: Vec<Vec2> = (0..40).map(|k| Vec2::new(0.01 * k as Real, 0.0)).collect();
+        let mut nb = Neighbourhood::new(Grid::new(box_.0, box_.1, 0.1));
+        let slots = |nb: &Neighbourhood| nb.caps.iter().map(|c| c.0).sum::<usize>();
+        let (spread, _) = build_and_check(&mut nb, &raw, &walls, 0.05, box_);
+        let spread_slots = slots(&nb);
+        let (dense, wall_pairs) = build_and_check(&mut nb, &squeezed, &walls, 0.05, box_);
+        assert!(
+            dense > 3 * spread && wall_pairs > 100,
+            "{spread} {dense} {wall_pairs}"
+        );
+        assert!(
+            slots(&nb) > 3 * spread_slots,
+            "{} {spread_slots}",
+            slots(&nb)
+        );
+        build_and_check(&mut nb, &raw, &walls, 0.05, box_);
+        assert!(
+            slots(&nb) < 2 * spread_slots,
+            "{} {spread_slots}",
+            slots(&nb)
         );
     }
 
@@ -772,7 +904,6 @@ mod tests {
         let (n, n_walls) = (500, 97);
         let mut seed = 0x853c49e6748fea9bu64;
         let mut bl = NeighbourList::default();
-        bl.start.push(0);
         for _ in 0..n {
             let mut walls: Vec<u32> = (0..n_walls as u32)
                 .filter(|&b| b % 7 != 3 && rng(&mut seed) < 0.03)
@@ -780,6 +911,7 @@ mod tests {
             walls.sort();
             let padded = walls.len().div_ceil(LANES) * LANES;
             bl.len.push(walls.len() as u32);
+            bl.start.push(bl.index.len() as u32);
             for k in 0..padded {
                 bl.index.push(walls.get(k).copied().unwrap_or(0));
                 bl.w.push(if k < walls.len() {
@@ -788,7 +920,7 @@ mod tests {
                     0.0
                 });
             }
-            bl.start.push(bl.index.len() as u32);
+            bl.end.push(bl.index.len() as u32);
         }
         let mut want: Vec<Vec<(u32, Real)>> = vec![Vec::new(); n_walls];
         for i in 0..n {
@@ -821,7 +953,8 @@ mod tests {
     #[test]
     fn a_wall_particle_with_only_zero_weights_stays_dry_and_finite() {
         let bl = NeighbourList {
-            start: vec![0, 4],
+            start: vec![0],
+            end: vec![4],
             len: vec![2],
             index: vec![0, 1, 0, 0],
             gx: vec![0.0; 4],

@@ -133,7 +133,7 @@ pub fn sum_f64(values: impl Iterator<Item = f64>) -> f64 {
 }
 
 /// A slice that parallel loops write into at disjoint indices (the CSR
-/// neighbour lists, where particle i owns `start[i]..start[i+1]`).
+/// neighbour lists, where particle i owns `start[i]..end[i]`).
 pub struct Scatter<'a, T> {
     ptr: *mut T,
     len: usize,

@@ -605,7 +605,7 @@ impl PressureSolver for Pbf {
         let p = sim.params;
         let iterations = p.pbf_iterations;
         let tensile = p.tensile_k > 0.0;
-        let (fluid_entries, wall_entries) = (sim.nb.fluid.entries(), sim.nb.boundary.entries());
+        let (fluid_entries, wall_entries) = (sim.nb.fluid.slots(), sim.nb.boundary.slots());
         self.resize(sim.len(), fluid_entries, wall_entries, tensile);
         crate::with_kernel!(p.kernel, p.support, |k| {
             let c = Constants::new(p, sim.fluid.mass, &k);
