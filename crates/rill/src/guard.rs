@@ -58,6 +58,7 @@ impl WallGuard {
     }
 
     /// First wall crossed on the way `p0 → p1`, as (segment, path parameter).
+    #[inline]
     fn first_hit(&self, p0: Vec2, p1: Vec2) -> Option<(usize, Real)> {
         let c = self.grid.cell_index(p1);
         let near =
@@ -65,12 +66,23 @@ impl WallGuard {
         // The cell lists are complete for moves shorter than one cell; a
         // longer move (never under the CFL limit) checks every segment.
         let long = (p1 - p0).length_squared() >= self.grid.cell_size() * self.grid.cell_size();
-        let all = 0..self.segments.len() as u32;
-        let candidates: &mut dyn Iterator<Item = u32> = if long {
-            &mut all.into_iter()
+        if long {
+            self.first_hit_among(p0, p1, 0..self.segments.len() as u32)
+        } else if near.is_empty() {
+            // Most particles: no wall near the end of their move.
+            None
         } else {
-            &mut near.iter().copied()
-        };
+            self.first_hit_among(p0, p1, near.iter().copied())
+        }
+    }
+
+    /// [`WallGuard::first_hit`] among the segments `candidates`.
+    fn first_hit_among(
+        &self,
+        p0: Vec2,
+        p1: Vec2,
+        candidates: impl Iterator<Item = u32>,
+    ) -> Option<(usize, Real)> {
         let mut best: Option<(usize, Real)> = None;
         for si in candidates {
             let s = &self.segments[si as usize];
