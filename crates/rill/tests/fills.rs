@@ -153,3 +153,41 @@ fn bad_fills_are_refused_with_the_field() {
     let e = field(&|d| d.containers[0].closed = false);
     assert_eq!(e.field, "fills[0].container");
 }
+
+/// The particle cap counts the fills' particles with the blocks', and the
+/// refusal names the fill that goes over it (it used to name `blocks`);
+/// `max_particles` below the two together is refused.
+#[test]
+fn a_fill_over_the_particle_cap_is_refused_with_its_field() {
+    let dx = 1e-3;
+    let mut d = scene(
+        ShapeDef::Rect {
+            width: 3.0,
+            height: 2.4,
+        },
+        0.1,
+        dx,
+    );
+    // 3,900,000 particles in a block (counted, never laid out: the fill
+    // is refused first), and the fill's 3,000 × 100 = 300,000 on top.
+    d.blocks = vec![BlockDef {
+        min: [-1.5, 0.4],
+        max: [0.5, 2.35],
+    }];
+    assert_eq!(d.blocks[0].count(dx), 3_900_000);
+    let e = d.validate().unwrap_err();
+    assert_eq!(e.field, "fills[0].level", "{e}");
+    assert!(e.message.contains("300000 particles"), "{e}");
+    assert!(e.message.contains("4000000"), "{e}");
+    // The fill alone fits; max_particles must hold it.
+    d.blocks.clear();
+    d.validate().unwrap();
+    d.max_particles = Some(1_000);
+    let e = d.validate().unwrap_err();
+    assert_eq!(e.field, "max_particles");
+    assert!(
+        e.message
+            .contains("300000 particles of the blocks and fills"),
+        "{e}"
+    );
+}

@@ -102,9 +102,11 @@ impl FillDef {
     }
 
     /// Checks the fill against the scene (`field` names it): a closed
-    /// container, a level within its height, at least one particle, and
-    /// the lattice's size bounded before it is built.
-    pub fn validate(&self, field: &str, scene: &SceneDef) -> Result<(), DefError> {
+    /// container, a level within its height, at least one particle and at
+    /// most `room` (what the particle cap leaves after the blocks and the
+    /// fills before it), and the lattice's size bounded before it is
+    /// built. Returns its number of particles.
+    pub fn validate(&self, field: &str, scene: &SceneDef, room: u64) -> Result<usize, DefError> {
         let Some(c) = scene.containers.get(self.container as usize) else {
             return Err(err(
                 format!("{field}.container"),
@@ -152,7 +154,8 @@ impl FillDef {
                 ),
             ));
         }
-        if self.lattice(&outline, dx).is_empty() {
+        let sites = self.lattice(&outline, dx).len();
+        if sites == 0 {
             return Err(err(
                 format!("{field}.level"),
                 format!(
@@ -161,7 +164,16 @@ impl FillDef {
                 ),
             ));
         }
-        Ok(())
+        if sites as u64 > room {
+            return Err(err(
+                format!("{field}.level"),
+                format!(
+                    "makes {sites} particles: with the blocks and the fills before it, more than {}",
+                    super::MAX_PARTICLES
+                ),
+            ));
+        }
+        Ok(sites)
     }
 
     /// The box the fill can occupy: the container's bounds up to the level.

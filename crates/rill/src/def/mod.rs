@@ -1114,10 +1114,19 @@ impl SceneDef {
             check_range(&format!("events[{k}].time"), e.time, 0.0, 3600.0, "s")?;
             e.explosion.validate(&format!("events[{k}].explosion"))?;
         }
+        // The particle cap before anything that visits the particles: the
+        // blocks' count first, then each fill's as it is laid out (once).
+        let mut n: u64 = self.blocks.iter().map(|b| b.count(f.spacing)).sum();
+        if n > MAX_PARTICLES as u64 {
+            return Err(err(
+                "blocks",
+                format!("would create {n} particles, more than {MAX_PARTICLES}"),
+            ));
+        }
         check_count("fills", self.fills.len(), MAX_FILLS, "fills")?;
         for (k, fl) in self.fills.iter().enumerate() {
             let field = format!("fills[{k}]");
-            fl.validate(&field, self)?;
+            n += fl.validate(&field, self, MAX_PARTICLES as u64 - n)? as u64;
             // One source of liquid per region: a fill over a block or
             // another fill would stack particles (as overlapping blocks).
             let region = |f: &fill::FillDef| {
@@ -1138,14 +1147,6 @@ impl SceneDef {
                     format!("overlaps fills[{i}]: their particles would sit on the same sites"),
                 ));
             }
-        }
-        // The particle cap before anything that visits the particles.
-        let n = self.initial_particles();
-        if n > MAX_PARTICLES as u64 {
-            return Err(err(
-                "blocks",
-                format!("would create {n} particles, more than {MAX_PARTICLES}"),
-            ));
         }
         // Overlapping blocks would put particles on the same lattice sites
         // (ten copies of the dam-break block started with 8.4e6 J/m of
@@ -1220,7 +1221,7 @@ impl SceneDef {
             if (m as u64) < n {
                 return Err(err(
                     "max_particles",
-                    format!("{m} is less than the {n} particles of the blocks"),
+                    format!("{m} is less than the {n} particles of the blocks and fills"),
                 ));
             }
         }
