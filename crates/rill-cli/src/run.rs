@@ -286,43 +286,29 @@ pub fn estimate(def: &rill::SceneDef) -> Estimate {
         .max_particles
         .map_or(def.initial_particles(), |m| m as u64);
     let frame = def.frame_dt as f64;
-    let (h, g) = (p.h as f64, (p.gravity.length() as f64).max(1e-3));
-    let v = p.reference_speed as f64;
-    let alpha = p.artificial_viscosity.max(p.wall_artificial_viscosity) as f64;
-    let nu = p.viscosity as f64 / p.rest_density as f64 + alpha * p.sound_speed as f64 * h / 8.0;
-    let viscous = if nu > 0.0 {
-        0.125 * h * h / nu
-    } else {
-        f64::INFINITY
-    };
-    let force = p.force_limit as f64 * (h / g).sqrt();
-    let dx = p.spacing as f64;
-    let (dt, cost) = match def.solver.method {
-        SolverMethod::Pbf => {
-            let dt = (frame / def.solver.substeps.max(1) as f64).min(force);
-            let cost = if def.solver.coarse_projection {
+    // The engine's own limits, at the flow's reference speed √(2gH) and
+    // under gravity (PBF's depth limit, which depends on the liquid's
+    // shape as it moves, is left out).
+    let (v, g) = (p.reference_speed, p.gravity.length());
+    let (velocity_limit, cost) = match def.solver.method {
+        SolverMethod::Pbf => (
+            rill::solver::pbf::substep_limit(&p),
+            if def.solver.coarse_projection {
                 21.0e-3 / (2.0 * 9879.0)
             } else {
                 58.1e-3 / (7.0 * 9879.0)
-            };
-            (dt, cost)
-        }
-        SolverMethod::Dfsph => {
-            let dt = (p.cfl as f64 * dx / v.max(1e-6))
-                .min(dx / v.max(1e-6))
-                .min(p.max_dt as f64)
-                .min(viscous)
-                .min(force);
-            (dt, 88.0e-3 / (21.0 * 9879.0))
-        }
-        SolverMethod::Wcsph => {
-            let dt = (p.cfl as f64 * h / (p.sound_speed as f64 + v))
-                .min(p.max_dt as f64)
-                .min(viscous)
-                .min(force);
-            (dt, 525.0e-3 / (209.5 * 9879.0))
-        }
+            },
+        ),
+        SolverMethod::Dfsph => (
+            rill::solver::dfsph::cfl_limit(&p, v),
+            88.0e-3 / (21.0 * 9879.0),
+        ),
+        SolverMethod::Wcsph => (
+            rill::solver::wcsph::cfl_limit(&p, v),
+            525.0e-3 / (209.5 * 9879.0),
+        ),
     };
+    let dt = p.stability_limit(velocity_limit, g, 0.0) as f64;
     let substeps = (frame / dt).ceil().max(1.0);
     let seconds_per_frame = particles as f64 * substeps * cost;
     Estimate {

@@ -34,7 +34,7 @@ pub struct Params {
     pub eos: EquationOfState,
     pub cfl: Real,
     /// The force limit's factor c in dt ≤ c √(h/|a|) (see
-    /// `Sim::stability_limit`): 0.25 for WCSPH and DFSPH, [`PBF_FORCE_LIMIT`]
+    /// [`Params::stability_limit`]): 0.25 for WCSPH and DFSPH, [`PBF_FORCE_LIMIT`]
     /// for PBF.
     pub force_limit: Real,
     pub max_dt: Real,
@@ -68,7 +68,7 @@ pub struct Params {
 pub const PBF_FORCE_LIMIT: Real = 0.35;
 
 /// How far a container wall may move in one substep, in particle spacings
-/// (`Sim::stability_limit`): a wall that jumps further than the liquid
+/// ([`Params::stability_limit`]): a wall that jumps further than the liquid
 /// next to it can follow pushes particles through the wall guard's
 /// corrections instead of through pressure, and feeds energy in. DFSPH's
 /// and WCSPH's CFL limits count wall speeds already and are tighter (0.48
@@ -77,6 +77,32 @@ pub const PBF_FORCE_LIMIT: Real = 0.35;
 pub const WALL_STEP: Real = 0.5;
 
 impl Params {
+    /// The longest stable substep, s, for a solver's own (CFL) limit
+    /// `velocity_limit` s, the largest acceleration it integrates
+    /// explicitly `max_accel` m/s², and container walls moving at up to
+    /// `wall_speed` m/s: the scene's `max_dt`, the viscous limit
+    /// dt ≤ h²/(8ν) with ν the physical plus the artificial viscosity
+    /// (α c₀ h / 8), the force limit dt ≤ c √(h/|a|) ([`Params::force_limit`])
+    /// and the wall limit ([`WALL_STEP`]). The engine's substeps (`Sim`)
+    /// and `rill check`'s estimate both come from here.
+    pub fn stability_limit(&self, velocity_limit: Real, max_accel: Real, wall_speed: Real) -> Real {
+        let mut dt = velocity_limit.min(self.max_dt);
+        let alpha = self
+            .artificial_viscosity
+            .max(self.wall_artificial_viscosity);
+        let nu = self.viscosity / self.rest_density + alpha * self.sound_speed * self.h / 8.0;
+        if nu > 0.0 {
+            dt = dt.min(0.125 * self.h * self.h / nu);
+        }
+        if max_accel > 0.0 {
+            dt = dt.min(self.force_limit * (self.h / max_accel).sqrt());
+        }
+        if wall_speed > 0.0 {
+            dt = dt.min(WALL_STEP * self.spacing / wall_speed);
+        }
+        dt
+    }
+
     pub fn from_def(def: &SceneDef) -> Params {
         let f = &def.fluid;
         let s = &def.solver;

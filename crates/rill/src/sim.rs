@@ -322,25 +322,12 @@ impl Sim {
 
     /// The longest stable substep under the limits of [`Sim::substep_length`].
     pub fn stability_limit(&self, velocity_limit: Real, max_accel: Real) -> Real {
-        let p = &self.params;
-        let mut dt = velocity_limit.min(p.max_dt);
-        let alpha = p.artificial_viscosity.max(p.wall_artificial_viscosity);
-        let nu = p.viscosity / p.rest_density + alpha * p.sound_speed * p.h / 8.0;
-        if nu > 0.0 {
-            dt = dt.min(0.125 * p.h * p.h / nu);
-        }
-        if max_accel > 0.0 {
-            dt = dt.min(p.force_limit * (p.h / max_accel).sqrt());
-        }
         let wall = self
             .containers
             .iter()
             .map(Container::max_wall_speed)
             .fold(0.0, Real::max);
-        if wall > 0.0 {
-            dt = dt.min(crate::params::WALL_STEP * p.spacing / wall);
-        }
-        dt
+        self.params.stability_limit(velocity_limit, max_accel, wall)
     }
 
     /// Stage: x += dt·v, walls move on by their planned motion, and the

@@ -4,7 +4,7 @@
 //! the body-force limit, and its solves go unstable once dt·√(2gH)/dx is
 //! about 2: a tank 40 spacings deep reached 4.5 m/s (helper report; 0.6 m/s
 //! rms here), one 80 deep did so even at 1/240 s. The fix bounds the substep
-//! by dx/√(2gH) for the deepest liquid of the scene (`Dfsph::cfl_limit`).
+//! by dx/√(2gH) for the deepest liquid of the scene (`solver::dfsph::cfl_limit`).
 //!
 //! The check: 0.4 m of water at dx = 1 cm (40 spacings, 4,800 particles),
 //! released at rest with full gravity, stays at rest within a tenth of

@@ -32,6 +32,28 @@ use crate::neighbourhood::CHUNK;
 use crate::par;
 use crate::sim::{Params, StepContext};
 
+/// CFL limit dt ≤ λ·dx/v_max, and dt ≤ dx/v_ref with v_ref = √(2gH)
+/// of the deepest liquid the scene can hold (`Params::reference_speed`).
+/// The second holds liquid at rest: without it a tank 40 spacings deep
+/// at dt = 1/120 s, at rest, rang up to 0.6 m/s, and one 80 spacings
+/// deep at 1/240 s to 1.7 m/s. Both failed at dt·√(2gH)/dx ≈ 2.3 and
+/// held at 1.2 (`regression_dfsph_deep_tank_at_rest.rs`). The force
+/// limit (see `substep`) is for body forces, gravity: the viscous
+/// accelerations, which spike at impacts, are dissipative and held by
+/// the viscous limit, and pressure is implicit here.
+pub fn cfl_limit(p: &Params, v_max: Real) -> Real {
+    let rest = if p.reference_speed > 0.0 {
+        p.spacing / p.reference_speed
+    } else {
+        Real::INFINITY
+    };
+    if v_max > 0.0 {
+        (p.cfl * p.spacing / v_max).min(rest)
+    } else {
+        rest
+    }
+}
+
 #[derive(Default)]
 pub struct Dfsph {
     /// αᵢ = ρᵢ / (|Σⱼ mⱼ∇Wᵢⱼ + Σ_b Ψ_b∇W_ib|² + Σⱼ |mⱼ∇Wᵢⱼ|²) (2017, eq. 11).
@@ -93,28 +115,6 @@ impl Dfsph {
             &mut self.stiffness,
         ] {
             a.resize(n, 0.0);
-        }
-    }
-
-    /// CFL limit dt ≤ λ·dx/v_max, and dt ≤ dx/v_ref with v_ref = √(2gH)
-    /// of the deepest liquid the scene can hold (`Params::reference_speed`).
-    /// The second holds liquid at rest: without it a tank 40 spacings deep
-    /// at dt = 1/120 s, at rest, rang up to 0.6 m/s, and one 80 spacings
-    /// deep at 1/240 s to 1.7 m/s. Both failed at dt·√(2gH)/dx ≈ 2.3 and
-    /// held at 1.2 (`regression_dfsph_deep_tank_at_rest.rs`). The force
-    /// limit (see `substep`) is for body forces, gravity: the viscous
-    /// accelerations, which spike at impacts, are dissipative and held by
-    /// the viscous limit, and pressure is implicit here.
-    fn cfl_limit(p: &Params, v_max: Real) -> Real {
-        let rest = if p.reference_speed > 0.0 {
-            p.spacing / p.reference_speed
-        } else {
-            Real::INFINITY
-        };
-        if v_max > 0.0 {
-            (p.cfl * p.spacing / v_max).min(rest)
-        } else {
-            rest
         }
     }
 
@@ -329,7 +329,7 @@ impl PressureSolver for Dfsph {
 
     fn limits(&self, params: &Params, max_speed: Real, _acc: &[Vec2]) -> (Real, Real) {
         // The force limit is for body forces, gravity (see `cfl_limit`).
-        (Self::cfl_limit(params, max_speed), params.gravity.length())
+        (cfl_limit(params, max_speed), params.gravity.length())
     }
 
     /// Stage 4: the constant-density solve.

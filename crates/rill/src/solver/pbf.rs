@@ -99,6 +99,13 @@ const DEPTH_LIMIT: Real = 0.3;
 /// to be at a free surface and gets no warm start (as DFSPH's).
 const FREE_SURFACE_DEFICIT: Real = 0.01;
 
+/// PBF's substep before its depth limit, s: the scene's, `frame_dt /
+/// substeps`, a hair longer, so that a frame divides into exactly
+/// `substeps` (in f32, (1/60)/(1/180) is 3.0000002, which would make it 4).
+pub fn substep_limit(p: &Params) -> Real {
+    p.pbf_dt * (1.0 + 1e-4)
+}
+
 /// The solver's state: Λ of the last substep (the next one's warm start,
 /// which follows the particles when they are sorted), and scratch.
 #[derive(Default)]
@@ -543,10 +550,7 @@ impl PressureSolver for Pbf {
     ///   compressed. More iterations allow a longer substep. README, "PBF's
     ///   depth limit", has the measurements that set κ.
     fn limits(&self, params: &Params, _max_speed: Real, _acc: &[Vec2]) -> (Real, Real) {
-        // A hair longer, so that a frame of `frame_dt` divides into exactly
-        // `substeps` (in f32, (1/60)/(1/180) is 3.0000002, which would make
-        // it 4).
-        let mut dt = params.pbf_dt * (1.0 + 1e-4);
+        let mut dt = substep_limit(params);
         let g = params.gravity.length();
         if !self.projecting && g * self.depth > 0.0 {
             let kappa = DEPTH_LIMIT * (params.pbf_iterations as Real).sqrt();

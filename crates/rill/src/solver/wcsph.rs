@@ -20,6 +20,12 @@ use crate::math::{max_length, Real, Vec2};
 use crate::par;
 use crate::sim::{Params, StepContext};
 
+/// WCSPH's CFL limit dt ≤ λ h/(c₀ + v_max) (Monaghan 1992): the
+/// sound speed c₀ carries pressure waves, so it binds at every speed.
+pub fn cfl_limit(p: &Params, v_max: Real) -> Real {
+    p.cfl * p.h / (p.sound_speed + v_max)
+}
+
 #[derive(Default)]
 pub struct Wcsph {
     /// pᵢ/ρᵢ² of each fluid particle, Pa·m⁴/kg².
@@ -104,8 +110,7 @@ impl PressureSolver for Wcsph {
     }
 
     fn limits(&self, params: &Params, max_speed: Real, acc: &[Vec2]) -> (Real, Real) {
-        let (h, c0, cfl) = (params.h, params.sound_speed, params.cfl);
-        (cfl * h / (c0 + max_speed), max_length(acc))
+        (cfl_limit(params, max_speed), max_length(acc))
     }
 
     fn bytes(&self) -> usize {
