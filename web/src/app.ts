@@ -36,6 +36,9 @@ import { isWorkedExample, workedExample } from './worked-example';
 /** Radius of a click's burst, m (at least BURST_MIN_SPACINGS spacings). */
 export const BURST_RADIUS = 0.025;
 const BURST_MIN_SPACINGS = 3;
+/** Radius of a click's explosion, m (at least EXPLOSION_MIN_SPACINGS). */
+export const EXPLOSION_RADIUS = 0.05;
+const EXPLOSION_MIN_SPACINGS = 5;
 /** Drag: velocity change per event as a fraction of the pointer's
  * velocity, capped, within a radius of PUSH_RADIUS m. */
 const PUSH_GAIN = 0.3;
@@ -334,6 +337,11 @@ export class App {
       click: (p) => {
         if (this.params.tool === 'drop') {
           this.client.send({ type: 'dropBody', requestId: this.nextRequest++, body: bodyDrop(this.params, p) });
+          return;
+        }
+        if (this.params.tool === 'explode') {
+          const radius = Math.max(EXPLOSION_RADIUS, EXPLOSION_MIN_SPACINGS * this.layout.spacing);
+          this.client.send({ type: 'explode', x: p[0], y: p[1], impulse: this.params.blast, radius });
           return;
         }
         const radius = Math.max(BURST_RADIUS, BURST_MIN_SPACINGS * this.layout.spacing);

@@ -7,7 +7,7 @@ export type SolverKind = 'wcsph' | 'dfsph' | 'pbf';
 export type ViewKind = 'surface' | 'particles';
 export type ColourKind = 'depth' | 'speed';
 /** What a click on the canvas (away from a body) does. */
-export type ToolKind = 'burst' | 'drop';
+export type ToolKind = 'burst' | 'drop' | 'explode';
 export type BodyShapeKind = 'box' | 'ball' | 'plank' | 'boat';
 export type MaterialKind = 'wood' | 'ice' | 'aluminium' | 'custom';
 
@@ -33,6 +33,7 @@ export interface Params {
   view: ViewKind;
   colour: ColourKind;
   tool: ToolKind;
+  blast: number;
   bodyShape: BodyShapeKind;
   bodySize: number;
   bodyMaterial: MaterialKind;
@@ -404,12 +405,32 @@ export const PARAMS: ParamSpecs = {
     kind: 'choice',
     label: 'Click does',
     effect: 'tool',
-    help: 'What a click on the canvas away from a body does: a burst of liquid, or drop the body set below there (a press on a body always grabs it)',
+    help: 'What a click on the canvas away from a body does: a burst of liquid, an explosion that throws the liquid near it outwards, or drop the body set below there (a press on a body always grabs it)',
     options: [
       { value: 'burst', label: 'burst of liquid' },
+      { value: 'explode', label: 'explosion' },
       { value: 'drop', label: 'drop a body' },
     ],
     default: 'burst',
+  },
+  blast: {
+    id: 'blast',
+    kind: 'number',
+    label: 'Explosion',
+    unit: 'N·s/m',
+    // The engine takes (0, 10⁴] N·s/m and refuses an explosion that would
+    // throw a particle faster than 50 m/s (its MAX_EXPLOSION_SPEED): a
+    // click on a few droplets with a large impulse is refused with its
+    // message.
+    min: 0.1,
+    max: 20,
+    default: 2,
+    scale: 'log',
+    digits: 2,
+    integer: false,
+    effect: 'tool',
+    help: 'Impulse of a click\'s explosion per metre of depth, pushing the liquid within 5 cm (at least 5 particle spacings) radially outwards, more strongly near the centre. At the surface 2 N·s/m throws the liquid up about 2 cm; below it, the liquid\'s pressure takes up most of the impulse',
+    appliesTo: (p) => p.tool === 'explode',
   },
   bodyShape: {
     id: 'bodyShape',
@@ -499,6 +520,7 @@ export const PARAM_IDS: readonly ParamId[] = [
   'view',
   'colour',
   'tool',
+  'blast',
   'bodyShape',
   'bodySize',
   'bodyMaterial',
@@ -528,6 +550,7 @@ export function defaults(): Params {
     view: PARAMS.view.default,
     colour: PARAMS.colour.default,
     tool: PARAMS.tool.default,
+    blast: PARAMS.blast.default,
     bodyShape: PARAMS.bodyShape.default,
     bodySize: PARAMS.bodySize.default,
     bodyMaterial: PARAMS.bodyMaterial.default,

@@ -100,6 +100,9 @@ export type ToWorker =
   | { type: 'step' }
   /** A disc of liquid at (x, y), m. */
   | { type: 'burst'; x: number; y: number; radius: number }
+  /** An explosion at (x, y), m: `impulse` N·s per metre of depth,
+   * radially, over the liquid within `radius` m. */
+  | { type: 'explode'; x: number; y: number; impulse: number; radius: number }
   /** User force: a velocity change (dvx, dvy) m/s near (x, y). */
   | { type: 'force'; x: number; y: number; radius: number; dvx: number; dvy: number }
   /** Drop a body in. Answered by `bodies` (with `dropped` = this
@@ -223,6 +226,7 @@ export type ErrorContext =
   | 'init'
   | 'setParams'
   | 'burst'
+  | 'explode'
   | 'force'
   | 'step'
   | 'dropBody'
@@ -357,6 +361,8 @@ export function isToWorker(x: unknown): x is ToWorker {
       return true;
     case 'burst':
       return isNum(x.x) && isNum(x.y) && isNum(x.radius);
+    case 'explode':
+      return isNum(x.x) && isNum(x.y) && isNum(x.impulse) && isNum(x.radius);
     case 'force':
       return isNum(x.x) && isNum(x.y) && isNum(x.radius) && isNum(x.dvx) && isNum(x.dvy);
     case 'dropBody':
@@ -377,6 +383,7 @@ const ERROR_CONTEXTS: readonly ErrorContext[] = [
   'init',
   'setParams',
   'burst',
+  'explode',
   'force',
   'step',
   'dropBody',

@@ -65,7 +65,7 @@ const GROUPS: readonly { title: string; ids: readonly ParamId[] }[] = [
   { title: 'Liquid', ids: ['gravity', 'zeroG', 'viscosity', 'pour', 'pourRate', 'pourVolume'] },
   { title: 'Simulation', ids: ['maxParticles', 'solver'] },
   { title: 'Display', ids: ['view', 'colour'] },
-  { title: 'Bodies', ids: ['tool', 'bodyShape', 'bodySize', 'bodyMaterial', 'bodyDensity'] },
+  { title: 'Clicks and bodies', ids: ['tool', 'blast', 'bodyShape', 'bodySize', 'bodyMaterial', 'bodyDensity'] },
 ];
 
 export class Controls {

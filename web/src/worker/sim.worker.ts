@@ -392,6 +392,17 @@ async function handle(m: ToWorker): Promise<void> {
       }
       return;
     }
+    case 'explode': {
+      const w = state.world;
+      if (w === null) return;
+      try {
+        w.explode(m.x, m.y, m.impulse, m.radius);
+        if (!state.playing) postFrame();
+      } catch (e) {
+        report('explode', e);
+      }
+      return;
+    }
     case 'force': {
       const w = state.world;
       if (w === null) return;

@@ -233,6 +233,45 @@ void describe('Liquid Pour Simulator', () => {
     await page.close();
   });
 
+  void it('throws the liquid up where the canvas is clicked with the explosion tool', LONG, async () => {
+    const { page, errors } = await open('?fill=40&pour=0&maxParticles=1000&tool=explode&blast=5');
+    await simUntil(page, 1.0);
+    await pause(page);
+    const top = async (): Promise<{ y: number; x: number }> => {
+      const xs = await positions(page);
+      let best = { y: -Infinity, x: 0 };
+      for (let i = 0; i + 1 < xs.length; i += 2) {
+        const y = xs[i + 1] ?? -Infinity;
+        if (y > best.y) best = { y, x: xs[i] ?? 0 };
+      }
+      return best;
+    };
+    const { spacing, count } = await state(page);
+    // At rest, three frames leave the surface where it is.
+    const rest = (await top()).y;
+    await step(page, 3);
+    const still = (await top()).y;
+    assert.ok(Math.abs(still - rest) < spacing, `the surface moved from ${rest} to ${still} m at rest`);
+    // An explosion at the surface's middle: 5 N·s/m lifted the surface by
+    // 48 mm in three frames in the engine alone (PBF with the coarse
+    // projection, dx 6.6 mm; DFSPH 78 mm); below the surface the liquid's
+    // pressure takes up most of it.
+    const xs = await positions(page);
+    let sx = 0;
+    for (let i = 0; i < xs.length; i += 2) sx += xs[i] ?? 0;
+    const centre: [number, number] = [sx / (xs.length / 2), still];
+    const [cx, cy] = await toClient(page, centre[0], centre[1]);
+    await page.mouse.click(cx, cy);
+    await step(page, 3);
+    const thrown = await top();
+    // The liquid was thrown, not added to (as a burst would).
+    assert.equal((await state(page)).count, count);
+    assert.ok(thrown.y > still + 3 * spacing, `the highest particle at ${thrown.y} m, the surface at ${still} m`);
+    assert.ok(Math.abs(thrown.x - centre[0]) < 0.05 + 3 * spacing, `thrown from x = ${thrown.x} m, clicked at ${centre[0]}`);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
   void it('pours faster under higher gravity', LONG, async () => {
     const frames = 8;
     const drop = async (page: Page): Promise<{ drop: number; t: number }> => {

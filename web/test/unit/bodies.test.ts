@@ -24,13 +24,13 @@ describe('body parameters', () => {
     // BodyDef::validate: density in [1, 20000] kg/m³.
     expect([PARAMS.bodyDensity.min, PARAMS.bodyDensity.max, PARAMS.bodyDensity.unit]).toEqual([1, 20000, 'kg/m³']);
     expect(PARAMS.bodyShape.options.map((o) => o.value)).toEqual(['box', 'ball', 'plank', 'boat']);
-    expect(PARAMS.tool.options.map((o) => o.value)).toEqual(['burst', 'drop']);
+    expect(PARAMS.tool.options.map((o) => o.value)).toEqual(['burst', 'explode', 'drop']);
     // Clicks keep making bursts unless the tool is switched.
     expect(defaults().tool).toBe('burst');
   });
 
   it('changes only what the next click does, never the world', () => {
-    for (const id of ['tool', 'bodyShape', 'bodySize', 'bodyMaterial', 'bodyDensity'] as const) {
+    for (const id of ['tool', 'blast', 'bodyShape', 'bodySize', 'bodyMaterial', 'bodyDensity'] as const) {
       expect(PARAMS[id].effect, id).toBe('tool');
     }
   });
@@ -58,6 +58,29 @@ describe('body parameters', () => {
     const q = toQuery(p);
     expect(q).toContain('tool=drop');
     expect(q).toContain('bodyShape=plank');
+    const back = fromQuery(q);
+    expect(back.errors).toEqual([]);
+    expect(back.params).toEqual(p);
+  });
+});
+
+describe('the explosion tool', () => {
+  it('takes an impulse within the engine range, shown only with the tool', () => {
+    // World::explode: impulse in (0, 10⁴] N·s/m.
+    expect([PARAMS.blast.min, PARAMS.blast.max, PARAMS.blast.unit]).toEqual([0.1, 20, 'N·s/m']);
+    expect(PARAMS.blast.appliesTo?.({ ...defaults(), tool: 'explode' })).toBe(true);
+    expect(PARAMS.blast.appliesTo?.(defaults())).toBe(false);
+    const r = parseNumber(PARAMS.blast, '50');
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.message).toMatch(/50 N·s\/m is out of range 0\.1–20 N·s\/m/);
+    expect(parseNumber(PARAMS.blast, 'NaN').ok).toBe(false);
+  });
+
+  it('round-trips through the URL', () => {
+    const p = { ...defaults(), tool: 'explode' as const, blast: 5 };
+    const q = toQuery(p);
+    expect(q).toContain('tool=explode');
+    expect(q).toContain('blast=5');
     const back = fromQuery(q);
     expect(back.errors).toEqual([]);
     expect(back.params).toEqual(p);
