@@ -138,12 +138,9 @@ impl Grid {
         self.sort_impl(positions, true, crate::par::threads())
     }
 
-    /// A stable counting sort, in parallel over bands of cells: each band
-    /// (a contiguous range of cells, one per thread) scans every point's
-    /// cell, counts and places only its own, and writes only its cells'
-    /// starts and its own slots of `order`. The stable order by cell is
-    /// unique and integer counts are exact, so `order` and `cell_start`
-    /// are the same for any number of bands, and so of threads.
+    /// A stable counting sort by cell, in parallel over bands of cells, one
+    /// per thread ([`crate::par::sort_by_key_in_bands`]): the same `order`
+    /// and `cell_start` for any number of bands.
     fn sort_impl(&mut self, positions: &[Vec2], drop_outside: bool, bands: usize) -> usize {
         const OUT: u32 = u32::MAX;
         let n = positions.len();
@@ -162,55 +159,19 @@ impl Grid {
             });
             self.cell_of = cell_of;
         }
-        // Band k: cells lo.., its slice of `cell_start`, and its number of
-        // points (its slots' count in `order`).
-        let cell_of = &self.cell_of;
-        let mut bands: Vec<(usize, &mut [u32], u32)> =
-            crate::par::bands(&mut self.cell_start[..cells], bands.clamp(1, cells))
-                .into_iter()
-                .map(|(lo, b)| (lo, b, 0))
-                .collect();
-        // Counts: `starts[c − lo]` = points in cell c.
-        crate::par::for_each_item(&mut bands, |_, (lo, starts, count)| {
-            starts.iter_mut().for_each(|s| *s = 0);
-            let (lo, hi) = (*lo as u32, (*lo + starts.len()) as u32);
-            for &c in cell_of {
-                if c >= lo && c < hi {
-                    starts[(c - lo) as usize] += 1;
-                }
-            }
-            *count = starts.iter().sum();
-        });
-        let placed: usize = bands.iter().map(|b| b.2 as usize).sum();
-        let dropped = n - placed;
-        self.order.resize(placed, 0);
+        // Room for every point; the ones outside (OUT) are not placed.
+        self.order.resize(n, 0);
         let order = crate::par::Scatter::new(&mut self.order);
-        // Each band's slots begin after the bands before it.
-        let firsts = crate::par::offsets(bands.iter().map(|b| b.2));
-        crate::par::for_each_item(&mut bands, |k, (lo, starts, _)| {
-            // Inclusive prefix sums: `starts[c − lo]` = the end of cell c.
-            let mut end = firsts[k];
-            for s in starts.iter_mut() {
-                end += *s;
-                *s = end;
-            }
-            // Backwards, each point takes the slot before its cell's end,
-            // so the cell's points keep their order and its entry ends at
-            // its start.
-            let (lo, hi) = (*lo as u32, (*lo + starts.len()) as u32);
-            for i in (0..n).rev() {
-                let c = cell_of[i];
-                if c >= lo && c < hi {
-                    let s = &mut starts[(c - lo) as usize];
-                    *s -= 1;
-                    // SAFETY: slots firsts[k]..firsts[k] + count are band
-                    // k's alone, and each is taken once.
-                    unsafe { order.write(*s as usize, i as u32) };
-                }
-            }
-        });
+        let placed = crate::par::sort_by_key_in_bands(
+            &Cells(&self.cell_of),
+            &mut self.cell_start[..cells],
+            bands,
+            // SAFETY: each slot is placed once, by the band that owns it.
+            |slot, i| unsafe { order.write(slot, i) },
+        );
+        self.order.truncate(placed);
         self.cell_start[cells] = placed as u32;
-        dropped
+        n - placed
     }
 
     /// The contiguous slot ranges (one per row, empty ones left out) that
@@ -280,6 +241,21 @@ impl Grid {
     #[inline(always)]
     pub fn for_each_neighbour_range(&self, p: Vec2, f: impl FnMut(core::ops::Range<usize>)) {
         self.neighbour_ranges(p).iter().for_each(f);
+    }
+}
+
+/// The points' cells as the keys of the sort (the item is the point's index).
+struct Cells<'a>(&'a [u32]);
+
+impl crate::par::Keyed for Cells<'_> {
+    type Item = u32;
+    #[inline(always)]
+    fn each(&self, reverse: bool, mut f: impl FnMut(u32, u32)) {
+        if reverse {
+            (0..self.0.len()).rev().for_each(|i| f(self.0[i], i as u32));
+        } else {
+            (0..self.0.len()).for_each(|i| f(self.0[i], i as u32));
+        }
     }
 }
 

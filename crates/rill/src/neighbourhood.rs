@@ -135,71 +135,36 @@ impl WallList {
     }
 
     /// The transpose of `bl` (fluid → wall) for `n_walls` wall particles,
-    /// in fluid order within each wall particle's list, in parallel over
-    /// bands of wall particles (see [`Grid::sort`]'s bands): each band
-    /// scans every entry of `bl` and places only its own wall particles'
-    /// (backwards, each taking the slot before its list's end), so the
-    /// lists, and every sum over them, are the same for any thread count.
+    /// in fluid order within each wall particle's list: a stable sort of
+    /// the entries by wall particle, in parallel over bands of wall
+    /// particles ([`par::sort_by_key_in_bands`]), so the lists, and every
+    /// sum over them, are the same for any thread count.
     fn build(&mut self, bl: &NeighbourList, n_walls: usize) {
         self.build_in_bands(bl, n_walls, par::threads());
     }
 
     fn build_in_bands(&mut self, bl: &NeighbourList, n_walls: usize, bands: usize) {
-        let n = bl.len.len();
         let n_bands = bands.clamp(1, n_walls.max(1));
         self.start.clear();
         self.start.resize(n_walls + 1, 0);
-        // Band k: wall particles lo.., its slice of `start`, and its
-        // entries' count.
-        let mut bands: Vec<(usize, &mut [u32], u32)> =
-            par::bands(&mut self.start[..n_walls], n_bands)
-                .into_iter()
-                .map(|(lo, b)| (lo, b, 0))
-                .collect();
-        let in_band = |lo: usize, len: usize, b: u32| (b as usize).wrapping_sub(lo) < len;
-        par::for_each_item(&mut bands, |_, (lo, starts, count)| {
-            for i in 0..n {
-                for e in bl.range(i) {
-                    let b = bl.index[e];
-                    if in_band(*lo, starts.len(), b) {
-                        starts[b as usize - *lo] += 1;
-                    }
-                }
-            }
-            *count = starts.iter().sum();
-        });
-        let total: usize = bands.iter().map(|b| b.2 as usize).sum();
+        // Every entry names a wall particle below `n_walls`: all are placed.
+        let total = bl.pairs();
         self.fluid.resize(total, 0);
         self.weight.resize(total, 0.0);
         let (fluid, weight) = (
             Scatter::new(&mut self.fluid),
             Scatter::new(&mut self.weight),
         );
-        let firsts = par::offsets(bands.iter().map(|b| b.2));
-        par::for_each_item(&mut bands, |k, (lo, starts, _)| {
-            let mut end = firsts[k];
-            for s in starts.iter_mut() {
-                end += *s;
-                *s = end;
-            }
-            for i in (0..n).rev() {
-                for e in bl.range(i).rev() {
-                    let b = bl.index[e];
-                    if in_band(*lo, starts.len(), b) {
-                        let s = &mut starts[b as usize - *lo];
-                        *s -= 1;
-                        // SAFETY: slots firsts[k].. of band k's count are
-                        // its alone, each taken once.
-                        unsafe {
-                            fluid.write(*s as usize, i as u32);
-                            weight.write(*s as usize, bl.w[e]);
-                        }
-                    }
-                }
-            }
-        });
-        let los: Vec<usize> = bands.iter().map(|b| b.0).collect();
-        drop(bands);
+        par::sort_by_key_in_bands(
+            &WallEntries(bl),
+            &mut self.start[..n_walls],
+            n_bands,
+            // SAFETY: each slot is placed once, by the band that owns it.
+            |slot, (i, e)| unsafe {
+                fluid.write(slot, i);
+                weight.write(slot, bl.w[e]);
+            },
+        );
         self.start[n_walls] = total as u32;
         // Shepard weights and the wet list, per band of wall particles
         // (their entries are contiguous), the bands' wet lists joined in
@@ -209,8 +174,8 @@ impl WallList {
         let mut pieces: Vec<(usize, usize, &mut [Real], &mut Vec<u32>)> =
             Vec::with_capacity(n_bands);
         let mut rest = &mut self.weight[..];
-        for (k, wet) in self.wet_bands[..n_bands].iter_mut().enumerate() {
-            let (lo, hi) = (los[k], los.get(k + 1).copied().unwrap_or(n_walls));
+        let bounds = par::band_bounds(n_walls, n_bands);
+        for (wet, (lo, hi)) in self.wet_bands[..n_bands].iter_mut().zip(bounds) {
             let len = (start[hi] - start[lo]) as usize;
             let (piece, tail) = rest.split_at_mut(len);
             wet.clear();
@@ -248,6 +213,32 @@ impl WallList {
             + self.wet.capacity()
             + self.wet_bands.iter().map(|w| w.capacity()).sum::<usize>())
             * 4
+    }
+}
+
+/// The fluid–wall entries as the items of the wall lists' sort: keyed
+/// by wall particle, carrying (fluid particle, entry).
+struct WallEntries<'a>(&'a NeighbourList);
+
+impl par::Keyed for WallEntries<'_> {
+    type Item = (u32, usize);
+    #[inline(always)]
+    fn each(&self, reverse: bool, mut f: impl FnMut(u32, (u32, usize))) {
+        let l = self.0;
+        let mut visit = |i: usize| {
+            let r = l.range(i);
+            let mut one = |e: usize| f(l.index[e], (i as u32, e));
+            if reverse {
+                r.rev().for_each(&mut one);
+            } else {
+                r.for_each(&mut one);
+            }
+        };
+        if reverse {
+            (0..l.len.len()).rev().for_each(&mut visit);
+        } else {
+            (0..l.len.len()).for_each(&mut visit);
+        }
     }
 }
 

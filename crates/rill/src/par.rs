@@ -98,20 +98,87 @@ pub fn for_each_item<T: Send, F: Fn(usize, &mut T) + Sync + Send>(items: &mut [T
     items.iter_mut().enumerate().for_each(|(k, x)| f(k, x));
 }
 
-/// `s` cut into `n` consecutive bands of nearly equal length (at least
-/// one), each with the index of its first element: the pieces of work of
-/// [`for_each_item`] for a split that does not change the result.
+/// The bounds `lo..hi` of `n` consecutive bands of nearly equal length
+/// (at least one) over `0..len`.
+pub fn band_bounds(len: usize, n: usize) -> impl Iterator<Item = (usize, usize)> {
+    let n = n.max(1);
+    (0..n).map(move |k| (len * k / n, len * (k + 1) / n))
+}
+
+/// `s` cut into the bands of [`band_bounds`], each with the index of its
+/// first element: the pieces of work of [`for_each_item`] for a split
+/// that does not change the result.
 pub fn bands<T>(s: &mut [T], n: usize) -> Vec<(usize, &mut [T])> {
-    let (len, n) = (s.len(), n.max(1));
-    let mut out = Vec::with_capacity(n);
+    let mut out = Vec::with_capacity(n.max(1));
     let mut rest = s;
-    for k in 0..n {
-        let (lo, hi) = (len * k / n, len * (k + 1) / n);
+    for (lo, hi) in band_bounds(rest.len(), n) {
         let (band, tail) = core::mem::take(&mut rest).split_at_mut(hi - lo);
         out.push((lo, band));
         rest = tail;
     }
     out
+}
+
+/// Items for [`sort_by_key_in_bands`]: each has a key and carries a value
+/// to the slot it is sorted into.
+pub trait Keyed: Sync {
+    /// What an item carries to its slot.
+    type Item: Copy;
+    /// Calls `f(key, item)` for every item, in their order, or backwards
+    /// if `reverse`.
+    fn each(&self, reverse: bool, f: impl FnMut(u32, Self::Item));
+}
+
+/// A stable counting sort of `items` by key into `starts.len()` keys, in
+/// parallel over `n_bands` bands of keys: each band scans every item,
+/// counts and places only the items of its own keys (backwards, each
+/// taking the slot before its key's end, so they keep their order), and
+/// writes only its keys' entries of `starts` and its own slots. Afterwards
+/// `starts[k]` is the first slot of key k; items with keys beyond the last
+/// are left out. `place(slot, item)` is called once for each slot filled.
+/// Returns how many were placed. The stable order is unique and counts
+/// are integers, so the result is the same for any band count.
+pub fn sort_by_key_in_bands<K: Keyed>(
+    items: &K,
+    starts: &mut [u32],
+    n_bands: usize,
+    place: impl Fn(usize, K::Item) + Sync,
+) -> usize {
+    let n_bands = n_bands.clamp(1, starts.len().max(1));
+    // Band: its first key, its slice of `starts`, its number of items.
+    let mut bands: Vec<(usize, &mut [u32], u32)> = bands(starts, n_bands)
+        .into_iter()
+        .map(|(lo, b)| (lo, b, 0))
+        .collect();
+    for_each_item(&mut bands, |_, (lo, starts, count)| {
+        starts.iter_mut().for_each(|s| *s = 0);
+        let (lo, len) = (*lo, starts.len());
+        items.each(false, |key, _| {
+            let j = (key as usize).wrapping_sub(lo);
+            if j < len {
+                starts[j] += 1;
+            }
+        });
+        *count = starts.iter().sum();
+    });
+    let firsts = offsets(bands.iter().map(|b| b.2));
+    for_each_item(&mut bands, |k, (lo, starts, _)| {
+        // Inclusive prefix sums: `starts[j]` = the end of key lo + j.
+        let mut end = firsts[k];
+        for s in starts.iter_mut() {
+            end += *s;
+            *s = end;
+        }
+        let (lo, len) = (*lo, starts.len());
+        items.each(true, |key, item| {
+            let j = (key as usize).wrapping_sub(lo);
+            if j < len {
+                starts[j] -= 1;
+                place(starts[j] as usize, item);
+            }
+        });
+    });
+    bands.iter().map(|b| b.2 as usize).sum()
 }
 
 /// Where each of consecutive pieces of the given lengths begins.
