@@ -125,6 +125,25 @@ pub fn signed_area(v: &[Vec2]) -> Real {
     (0.5 * a) as Real
 }
 
+/// Area of the polygon `v` below the height `y` (Sutherland–Hodgman clip
+/// by the half-plane, then the shoelace formula), m².
+pub fn area_below(v: &[Vec2], y: Real) -> Real {
+    let n = v.len();
+    let mut clipped = Vec::with_capacity(n + 2);
+    for k in 0..n {
+        let (a, b) = (v[k], v[(k + 1) % n]);
+        let (ina, inb) = (a.y <= y, b.y <= y);
+        if ina {
+            clipped.push(a);
+        }
+        if ina != inb {
+            let t = (y - a.y) / (b.y - a.y);
+            clipped.push(a + (b - a) * t);
+        }
+    }
+    signed_area(&clipped).abs()
+}
+
 /// Checks an outline and returns its edges with the fluid on their left.
 ///
 /// A closed outline is a container: the fluid is inside, whatever the
@@ -218,6 +237,22 @@ mod tests {
     use super::*;
     fn v(x: Real, y: Real) -> Vec2 {
         Vec2::new(x, y)
+    }
+
+    /// Against the areas in closed form: a V-shaped funnel (a triangle
+    /// with its apex down, width ∝ height, so area ∝ y²) and a square, at
+    /// levels below, inside and above them, either winding.
+    #[test]
+    fn area_below_a_level() {
+        let funnel = [v(0.0, 0.0), v(1.0, 2.0), v(-1.0, 2.0)];
+        for y in [0.5, 1.0, 2.0] {
+            // Width at y is y (from −y/2 to y/2): area y²/2.
+            assert!((area_below(&funnel, y) - 0.5 * y * y).abs() < 1e-6, "{y}");
+        }
+        let square = [v(0.0, 0.0), v(0.0, 1.0), v(1.0, 1.0), v(1.0, 0.0)];
+        assert_eq!(area_below(&square, -0.5), 0.0);
+        assert!((area_below(&square, 0.25) - 0.25).abs() < 1e-6);
+        assert!((area_below(&square, 3.0) - 1.0).abs() < 1e-6);
     }
 
     #[test]

@@ -22,30 +22,13 @@ fn tank(dx: f32, depth: f32, method: SolverMethod) -> SceneDef {
     def
 }
 
-/// Area of the polygon below the height `y` (Sutherland–Hodgman clip).
-fn area_below(poly: &[rill::Vec2], y: f32) -> f32 {
-    let mut out = Vec::new();
-    for k in 0..poly.len() {
-        let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
-        let (ina, inb) = (a.y <= y, b.y <= y);
-        if ina {
-            out.push(a);
-        }
-        if ina != inb {
-            let t = (y - a.y) / (b.y - a.y);
-            out.push(a + (b - a) * t);
-        }
-    }
-    rill::geometry::signed_area(&out).abs()
-}
-
 /// Height above the lowest vertex at which the area below is `area`.
 fn level_for_area(poly: &[rill::Vec2], area: f32) -> f32 {
     let floor = poly.iter().map(|p| p.y).fold(f32::MAX, f32::min);
     let (mut lo, mut hi) = (floor, poly.iter().map(|p| p.y).fold(f32::MIN, f32::max));
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        if area_below(poly, mid) < area {
+        if rill::geometry::area_below(poly, mid) < area {
             lo = mid;
         } else {
             hi = mid;

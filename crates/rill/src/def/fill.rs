@@ -3,7 +3,7 @@
 //! rectangular blocks would need a staircase of them.
 
 use super::{check_range, err, DefError, SceneDef};
-use crate::geometry::{bounds, Segment};
+use crate::geometry::{area_below, bounds, Segment};
 use crate::math::{Real, Vec2};
 #[cfg(feature = "serde")]
 use serde::{Deserialize, Serialize};
@@ -184,23 +184,4 @@ impl FillDef {
             .map_or((Vec2::ZERO, Vec2::ZERO), |c| bounds(c.vertices()));
         (lo, Vec2::new(hi.x, (lo.y + self.level).min(hi.y)))
     }
-}
-
-/// Area of the polygon `v` below the height `y` (Sutherland–Hodgman clip
-/// by the half-plane, then the shoelace formula), m².
-fn area_below(v: &[Vec2], y: Real) -> Real {
-    let n = v.len();
-    let mut clipped = Vec::with_capacity(n + 2);
-    for k in 0..n {
-        let (a, b) = (v[k], v[(k + 1) % n]);
-        let (ina, inb) = (a.y <= y, b.y <= y);
-        if ina {
-            clipped.push(a);
-        }
-        if ina != inb {
-            let t = (y - a.y) / (b.y - a.y);
-            clipped.push(a + (b - a) * t);
-        }
-    }
-    crate::geometry::signed_area(&clipped).abs()
 }
