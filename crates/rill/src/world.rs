@@ -177,12 +177,7 @@ impl World {
         // The fills' sites once (`initial_particles` would lay them out
         // again).
         let fill_sites = def.fill_sites();
-        let n0 = def
-            .blocks
-            .iter()
-            .map(|b| b.count(dx) as usize)
-            .sum::<usize>()
-            + fill_sites.len();
+        let n0 = def.block_particles() as usize + fill_sites.len();
         let capacity = def.max_particles.map(|m| m as usize).unwrap_or(n0).max(n0);
         let bodies = crate::bodies::Bodies::new(&def.bodies, &params, &containers, engine)?;
         let mut fluid = Fluid::with_capacity(capacity, params.mass);

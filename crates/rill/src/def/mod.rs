@@ -965,12 +965,15 @@ impl BlockDef {
 impl SceneDef {
     /// Particles the blocks and fills create.
     pub fn initial_particles(&self) -> u64 {
-        let blocks: u64 = self
-            .blocks
+        self.block_particles() + self.fill_sites().len() as u64
+    }
+
+    /// Particles the blocks create (counted, not laid out).
+    pub fn block_particles(&self) -> u64 {
+        self.blocks
             .iter()
             .map(|b| b.count(self.fluid.spacing))
-            .sum();
-        blocks + self.fill_sites().len() as u64
+            .sum()
     }
 
     /// The particles of the fills (at valid fills: call after
@@ -1116,7 +1119,7 @@ impl SceneDef {
         }
         // The particle cap before anything that visits the particles: the
         // blocks' count first, then each fill's as it is laid out (once).
-        let mut n: u64 = self.blocks.iter().map(|b| b.count(f.spacing)).sum();
+        let mut n = self.block_particles();
         if n > MAX_PARTICLES as u64 {
             return Err(err(
                 "blocks",
