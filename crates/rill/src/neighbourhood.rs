@@ -432,14 +432,14 @@ impl Neighbourhood {
         let n_chunks = n.div_ceil(CHUNK);
         self.factor_denominator.resize(n, 0.0);
         // Units without a region of their own yet: as many slots per
-        // particle as the others used, or a lattice's worth.
-        let (known, used): (usize, (usize, usize)) = self
+        // particle as the others' regions hold, or a lattice's worth.
+        let (known, held): (usize, (usize, usize)) = self
             .caps
             .iter()
             .take(n_chunks)
             .fold((0, (0, 0)), |(k, (f, b)), c| (k + 1, (f + c.0, b + c.1)));
         let per = if known > 0 {
-            (used.0 / (known * CHUNK) + 1, used.1 / (known * CHUNK) + 1)
+            (held.0 / (known * CHUNK) + 1, held.1 / (known * CHUNK) + 1)
         } else {
             (32, 8)
         };
