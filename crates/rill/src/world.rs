@@ -398,12 +398,16 @@ impl World {
         e.validate("explosion")?;
         let f = &self.sim.fluid;
         let w = |x: Vec2| explosion_weight(x, centre, radius);
-        let total: f64 = f.x.iter().map(|&x| (f.mass * w(x)) as f64).sum();
+        // Σ m w and the largest w, in one pass.
+        let (total, w_max) = f.x.iter().fold((0.0f64, 0.0 as Real), |(t, m), &x| {
+            let wx = w(x);
+            (t + (f.mass * wx) as f64, m.max(wx))
+        });
         if total == 0.0 {
             return Ok(0.0);
         }
         let per = (impulse as f64 / total) as Real;
-        let fastest = per * f.x.iter().map(|&x| w(x)).fold(0.0, Real::max);
+        let fastest = per * w_max;
         if fastest > MAX_EXPLOSION_SPEED {
             return Err(DefError {
                 field: "explosion.impulse".into(),
