@@ -53,6 +53,7 @@ fn main() {
     let x: Vec<Vec2> = grid.order.iter().map(|&k| x[k as usize]).collect();
     let mut nb = Neighbourhood::new(grid);
     let mut rho = vec![0.0; x.len()];
+    let (v, bv) = (vec![Vec2::ZERO; x.len()], vec![Vec2::ZERO; bx.len()]);
     let mass = 1000.0 * dx * dx;
     let mut times = Vec::with_capacity(builds);
     for _ in 0..builds {
@@ -60,9 +61,9 @@ fn main() {
         nb.build(
             KernelKind::CubicSpline,
             support,
-            &x,
+            (&x, &v),
             mass,
-            &bx,
+            (&bx, &bv),
             &bgrid,
             &psi,
             &mut rho,

@@ -313,7 +313,15 @@ struct Unit<'a> {
     walls: Region<'a>,
     rho: &'a mut [Real],
     den: &'a mut [Real],
+    rate: &'a mut [Real],
     ok: bool,
+}
+
+/// The wall particles a build sees: positions, velocities and masses Ψ_b.
+struct Walls<'a> {
+    x: &'a [Vec2],
+    v: &'a [Vec2],
+    psi: &'a [Real],
 }
 
 /// The next build's region for a work unit that used `used` slots of
@@ -335,6 +343,11 @@ pub struct Sums {
     /// |Σⱼ m∇Wᵢⱼ + Σ_b Ψ_b∇W_ib|² + Σⱼ |m∇Wᵢⱼ|²: the denominator of the
     /// DFSPH factor (Bender & Koschier 2017, eq. 11), kg²/m⁸.
     pub factor_denominator: Real,
+    /// Dρᵢ/Dt = Σⱼ m (vᵢ − vⱼ)·∇Wᵢⱼ + Σ_b Ψ_b (vᵢ − v_b)·∇W_ib at the
+    /// velocities of the build, kg/(m²·s), summed in the order of
+    /// `solver::density_rate` (so it is the same number): the test of
+    /// DFSPH's divergence warm start, without a pass of its own.
+    pub density_rate: Real,
 }
 
 /// Scratch of the neighbour search, owned by the world, reused every step.
@@ -350,6 +363,8 @@ pub struct Neighbourhood {
     pub wall: WallList,
     /// Per fluid particle: the DFSPH factor's denominator (see [`Sums`]).
     pub factor_denominator: Vec<Real>,
+    /// Per fluid particle: the density rate at the build (see [`Sums`]).
+    pub density_rate: Vec<Real>,
     /// Slots of each work unit's region, fluid and wall lists, from the
     /// last build.
     caps: Vec<(usize, usize)>,
@@ -364,6 +379,7 @@ impl Neighbourhood {
             boundary: NeighbourList::default(),
             wall: WallList::default(),
             factor_denominator: Vec::new(),
+            density_rate: Vec::new(),
             caps: Vec::new(),
         }
     }
@@ -380,6 +396,7 @@ impl Neighbourhood {
             }
         }
         self.factor_denominator.resize(n, 0.0);
+        self.density_rate.resize(n, 0.0);
     }
 
     /// Bytes held.
@@ -388,26 +405,35 @@ impl Neighbourhood {
             + self.boundary.bytes()
             + self.wall.bytes()
             + self.factor_denominator.capacity() * 4
+            + self.density_rate.capacity() * 4
             + self.caps.capacity() * 16
     }
 
-    /// Builds the lists for sorted fluid positions `x` and wall particles
-    /// `bx` (sorted in `bgrid`, masses `psi`), and writes densities into
-    /// `rho` and the DFSPH denominators into `factor_denominator`.
+    /// Builds the lists for sorted fluid positions `x` (velocities `v`) and
+    /// wall particles `bx` (velocities `bv`, sorted in `bgrid`, masses
+    /// `psi`), and writes densities into `rho`, the DFSPH denominators into
+    /// `factor_denominator` and the density rates into `density_rate`.
     #[allow(clippy::too_many_arguments)]
     pub fn build(
         &mut self,
         kernel: KernelKind,
         support: Real,
-        x: &[Vec2],
+        (x, v): (&[Vec2], &[Vec2]),
         mass: Real,
-        bx: &[Vec2],
+        (bx, bv): (&[Vec2], &[Vec2]),
         bgrid: &Grid,
         psi: &[Real],
         rho: &mut [Real],
     ) {
-        crate::with_kernel!(kernel, support, |k| self
-            .build_with(&k, x, mass, bx, bgrid, psi, rho));
+        let walls = Walls { x: bx, v: bv, psi };
+        crate::with_kernel!(kernel, support, |k| self.build_with(
+            &k,
+            (x, v),
+            mass,
+            &walls,
+            bgrid,
+            rho
+        ));
         self.wall.build(&self.boundary, bx.len());
     }
 
@@ -421,16 +447,16 @@ impl Neighbourhood {
     fn build_with<K: SmoothingKernel>(
         &mut self,
         k: &K,
-        x: &[Vec2],
+        (x, v): (&[Vec2], &[Vec2]),
         mass: Real,
-        bx: &[Vec2],
+        walls: &Walls,
         bgrid: &Grid,
-        psi: &[Real],
         rho: &mut [Real],
     ) {
         let n = x.len();
         let n_chunks = n.div_ceil(CHUNK);
         self.factor_denominator.resize(n, 0.0);
+        self.density_rate.resize(n, 0.0);
         // Units without a region of their own yet: as many slots per
         // particle as the others' regions hold, or a lattice's worth.
         let (known, held): (usize, (usize, usize)) = self
@@ -472,11 +498,13 @@ impl Neighbourhood {
                 .zip(Region::split(bl, &caps_b, true))
                 .zip(rho.chunks_mut(CHUNK))
                 .zip(self.factor_denominator.chunks_mut(CHUNK))
-                .map(|(((fluid, walls), rho), den)| Unit {
+                .zip(self.density_rate.chunks_mut(CHUNK))
+                .map(|((((fluid, walls), rho), den), rate)| Unit {
                     fluid,
                     walls,
                     rho,
                     den,
+                    rate,
                     ok: true,
                 })
                 .collect();
@@ -486,18 +514,21 @@ impl Neighbourhood {
                     walls: b,
                     rho,
                     den,
+                    rate,
                     ok,
                 } = u;
                 // Particles are in cell order: consecutive ones mostly
                 // share a cell, and with it the rows to search.
                 let mut rows = Rows::default();
-                for (o, (r, d)) in rho.iter_mut().zip(den.iter_mut()).enumerate() {
+                let out = rho.iter_mut().zip(den.iter_mut()).zip(rate.iter_mut());
+                for (o, ((r, d), dr)) in out.enumerate() {
                     let i = c * CHUNK + o;
                     rows.update(grid, bgrid, x[i]);
-                    match walk(k, i, o, x, mass, &rows, bx, psi, f, b) {
+                    match walk(k, i, o, (x, v), mass, &rows, walls, f, b) {
                         Some(s) => {
                             *r = s.rho;
                             *d = s.factor_denominator;
+                            *dr = s.density_rate;
                         }
                         None => {
                             *ok = false;
@@ -541,27 +572,30 @@ fn walk<K: SmoothingKernel>(
     k: &K,
     i: usize,
     o: usize,
-    x: &[Vec2],
+    (x, v): (&[Vec2], &[Vec2]),
     mass: Real,
     rows: &Rows,
-    bx: &[Vec2],
-    psi: &[Real],
+    walls: &Walls,
     fl: &mut Region,
     bl: &mut Region,
 ) -> Option<Sums> {
+    let (bx, bv, psi) = (walls.x, walls.v, walls.psi);
     let r2max = k.support() * k.support();
     let xi = x[i];
     let (xix, xiy) = (F4::splat(xi.x), F4::splat(xi.y));
+    let (vix, viy) = (F4::splat(v[i].x), F4::splat(v[i].y));
     let m = F4::splat(mass);
     // Fluid neighbours.
     let f0 = fl.used;
     let nf = candidates(&rows.fluid, x, xi, r2max, Some(i), fl, o)?;
     let f1 = fl.used;
     let (mut wsum, mut sx, mut sy, mut sq) = (F4::ZERO, F4::ZERO, F4::ZERO, F4::ZERO);
+    let mut rate = F4::ZERO;
     let mut e = f0;
     while e < f1 {
         let valid = first_lanes(f0 + nf - e.min(f0 + nf));
-        let (xjx, xjy) = gather2(x, indices(fl.index, e));
+        let j = indices(fl.index, e);
+        let (xjx, xjy) = gather2(x, j);
         let (dx, dy) = (xix - xjx, xiy - xjy);
         let (w, f) = k.w_grad4((dx * dx + dy * dy).sqrt());
         let (w, f) = (w & valid, f & valid);
@@ -569,6 +603,8 @@ fn walk<K: SmoothingKernel>(
         let gy = dy * f;
         store(fl.gx, e, gx);
         store(fl.gy, e, gy);
+        let (vjx, vjy) = gather2(v, j);
+        rate += (vix - vjx) * gx + (viy - vjy) * gy;
         wsum += w;
         let (mx, my) = (gx * m, gy * m);
         sx += mx;
@@ -581,6 +617,7 @@ fn walk<K: SmoothingKernel>(
     let nb = candidates(&rows.boundary, bx, xi, r2max, None, bl, o)?;
     let b1 = bl.used;
     let (mut bsum, mut bsx, mut bsy) = (F4::ZERO, F4::ZERO, F4::ZERO);
+    let mut brate = F4::ZERO;
     let mut e = b0;
     while e < b1 {
         let valid = first_lanes(b0 + nb - e.min(b0 + nb));
@@ -598,12 +635,15 @@ fn walk<K: SmoothingKernel>(
         bsum += ps * w;
         bsx += ps * gx;
         bsy += ps * gy;
+        let (vbx, vby) = gather2(bv, b);
+        brate += ps * ((vix - vbx) * gx + (viy - vby) * gy);
         e += LANES;
     }
     let (tx, ty) = (hsum(sx) + hsum(bsx), hsum(sy) + hsum(bsy));
     Some(Sums {
         rho: mass * (k.w(0.0) + hsum(wsum)) + hsum(bsum),
         factor_denominator: tx * tx + ty * ty + hsum(sq),
+        density_rate: mass * hsum(rate) + hsum(brate),
     })
 }
 
@@ -752,6 +792,7 @@ fn candidates(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Portable;
 
     /// Tiny deterministic generator for test data (xorshift), in [0, 1).
     fn rng(seed: &mut u64) -> Real {
@@ -788,7 +829,20 @@ mod tests {
         nb.grid = grid;
         let mut rho = vec![0.0; x.len()];
         let kind = KernelKind::CubicSpline;
-        nb.build(kind, support, &x, mass, &bx, &bgrid, &psi, &mut rho);
+        // A velocity field of position alone, so that it follows the sort.
+        let vel = |p: &Vec2| Vec2::new((7.0 * p.y).sin_p(), p.x * p.x - 0.3);
+        let v: Vec<Vec2> = x.iter().map(vel).collect();
+        let bv: Vec<Vec2> = bx.iter().map(|p| vel(p) * 0.5).collect();
+        nb.build(
+            kind,
+            support,
+            (&x, &v),
+            mass,
+            (&bx, &bv),
+            &bgrid,
+            &psi,
+            &mut rho,
+        );
         let k = CubicSpline::new(support);
         let near = |a: Vec2, b: Vec2| (a - b).length_squared() < support * support;
         let close = |a: Real, b: Real, scale: Real| (a - b).abs() <= 1e-5 * scale;
@@ -804,19 +858,32 @@ mod tests {
             wall_pairs += walls.len();
             let g_scale = k.grad_factor(0.5 * support).abs() * support;
             let mut density = mass * k.w(0.0);
+            // The continuity equation's sum, and a scale for its rounding.
+            let (mut rate, mut rate_scale) = (0.0, 0.0);
             for (j, g) in nb.fluid.of(i) {
                 let d = xi - x[j];
                 let want = k.grad(d, d.length());
                 assert!(close(g.x, want.x, g_scale) && close(g.y, want.y, g_scale));
                 density += mass * k.w(d.length());
+                let term = mass * (v[i] - v[j]).dot(want);
+                rate += term;
+                rate_scale += term.abs();
             }
             for e in nb.boundary.range(i) {
                 let b = nb.boundary.index[e] as usize;
                 let d = xi - bx[b];
                 assert!(close(nb.boundary.w[e], k.w(d.length()), k.w(0.0)));
                 density += psi[b] * k.w(d.length());
+                let term = psi[b] * (v[i] - bv[b]).dot(k.grad(d, d.length()));
+                rate += term;
+                rate_scale += term.abs();
             }
             assert!(close(rho[i], density, density), "density of {i}");
+            let got = nb.density_rate[i];
+            assert!(
+                close(got, rate, rate_scale.max(1e-30)),
+                "density rate of {i}: {got}, brute force {rate}"
+            );
             for l in [&nb.fluid, &nb.boundary] {
                 let (real, padded) = (l.range(i), l.padded(i));
                 assert_eq!(padded.len() % LANES, 0);

@@ -247,9 +247,9 @@ impl Sim {
         self.nb.build(
             p.kernel,
             p.support,
-            &self.fluid.x,
+            (&self.fluid.x, &self.fluid.v),
             self.fluid.mass,
-            &b.x,
+            (&b.x, &b.v),
             &b.grid,
             &b.psi,
             &mut self.fluid.rho,

@@ -66,6 +66,12 @@ pub struct Dfsph {
     stiffness: Vec<Real>,
     /// Per-iteration stiffness p_b/ρ₀² of each wall particle.
     wall: Vec<Real>,
+    /// Dρᵢ/Dt at the last velocities seen at the current positions,
+    /// kg/(m²·s): the neighbour build's, then each divergence-solve
+    /// pass's. It is the warm starts' test of which particles compress
+    /// (see `Dfsph::solve`), so that neither solve needs a pass over the
+    /// lists of its own for it.
+    rate: Vec<Real>,
 }
 
 /// Fewest iterations of each solve (Bender & Koschier 2017: two for the
@@ -195,9 +201,11 @@ impl Dfsph {
     /// rate Dρᵢ/Dt (divergence solve, compression only), kg/m² (per s); the
     /// update it asks for, sᵢ = Δκᵢ/ρᵢ with Δκᵢ = `update(i, rᵢ)`; and the
     /// mean compression, mean(max(rᵢ, 0)), summed chunk by chunk in a fixed
-    /// order. The update is committed only if the caller applies it.
+    /// order. The update is committed only if the caller applies it. The
+    /// divergence solve's passes also keep each Dρᵢ/Dt in `rates`.
     fn residual_pass(
         stiffness: &mut [Real],
+        rates: &mut [Real],
         sim: &StepContext,
         dt: Real,
         which: Solve,
@@ -207,6 +215,7 @@ impl Dfsph {
         let (bv, psi, nb) = (&sim.boundary.v, &sim.boundary.psi, &sim.nb);
         let rho0 = sim.params.rest_density;
         let n = sim.len();
+        let keep = par::Scatter::new(rates);
         let sum = par::update_chunks_sum(stiffness, CHUNK, |first, out| {
             let mut err = 0.0f64;
             for (o, s) in out.iter_mut().enumerate() {
@@ -214,7 +223,11 @@ impl Dfsph {
                 let rate = density_rate(nb, v, m, bv, psi, i);
                 let r = match which {
                     Solve::Density => rho[i] + dt * rate - rho0,
-                    Solve::Divergence => rate.max(0.0),
+                    Solve::Divergence => {
+                        // SAFETY: each particle is in one chunk.
+                        unsafe { keep.write(i, rate) };
+                        rate.max(0.0)
+                    }
                 };
                 err += r.max(0.0) as f64;
                 *s = update(i, r) / rho[i];
@@ -222,6 +235,16 @@ impl Dfsph {
             err
         });
         sum / n.max(1) as f64
+    }
+
+    /// The residual rᵢ of `residual_pass` from the kept rate Dρᵢ/Dt
+    /// (`rate`) instead of a pass over the lists.
+    fn kept_residual(&self, sim: &StepContext, dt: Real, which: Solve, i: usize) -> Real {
+        let rate = self.rate[i];
+        match which {
+            Solve::Density => sim.fluid.rho[i] + dt * rate - sim.params.rest_density,
+            Solve::Divergence => rate.max(0.0),
+        }
     }
 
     /// One of the two solves (Bender & Koschier 2017, Algorithms 2 and 3),
@@ -237,6 +260,15 @@ impl Dfsph {
     /// last substep's κ; for the divergence solve only for particles
     /// predicted to compress, for the density solve for all but those at a
     /// free surface (see [`FREE_SURFACE_DEFICIT`]).
+    ///
+    /// Which particles those are is read from the kept rates (`rate`), not
+    /// from a pass of its own as in SPlisHSPlasH. For the divergence solve
+    /// they are the neighbour build's, at the same positions and
+    /// velocities, so the test is the same. For the density solve they are
+    /// the last divergence pass's, at the velocities before this substep's
+    /// prediction v* = v + dt·a: the test misses dt²·Dρ/Dt(a), which for
+    /// gravity along a wall is of order dt²|g|ρ₀/dx, 5e-4 ρ₀ in the
+    /// benchmark, against the free-surface threshold of 1e-2 ρ₀.
     fn solve(&mut self, sim: &mut StepContext, dt: Real, which: Solve) -> u32 {
         let p = &sim.params;
         let rho0 = p.rest_density;
@@ -265,14 +297,19 @@ impl Dfsph {
         // Warm start: κ is set to the kept part of the last substep's, as
         // an update from 0 that the first application commits.
         {
-            let k: &[Real] = &kappa;
-            Self::residual_pass(&mut self.stiffness, sim, dt, which, |i, r| {
-                if r > keep_above {
+            let (k, rho) = (&kappa, &sim.fluid.rho);
+            let mut stiffness = core::mem::take(&mut self.stiffness);
+            stiffness.resize(sim.len(), 0.0);
+            let this = &*self;
+            par::map(&mut stiffness, |i| {
+                let warm = if this.kept_residual(sim, dt, which, i) > keep_above {
                     WARM_START * k[i]
                 } else {
                     0.0
-                }
+                };
+                warm / rho[i]
             });
+            self.stiffness = stiffness;
         }
         kappa.iter_mut().for_each(|k| *k = 0.0);
         self.wall_stiffness(sim, matches!(which, Solve::Density));
@@ -282,7 +319,11 @@ impl Dfsph {
             let err = {
                 let (alpha, k) = (&self.alpha, &kappa);
                 // The divergence residual is ≥ 0, so there κ only grows.
-                Self::residual_pass(&mut self.stiffness, sim, dt, which, |i, r| {
+                let rates = match which {
+                    Solve::Density => &mut [][..],
+                    Solve::Divergence => &mut self.rate[..],
+                };
+                Self::residual_pass(&mut self.stiffness, rates, sim, dt, which, |i, r| {
                     (omega * r * alpha[i] * scale).max(-k[i])
                 })
             };
@@ -322,9 +363,11 @@ impl PressureSolver for Dfsph {
         self.alpha.len() == sim.len()
     }
 
-    /// Stage 6 (of Bender & Koschier's algorithm): the factors αᵢ.
+    /// Stage 6 (of Bender & Koschier's algorithm): the factors αᵢ, and the
+    /// density rates the build summed.
     fn after_neighbours(&mut self, sim: &StepContext) {
         self.factors(sim);
+        self.rate.clone_from(&sim.nb.density_rate);
     }
 
     fn limits(&self, params: &Params, max_speed: Real, _acc: &[Vec2]) -> (Real, Real) {
@@ -361,6 +404,7 @@ impl PressureSolver for Dfsph {
             + self.kappa.capacity()
             + self.kappa_v.capacity()
             + self.stiffness.capacity()
-            + self.wall.capacity())
+            + self.wall.capacity()
+            + self.rate.capacity())
     }
 }

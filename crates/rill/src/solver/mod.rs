@@ -230,3 +230,61 @@ pub(crate) fn lattice_denominator(p: &crate::sim::Params, m: Real) -> Real {
         sum
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::{Grid, GRID_SPLIT};
+    use crate::kernel::KernelKind;
+    use crate::math::Portable;
+
+    /// The density rate the neighbour build sums (the DFSPH warm starts'
+    /// test) is bit for bit the one `density_rate` sums over the lists, so
+    /// reading it from the build changes no result.
+    #[test]
+    fn build_density_rate_is_the_pass_rate_bit_for_bit() {
+        let (min, max, support) = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.6), 0.05);
+        let mut seed = 0x2545f4914f6cdd1du64;
+        let mut rnd = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 40) as Real / (1u64 << 24) as Real
+        };
+        let mut pts =
+            |n: usize| -> Vec<Vec2> { (0..n).map(|_| Vec2::new(rnd(), 0.6 * rnd())).collect() };
+        let (raw, raw_walls) = (pts(2000), pts(300));
+        let sorted = |p: &[Vec2]| {
+            let mut g = Grid::for_radius(min, max, support, GRID_SPLIT);
+            g.sort(p);
+            let s: Vec<Vec2> = g.order.iter().map(|&o| p[o as usize]).collect();
+            (g, s)
+        };
+        let (grid, x) = sorted(&raw);
+        let (bgrid, bx) = sorted(&raw_walls);
+        let vel = |p: &Vec2| Vec2::new((9.0 * p.y).sin_p(), p.x - 0.4 * p.y);
+        let v: Vec<Vec2> = x.iter().map(vel).collect();
+        let bv: Vec<Vec2> = bx.iter().map(|p| vel(p) * -0.3).collect();
+        let psi: Vec<Real> = (0..bx.len()).map(|b| 0.1 + 1e-3 * b as Real).collect();
+        let mut nb = Neighbourhood::new(grid);
+        let mut rho = vec![0.0; x.len()];
+        let m = 0.7;
+        let kind = KernelKind::CubicSpline;
+        nb.build(
+            kind,
+            support,
+            (&x, &v),
+            m,
+            (&bx, &bv),
+            &bgrid,
+            &psi,
+            &mut rho,
+        );
+        assert!(nb.fluid.pairs() > 20 * x.len() && nb.boundary.pairs() > x.len());
+        for i in 0..x.len() {
+            let pass = density_rate(&nb, &v, m, &bv, &psi, i);
+            assert_eq!(nb.density_rate[i].to_bits(), pass.to_bits(), "particle {i}");
+        }
+        assert!(nb.density_rate.iter().any(|&r| r.abs() > 1.0));
+    }
+}
