@@ -262,7 +262,7 @@ pub fn check(path: &Path) -> Result<(), CliError> {
 
 /// What a scene is expected to cost before it is built.
 pub struct Estimate {
-    /// The most particles it holds (`max_particles`, or its blocks').
+    /// The most particles it holds (`max_particles`, or its blocks', fills' and polygon blocks').
     pub particles: u64,
     /// Substeps per frame from the time-step limits at the scene's
     /// reference speed √(2gH) (a splash may be faster: more substeps).

@@ -33,6 +33,7 @@ pub mod world;
 
 pub use def::body::{BodyDef, BodyShapeDef};
 pub use def::fill::FillDef;
+pub use def::polygon::PolygonBlockDef;
 pub use def::{
     BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, EventDef, ExplosionDef,
     FluidDef, OutletDef, SceneDef, ShapeDef, SolverDef, SolverMethod,

@@ -173,11 +173,17 @@ impl World {
             .first()
             .map(|b| Vec2::new(b.min[0], b.min[1]))
             .or_else(|| def.fills.first().map(|f| f.extent(def).0))
+            .or_else(|| {
+                def.polygon_blocks
+                    .first()
+                    .map(|b| crate::geometry::bounds(b.outline()).0)
+            })
             .unwrap_or(lo);
-        // The fills' sites once (`initial_particles` would lay them out
-        // again).
+        // The fills' and polygon blocks' sites once (`initial_particles`
+        // would lay them out again).
         let fill_sites = def.fill_sites();
-        let n0 = def.block_particles() as usize + fill_sites.len();
+        let polygon_sites = def.polygon_sites();
+        let n0 = def.block_particles() as usize + fill_sites.len() + polygon_sites.len();
         let capacity = def.max_particles.map(|m| m as usize).unwrap_or(n0).max(n0);
         let bodies = crate::bodies::Bodies::new(&def.bodies, &params, &containers, engine)?;
         let mut fluid = Fluid::with_capacity(capacity, params.mass);
@@ -186,7 +192,8 @@ impl World {
             .blocks
             .iter()
             .flat_map(|b| b.lattice(dx))
-            .chain(fill_sites);
+            .chain(fill_sites)
+            .chain(polygon_sites);
         for p in sites.filter(|&p| !bodies.covers(p, 0.5 * dx)) {
             fluid.push(p, Vec2::ZERO, params.rest_density);
         }

@@ -43,7 +43,7 @@ fn a_fill_over_the_particle_cap_is_refused_with_its_field() {
     assert_eq!(e.field, "max_particles");
     assert!(
         e.message
-            .contains("300000 particles of the blocks and fills"),
+            .contains("300000 particles of the blocks, fills and polygon blocks"),
         "{e}"
     );
 }

@@ -35,6 +35,96 @@ fn row_intervals(v: &[Vec2], y: Real) -> Vec<(Real, Real)> {
     xs.chunks_exact(2).map(|c| (c[0], c[1])).collect()
 }
 
+/// The sites of a fill (see [`FillDef::lattice`]) of the polygon `outline`
+/// up to the height `top`, m: on a lattice of spacing `dx` from the
+/// outline's lowest and leftmost points, half a spacing in; the ones
+/// farthest from its edges, as many as its area below `top` holds, none
+/// nearer an edge than a quarter spacing. Polygon blocks
+/// (`super::polygon`) are laid out the same way.
+pub(super) fn lattice_below(outline: &[Vec2], top: Real, dx: Real) -> Vec<Vec2> {
+    let (lo, _) = bounds(outline.iter().copied());
+    let rows = ((top - lo.y) / dx + 1e-3).floor().max(0.0) as usize;
+    let n = outline.len();
+    let edges: Vec<Segment> = (0..n)
+        .map(|i| Segment {
+            a: outline[i],
+            b: outline[(i + 1) % n],
+        })
+        .collect();
+    let reach = 0.5 * dx;
+    let mut sites: Vec<(Real, Vec2)> = Vec::new();
+    for j in 0..rows {
+        let y = lo.y + (j as Real + 0.5) * dx;
+        // Only edges within half a spacing of the row count: a site
+        // farther than that from every wall is as good as any.
+        let near: Vec<&Segment> = edges
+            .iter()
+            .filter(|s| s.a.y.min(s.b.y) < y + reach && s.a.y.max(s.b.y) > y - reach)
+            .collect();
+        for (x0, x1) in row_intervals(outline, y) {
+            let mut i = ((x0 - lo.x) / dx - 0.5).ceil().max(0.0) as usize;
+            loop {
+                let p = Vec2::new(lo.x + (i as Real + 0.5) * dx, y);
+                if p.x > x1 {
+                    break;
+                }
+                let d = near
+                    .iter()
+                    .map(|s| (p - s.closest_point(p)).length())
+                    .fold(reach, Real::min);
+                if d >= 0.25 * dx {
+                    sites.push((d, p));
+                }
+                i += 1;
+            }
+        }
+    }
+    let want = (area_below(outline, top) / (dx * dx)).round() as usize;
+    if want < sites.len() {
+        // Stable: equal distances keep lattice order.
+        sites.sort_by(|a, b| b.0.total_cmp(&a.0));
+        sites.truncate(want);
+        sites.sort_by(|a, b| {
+            (a.1.y, a.1.x)
+                .partial_cmp(&(b.1.y, b.1.x))
+                .unwrap_or(core::cmp::Ordering::Equal)
+        });
+    }
+    sites.into_iter().map(|(_, p)| p).collect()
+}
+
+/// Refuses, before it is laid out, a lattice of spacing `dx` over a box
+/// `width` × `height` m (`field` names what sets it) that could hold more
+/// particles than the cap, or whose rows, each crossing the `vertices`
+/// edges of its outline, would take unbounded work (over 5e7 crossings, a
+/// fraction of a second).
+pub(super) fn check_lattice_size(
+    field: &str,
+    vertices: usize,
+    width: Real,
+    height: Real,
+    dx: Real,
+) -> Result<(), DefError> {
+    let rows = (height / dx).ceil() as f64;
+    let cells = (width / dx).ceil() as f64 * rows;
+    if cells > super::MAX_PARTICLES as f64 {
+        return Err(err(
+            field,
+            format!(
+                "would make up to {cells:.0} particles, more than {}",
+                super::MAX_PARTICLES
+            ),
+        ));
+    }
+    if rows * vertices as f64 > 5e7 {
+        return Err(err(
+            field,
+            format!("{rows:.0} rows of particles across a {vertices}-vertex outline: too much to lay out"),
+        ));
+    }
+    Ok(())
+}
+
 impl FillDef {
     /// The lattice of the fill: sites on a lattice of spacing `dx` from
     /// the outline's lowest and leftmost points, half a spacing in, inside
@@ -50,55 +140,7 @@ impl FillDef {
     /// outline; ties go by lattice order.
     pub fn lattice(&self, outline: &[Vec2], dx: Real) -> Vec<Vec2> {
         let (lo, hi) = bounds(outline.iter().copied());
-        let top = (lo.y + self.level).min(hi.y);
-        let rows = ((top - lo.y) / dx + 1e-3).floor().max(0.0) as usize;
-        let n = outline.len();
-        let edges: Vec<Segment> = (0..n)
-            .map(|i| Segment {
-                a: outline[i],
-                b: outline[(i + 1) % n],
-            })
-            .collect();
-        let reach = 0.5 * dx;
-        let mut sites: Vec<(Real, Vec2)> = Vec::new();
-        for j in 0..rows {
-            let y = lo.y + (j as Real + 0.5) * dx;
-            // Only edges within half a spacing of the row count: a site
-            // farther than that from every wall is as good as any.
-            let near: Vec<&Segment> = edges
-                .iter()
-                .filter(|s| s.a.y.min(s.b.y) < y + reach && s.a.y.max(s.b.y) > y - reach)
-                .collect();
-            for (x0, x1) in row_intervals(outline, y) {
-                let mut i = ((x0 - lo.x) / dx - 0.5).ceil().max(0.0) as usize;
-                loop {
-                    let p = Vec2::new(lo.x + (i as Real + 0.5) * dx, y);
-                    if p.x > x1 {
-                        break;
-                    }
-                    let d = near
-                        .iter()
-                        .map(|s| (p - s.closest_point(p)).length())
-                        .fold(reach, Real::min);
-                    if d >= 0.25 * dx {
-                        sites.push((d, p));
-                    }
-                    i += 1;
-                }
-            }
-        }
-        let want = (area_below(outline, top) / (dx * dx)).round() as usize;
-        if want < sites.len() {
-            // Stable: equal distances keep lattice order.
-            sites.sort_by(|a, b| b.0.total_cmp(&a.0));
-            sites.truncate(want);
-            sites.sort_by(|a, b| {
-                (a.1.y, a.1.x)
-                    .partial_cmp(&(b.1.y, b.1.x))
-                    .unwrap_or(core::cmp::Ordering::Equal)
-            });
-        }
-        sites.into_iter().map(|(_, p)| p).collect()
+        lattice_below(outline, (lo.y + self.level).min(hi.y), dx)
     }
 
     /// Checks the fill against the scene (`field` names it): a closed
@@ -133,27 +175,13 @@ impl FillDef {
             "m (the container's height)",
         )?;
         let dx = scene.fluid.spacing;
-        let rows = (self.level / dx).ceil() as f64;
-        let cells = ((hi.x - lo.x) / dx).ceil() as f64 * rows;
-        if cells > super::MAX_PARTICLES as f64 {
-            return Err(err(
-                format!("{field}.level"),
-                format!(
-                    "would make up to {cells:.0} particles, more than {}",
-                    super::MAX_PARTICLES
-                ),
-            ));
-        }
-        // Each row crosses every edge: bounded work (a fraction of a second).
-        if rows * outline.len() as f64 > 5e7 {
-            return Err(err(
-                format!("{field}.level"),
-                format!(
-                    "{rows:.0} rows of particles across a {}-vertex outline: too much to lay out",
-                    outline.len()
-                ),
-            ));
-        }
+        check_lattice_size(
+            &format!("{field}.level"),
+            outline.len(),
+            hi.x - lo.x,
+            self.level,
+            dx,
+        )?;
         let sites = self.lattice(&outline, dx).len();
         if sites == 0 {
             return Err(err(

@@ -7,12 +7,14 @@
 
 pub mod body;
 pub mod fill;
+pub mod polygon;
 pub mod shape;
 
 use crate::geometry::outline_segments;
 use crate::kernel::KernelKind;
 use crate::math::{Portable, Real, Vec2};
 pub use body::{BodyDef, BodyShapeDef};
+pub use polygon::PolygonBlockDef;
 
 #[cfg(feature = "serde")]
 use serde::{Deserialize, Serialize};
@@ -791,6 +793,12 @@ pub struct SceneDef {
     /// blocks would need a staircase. Default none; at most 64, none over
     /// a block or another fill.
     pub fills: Vec<fill::FillDef>,
+    /// Blocks of any polygonal outline (`polygon::PolygonBlockDef`): a
+    /// sloped or curved surface at the start, a pool of any shape. Default
+    /// none; at most 64, none over a block, a fill or another polygon
+    /// block.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Vec::is_empty"))]
+    pub polygon_blocks: Vec<PolygonBlockDef>,
     /// Timed events (`EventDef`): explosions at given times. Default none;
     /// at most 1024.
     pub events: Vec<EventDef>,
@@ -816,6 +824,7 @@ impl Default for SceneDef {
             bodies: Vec::new(),
             max_particles: None,
             fills: Vec::new(),
+            polygon_blocks: Vec::new(),
             events: Vec::new(),
             gauges: Vec::new(),
         }
@@ -846,6 +855,8 @@ pub const MAX_GAUGES: usize = 256;
 pub const MAX_FILLS: usize = 64;
 /// See [`MAX_CONTAINERS`].
 pub const MAX_EVENTS: usize = 1024;
+/// See [`MAX_CONTAINERS`].
+pub const MAX_POLYGON_BLOCKS: usize = 64;
 
 /// An explosion: a radial impulse `impulse` N·s per metre of depth, shared
 /// by the particles within `radius` m of `position` (world m) with weights
@@ -963,9 +974,19 @@ impl BlockDef {
 }
 
 impl SceneDef {
-    /// Particles the blocks and fills create.
+    /// Particles the blocks, fills and polygon blocks create.
     pub fn initial_particles(&self) -> u64 {
-        self.block_particles() + self.fill_sites().len() as u64
+        self.block_particles() + self.fill_sites().len() as u64 + self.polygon_sites().len() as u64
+    }
+
+    /// The particles of the polygon blocks (at valid ones: call after
+    /// [`SceneDef::validate`]), m.
+    pub fn polygon_sites(&self) -> Vec<Vec2> {
+        let dx = self.fluid.spacing;
+        self.polygon_blocks
+            .iter()
+            .flat_map(|b| b.lattice(dx))
+            .collect()
     }
 
     /// Particles the blocks create (counted, not laid out).
@@ -1151,6 +1172,18 @@ impl SceneDef {
                 ));
             }
         }
+        check_count(
+            "polygon_blocks",
+            self.polygon_blocks.len(),
+            MAX_POLYGON_BLOCKS,
+            "polygon blocks",
+        )?;
+        for (k, b) in self.polygon_blocks.iter().enumerate() {
+            let field = format!("polygon_blocks[{k}]");
+            let sites = b.validate(&field, self, MAX_PARTICLES as u64 - n)?;
+            polygon::check_overlaps(self, k, &sites, f.spacing)?;
+            n += sites.len() as u64;
+        }
         // Overlapping blocks would put particles on the same lattice sites
         // (ten copies of the dam-break block started with 8.4e6 J/m of
         // kinetic energy in the first frame, against 4.9).
@@ -1224,7 +1257,7 @@ impl SceneDef {
             if (m as u64) < n {
                 return Err(err(
                     "max_particles",
-                    format!("{m} is less than the {n} particles of the blocks and fills"),
+                    format!("{m} is less than the {n} particles of the blocks, fills and polygon blocks"),
                 ));
             }
         }
