@@ -72,6 +72,14 @@ fn seeds() -> Vec<Value> {
             "fills": [{"container": 0, "level": 0.15}],
             "gauges": [0.0, 0.1]
         }),
+        json!({
+            "fluid": {"spacing": 0.02},
+            "solver": {"method": "dfsph"},
+            "containers": [{"outline": [[0, 0], [0.4, 0], [0.4, 0.4], [0, 0.4]]}],
+            "blocks": [{"min": [0.3, 0], "max": [0.4, 0.06]}],
+            "polygon_blocks": [{"vertices": [[0, 0], [0.3, 0], [0.3, 0.1], [0, 0.16]]},
+                               {"vertices": [[0.3, 0.06], [0.4, 0.06], [0.4, 0.1], [0.3, 0.1]]}]
+        }),
     ]
 }
 
