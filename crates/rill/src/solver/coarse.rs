@@ -47,6 +47,20 @@ use crate::math::{Real, Vec2};
 /// particles per cell.
 pub const COARSE_CELL: Real = 2.0;
 
+/// ⌊x⌋ of a grid coordinate (|x| < 2³¹; NaN gives 0, which indexes as
+/// `NaN as isize` does). `f32::floor` is a call into libm on x86-64
+/// without SSE4.1, which has no rounding instruction; WebAssembly has
+/// `f32.floor`.
+#[inline(always)]
+fn floor(x: Real) -> Real {
+    let t = x as i32 as Real;
+    if t > x {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
 /// Most conjugate-gradient iterations per projection.
 const MAX_ITERATIONS: u32 = 400;
 
@@ -128,7 +142,7 @@ impl Lattice {
     /// Adds `val` with bilinear weights at lattice coordinates (gx, gy)
     /// into `a`, and the weights into `w`.
     fn splat(&self, w: &mut [f64], a: &mut [f64], gx: Real, gy: Real, val: Real) {
-        let (fx, fy) = (gx.floor(), gy.floor());
+        let (fx, fy) = (floor(gx), floor(gy));
         let (i, j) = (fx as isize, fy as isize);
         for (di, dj, wt) in bilinear((gx - fx) as f64, (gy - fy) as f64) {
             if let Some(k) = self.at(i + di, j + dj) {
@@ -140,7 +154,7 @@ impl Lattice {
     /// `a` interpolated bilinearly at (gx, gy) over the nodes where `valid`
     /// (the weights renormalised; 0 with none).
     fn sample(&self, a: &[f64], valid: &[bool], gx: Real, gy: Real) -> f64 {
-        let (fx, fy) = (gx.floor(), gy.floor());
+        let (fx, fy) = (floor(gx), floor(gy));
         let (i, j) = (fx as isize, fy as isize);
         let (mut s, mut w) = (0.0, 0.0);
         for (di, dj, wt) in bilinear((gx - fx) as f64, (gy - fy) as f64) {
@@ -255,10 +269,7 @@ impl CoarseProjection {
         // The liquid's box, in the domain's cell lattice, two cells wider.
         let (mut lo, mut hi) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
         for p in x {
-            let (gx, gy) = (
-                ((p.x - origin.x) * inv).floor(),
-                ((p.y - origin.y) * inv).floor(),
-            );
+            let (gx, gy) = (floor((p.x - origin.x) * inv), floor((p.y - origin.y) * inv));
             if gx.is_finite() && gy.is_finite() {
                 lo = (lo.0.min(gx as i64), lo.1.min(gy as i64));
                 hi = (hi.0.max(gx as i64), hi.1.max(gy as i64));
@@ -278,7 +289,7 @@ impl CoarseProjection {
         // The cell at local coordinates (none outside, or at NaN).
         let cell_at = |(gx, gy): (Real, Real)| {
             if gx.is_finite() && gy.is_finite() {
-                cells.at(gx.floor() as isize, gy.floor() as isize)
+                cells.at(floor(gx) as isize, floor(gy) as isize)
             } else {
                 None
             }
@@ -369,8 +380,8 @@ impl CoarseProjection {
                 if !(fx.is_finite() && fy.is_finite()) {
                     continue;
                 }
-                let (a0, a1) = ((fx - radius).floor().max(0.0), (fx + radius).floor());
-                let (b0, b1) = ((fy - radius).floor().max(0.0), (fy + radius).floor());
+                let (a0, a1) = (floor(fx - radius).max(0.0), floor(fx + radius));
+                let (b0, b1) = (floor(fy - radius).max(0.0), floor(fy + radius));
                 if a1 < 0.0 || b1 < 0.0 {
                     continue;
                 }
@@ -916,6 +927,23 @@ fn conjugate_gradients(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The written-out floor is `f32::floor` over grid coordinates:
+    /// integers, fractions either side of them and tiny negatives.
+    #[test]
+    fn floor_is_the_standard_floor() {
+        let mut xs = vec![
+            0.0, -0.0, -1e-7, 1e-7, -0.5, 0.5, -1.0, 1.0, 4095.999, -4095.999,
+        ];
+        for k in -5000..5000 {
+            let b = k as Real * 0.37;
+            xs.extend([b, b - 1e-3, b + 1e-3, k as Real, k as Real - 1e-4]);
+        }
+        for x in xs {
+            assert_eq!(floor(x), x.floor(), "floor({x})");
+        }
+        assert_eq!(floor(Real::NAN), 0.0);
+    }
 
     /// Rest density for every particle of `x`, kg/m².
     fn rest(x: &[Vec2]) -> Vec<Real> {
