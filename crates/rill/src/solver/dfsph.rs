@@ -221,30 +221,17 @@ impl Dfsph {
             for (o, s) in out.iter_mut().enumerate() {
                 let i = first + o;
                 let rate = density_rate(nb, v, m, bv, psi, i);
-                let r = match which {
-                    Solve::Density => rho[i] + dt * rate - rho0,
-                    Solve::Divergence => {
-                        // SAFETY: each particle is in one chunk.
-                        unsafe { keep.write(i, rate) };
-                        rate.max(0.0)
-                    }
-                };
+                if matches!(which, Solve::Divergence) {
+                    // SAFETY: each particle is in one chunk.
+                    unsafe { keep.write(i, rate) };
+                }
+                let r = which.residual(rho[i], rate, dt, rho0);
                 err += r.max(0.0) as f64;
                 *s = update(i, r) / rho[i];
             }
             err
         });
         sum / n.max(1) as f64
-    }
-
-    /// The residual rᵢ of `residual_pass` from the kept rate Dρᵢ/Dt
-    /// (`rate`) instead of a pass over the lists.
-    fn kept_residual(&self, sim: &StepContext, dt: Real, which: Solve, i: usize) -> Real {
-        let rate = self.rate[i];
-        match which {
-            Solve::Density => sim.fluid.rho[i] + dt * rate - sim.params.rest_density,
-            Solve::Divergence => rate.max(0.0),
-        }
     }
 
     /// One of the two solves (Bender & Koschier 2017, Algorithms 2 and 3),
@@ -261,7 +248,8 @@ impl Dfsph {
     /// predicted to compress, for the density solve for all but those at a
     /// free surface (see [`FREE_SURFACE_DEFICIT`]).
     ///
-    /// Which particles those are is read from the kept rates (`rate`), not
+    /// Which particles those are is read from the kept rates (`rate`, through
+    /// `Solve::residual` as the passes do), not
     /// from a pass of its own as in SPlisHSPlasH. For the divergence solve
     /// they are the neighbour build's, at the same positions and
     /// velocities, so the test is the same. For the density solve they are
@@ -297,19 +285,15 @@ impl Dfsph {
         // Warm start: κ is set to the kept part of the last substep's, as
         // an update from 0 that the first application commits.
         {
-            let (k, rho) = (&kappa, &sim.fluid.rho);
-            let mut stiffness = core::mem::take(&mut self.stiffness);
-            stiffness.resize(sim.len(), 0.0);
-            let this = &*self;
-            par::map(&mut stiffness, |i| {
-                let warm = if this.kept_residual(sim, dt, which, i) > keep_above {
+            let (k, rho, rate) = (&kappa, &sim.fluid.rho, &self.rate);
+            par::map(&mut self.stiffness, |i| {
+                let warm = if which.residual(rho[i], rate[i], dt, rho0) > keep_above {
                     WARM_START * k[i]
                 } else {
                     0.0
                 };
                 warm / rho[i]
             });
-            self.stiffness = stiffness;
         }
         kappa.iter_mut().for_each(|k| *k = 0.0);
         self.wall_stiffness(sim, matches!(which, Solve::Density));
@@ -348,6 +332,20 @@ impl Dfsph {
 enum Solve {
     Density,
     Divergence,
+}
+
+impl Solve {
+    /// A particle's residual rᵢ from its density `rho` and density rate
+    /// `rate`: the predicted density error ρᵢ + dt·Dρᵢ/Dt − ρ₀ (density
+    /// solve, signed) or the compression rate max(Dρᵢ/Dt, 0) (divergence
+    /// solve).
+    #[inline(always)]
+    fn residual(self, rho: Real, rate: Real, dt: Real, rho0: Real) -> Real {
+        match self {
+            Solve::Density => rho + dt * rate - rho0,
+            Solve::Divergence => rate.max(0.0),
+        }
+    }
 }
 
 impl PressureSolver for Dfsph {
