@@ -32,6 +32,15 @@ impl Segment {
     }
 }
 
+/// The edges of the closed polygon `v`, in order, the last one back to the
+/// first vertex.
+pub fn closed_edges(v: &[Vec2]) -> impl Iterator<Item = Segment> + '_ {
+    (0..v.len()).map(move |i| Segment {
+        a: v[i],
+        b: v[(i + 1) % v.len()],
+    })
+}
+
 /// Parameter `t ∈ [0, 1]` along `p0 → p1` where it meets segment `s`, if it does.
 pub fn path_hits_segment(p0: Vec2, p1: Vec2, s: &Segment) -> Option<Real> {
     let r = p1 - p0;

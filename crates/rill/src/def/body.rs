@@ -2,7 +2,7 @@
 //! defaults and ranges, checked by [`BodyDef::validate`].
 
 use super::{check_range, err, DefError};
-use crate::geometry::{outline_segments, signed_area};
+use crate::geometry::signed_area;
 use crate::math::{Portable, Real, Vec2};
 
 #[cfg(feature = "serde")]
@@ -209,19 +209,7 @@ impl BodyDef {
             }
             BodyShapeDef::Polygon { vertices } => {
                 let f = format!("{field}.shape.polygon.vertices");
-                if !(3..=64).contains(&vertices.len()) {
-                    return Err(err(
-                        &f,
-                        format!("needs 3 to 64 vertices, got {}", vertices.len()),
-                    ));
-                }
-                for (k, p) in vertices.iter().enumerate() {
-                    for (a, &c) in p.iter().enumerate() {
-                        check_range(&format!("{f}[{k}][{a}]"), c, -100.0, 100.0, "m")?;
-                    }
-                }
-                let v: Vec<Vec2> = vertices.iter().map(|p| Vec2::new(p[0], p[1])).collect();
-                outline_segments(&v, true).map_err(|e| err(&f, e.to_string()))?;
+                let v = super::check_polygon(&f, vertices, 64, 100.0)?;
                 let (w, what) = if is_convex(&v) {
                     (min_width(&v), "across at its narrowest")
                 } else {

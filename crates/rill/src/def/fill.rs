@@ -3,7 +3,7 @@
 //! rectangular blocks would need a staircase of them.
 
 use super::{check_range, err, DefError, SceneDef};
-use crate::geometry::{area_below, bounds, Segment};
+use crate::geometry::{area_below, bounds, closed_edges, Segment};
 use crate::math::{Real, Vec2};
 #[cfg(feature = "serde")]
 use serde::{Deserialize, Serialize};
@@ -44,13 +44,7 @@ fn row_intervals(v: &[Vec2], y: Real) -> Vec<(Real, Real)> {
 pub(super) fn lattice_below(outline: &[Vec2], top: Real, dx: Real) -> Vec<Vec2> {
     let (lo, _) = bounds(outline.iter().copied());
     let rows = ((top - lo.y) / dx + 1e-3).floor().max(0.0) as usize;
-    let n = outline.len();
-    let edges: Vec<Segment> = (0..n)
-        .map(|i| Segment {
-            a: outline[i],
-            b: outline[(i + 1) % n],
-        })
-        .collect();
+    let edges: Vec<Segment> = closed_edges(outline).collect();
     let reach = 0.5 * dx;
     let mut sites: Vec<(Real, Vec2)> = Vec::new();
     for j in 0..rows {

@@ -906,6 +906,32 @@ fn boxes_overlap(a: ([Real; 2], [Real; 2]), b: ([Real; 2], [Real; 2]), tol: Real
     (0..2).all(|k| a.0[k] < b.1[k] - tol && b.0[k] < a.1[k] - tol)
 }
 
+/// Checks a closed outline written as `[x, y]` pairs (`field` names the
+/// list): 3 to `max` vertices, each coordinate finite and within ±`limit`
+/// m, no edge crossing another. Returns it as points. Polygon blocks and
+/// polygonal bodies are both checked here.
+pub(crate) fn check_polygon(
+    field: &str,
+    vertices: &[[Real; 2]],
+    max: usize,
+    limit: Real,
+) -> Result<Vec<Vec2>, DefError> {
+    if !(3..=max).contains(&vertices.len()) {
+        return Err(err(
+            field,
+            format!("needs 3 to {max} vertices, got {}", vertices.len()),
+        ));
+    }
+    for (k, p) in vertices.iter().enumerate() {
+        for (a, &c) in p.iter().enumerate() {
+            check_range(&format!("{field}[{k}][{a}]"), c, -limit, limit, "m")?;
+        }
+    }
+    let v: Vec<Vec2> = vertices.iter().map(|p| Vec2::new(p[0], p[1])).collect();
+    outline_segments(&v, true).map_err(|e| err(field, e.to_string()))?;
+    Ok(v)
+}
+
 /// Refuses a list longer than `max`, before anything proportional to it runs.
 fn check_count(field: &str, n: usize, max: usize, what: &str) -> Result<(), DefError> {
     if n > max {

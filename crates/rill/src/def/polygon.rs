@@ -3,8 +3,8 @@
 //! start (a sloshing tank released from a tilted surface) or a pool of any
 //! shape, where rectangular blocks would need a staircase of them.
 
-use super::{check_range, err, fill, DefError, SceneDef, MAX_OUTLINE_VERTICES};
-use crate::geometry::{bounds, outline_segments, point_in_polygon, Segment};
+use super::{check_polygon, err, fill, DefError, SceneDef, MAX_OUTLINE_VERTICES};
+use crate::geometry::{bounds, closed_edges, point_in_polygon};
 use crate::math::{Real, Vec2};
 #[cfg(feature = "serde")]
 use serde::{Deserialize, Serialize};
@@ -55,20 +55,13 @@ impl PolygonBlockDef {
         scene: &SceneDef,
         room: u64,
     ) -> Result<Vec<Vec2>, DefError> {
-        let n = self.vertices.len();
-        if !(3..=MAX_OUTLINE_VERTICES).contains(&n) {
-            return Err(err(
-                format!("{field}.vertices"),
-                format!("has {n} vertices; a polygon block needs 3 to {MAX_OUTLINE_VERTICES}"),
-            ));
-        }
-        for (k, v) in self.vertices.iter().enumerate() {
-            for (a, &c) in v.iter().enumerate() {
-                check_range(&format!("{field}.vertices[{k}][{a}]"), c, -1e4, 1e4, "m")?;
-            }
-        }
-        let v = self.outline();
-        outline_segments(&v, true).map_err(|e| err(format!("{field}.vertices"), e.to_string()))?;
+        let v = check_polygon(
+            &format!("{field}.vertices"),
+            &self.vertices,
+            MAX_OUTLINE_VERTICES,
+            1e4,
+        )?;
+        let n = v.len();
         let dx = scene.fluid.spacing;
         let (lo, hi) = bounds(v.iter().copied());
         fill::check_lattice_size(
@@ -130,13 +123,7 @@ pub(super) fn check_overlaps(
     // its edges (a shared vertex or edge is not an overlap).
     let well_inside = |p: Vec2, v: &[Vec2]| {
         point_in_polygon(p, v)
-            && (0..v.len()).all(|e| {
-                let s = Segment {
-                    a: v[e],
-                    b: v[(e + 1) % v.len()],
-                };
-                (p - s.closest_point(p)).length() > 1e-3 * dx
-            })
+            && closed_edges(v).all(|s| (p - s.closest_point(p)).length() > 1e-3 * dx)
     };
     let mut work = 0.0;
     let mut charge = |units: f64| {
