@@ -37,6 +37,14 @@ pub struct Boundary {
     /// Pressure extrapolated from the fluid (Adami et al. 2012), Pa (WCSPH;
     /// see `solver::extrapolate_to_walls`).
     pub p: Vec<Real>,
+    /// Velocities the viscous term sees, m/s: for wall particles with fluid
+    /// near them, Adami et al. (2012)'s no-slip extrapolation 2·v − ṽ (ṽ
+    /// the fluid's Shepard-interpolated velocity there); else `v`. Written
+    /// each substep before the forces (`viscosity::Viscosity::prepare`).
+    pub v_no_slip: Vec<Vec2>,
+    /// Sliding velocity in the owning container's local frame, m/s (zero
+    /// but on sliding walls, `def::SlidingWallDef`).
+    pub slide: Vec<Vec2>,
     /// Position in the owning container's local frame (scale 1), m.
     pub local: Vec<Vec2>,
     /// Ψ_b at the scale the boundary was sampled at.
@@ -127,6 +135,8 @@ impl Boundary {
             v: Vec::new(),
             psi: Vec::new(),
             p: Vec::new(),
+            v_no_slip: Vec::new(),
+            slide: Vec::new(),
             local: Vec::new(),
             psi0: Vec::new(),
             owner: Vec::new(),
@@ -144,12 +154,14 @@ impl Boundary {
             let (pts, psi) = sample_outline(&outline, o, dx, rest_density, kernel, support);
             for (p, ps) in pts.into_iter().zip(psi) {
                 let l = p / s;
+                let slide = c.slide_at(l);
                 b.local.push(l);
+                b.slide.push(slide);
                 b.psi0.push(ps);
                 b.psi.push(ps);
                 b.owner.push(ci as u16);
                 b.x.push(c.pose.apply(l));
-                b.v.push(c.rate.velocity_at(&c.pose, c.pose.apply(l)));
+                b.v.push(c.wall_velocity(l, slide));
             }
         }
         b.p = vec![0.0; b.x.len()];
@@ -164,6 +176,7 @@ impl Boundary {
         permute(&mut self.x, &mut self.scratch_v, order);
         permute(&mut self.v, &mut self.scratch_v, order);
         permute(&mut self.local, &mut self.scratch_v, order);
+        permute(&mut self.slide, &mut self.scratch_v, order);
         permute(&mut self.psi, &mut self.scratch_r, order);
         permute(&mut self.psi0, &mut self.scratch_r, order);
         permute(&mut self.p, &mut self.scratch_r, order);
@@ -182,7 +195,7 @@ impl Boundary {
             let c = &containers[ci];
             let x = c.pose.apply(self.local[b]);
             self.x[b] = x;
-            self.v[b] = c.rate.velocity_at(&c.pose, x);
+            self.v[b] = c.wall_velocity(self.local[b], self.slide[b]);
             let r = c.pose.scale / c.sampled_scale;
             self.psi[b] = self.psi0[b] * r * r;
         }
@@ -207,7 +220,12 @@ impl Boundary {
         self.x.is_empty()
     }
     pub fn bytes(&self) -> usize {
-        (self.x.capacity() + self.v.capacity() + self.local.capacity() + self.scratch_v.capacity())
+        (self.x.capacity()
+            + self.v.capacity()
+            + self.v_no_slip.capacity()
+            + self.slide.capacity()
+            + self.local.capacity()
+            + self.scratch_v.capacity())
             * 8
             + (self.psi.capacity()
                 + self.psi0.capacity()

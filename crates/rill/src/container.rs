@@ -36,6 +36,9 @@ pub struct Container {
     pub outlets: Vec<OutletDef>,
     /// Pressure probes, local, m.
     pub probes: Vec<Vec2>,
+    /// Sliding walls: local segments (scale 1) and their velocities along
+    /// themselves in the local frame, m/s.
+    pub slides: Vec<(Segment, Vec2)>,
     pub pose: Pose,
     pub target: Pose,
     pub rate: PoseRate,
@@ -65,6 +68,7 @@ impl Container {
             openings: Vec::new(),
             outlets: def.all_outlets(),
             probes: def.probes.iter().map(|p| Vec2::new(p[0], p[1])).collect(),
+            slides: def.sliding_segments(),
             pose,
             target: pose,
             rate: PoseRate::default(),
@@ -112,6 +116,39 @@ impl Container {
             return 0.0;
         }
         (self.rate.omega.abs() * self.pose.scale + self.rate.scale_rate.abs()) * self.radius()
+    }
+
+    /// The sliding velocity (local frame, m/s) of a boundary particle at
+    /// the local point `l` (scale 1): that of the sliding edge nearest to
+    /// it if no other edge is nearer (a corner particle goes with the
+    /// sliding edge), else zero.
+    pub fn slide_at(&self, l: Vec2) -> Vec2 {
+        if self.slides.is_empty() {
+            return Vec2::ZERO;
+        }
+        let d = |s: &Segment| (l - s.closest_point(l)).length();
+        let nearest = self.edges.iter().map(d).fold(Real::INFINITY, Real::min);
+        // The slides are the outline's own edges: the same distances up to
+        // the edges' orientation (reversed for clockwise outlines).
+        let tol = 1e-6 * (1.0 + nearest);
+        self.slides
+            .iter()
+            .find(|(s, _)| d(s) <= nearest + tol)
+            .map(|(_, v)| *v)
+            .unwrap_or(Vec2::ZERO)
+    }
+
+    /// Velocity of a wall particle at the local point `l` (scale 1) with
+    /// sliding velocity `slide` (local frame), m/s: the container's motion
+    /// there plus the slide, turned with the container (a slide's speed
+    /// does not scale).
+    pub fn wall_velocity(&self, l: Vec2, slide: Vec2) -> Vec2 {
+        let f = self.pose.frame();
+        let moving = self.rate.velocity_at(&self.pose, f.apply(l));
+        if slide == Vec2::ZERO {
+            return moving;
+        }
+        moving + f.apply_vector(slide) / self.pose.scale
     }
 
     /// World vertices at the current pose.

@@ -36,7 +36,7 @@ pub use def::fill::FillDef;
 pub use def::polygon::PolygonBlockDef;
 pub use def::{
     BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, EventDef, ExplosionDef,
-    FluidDef, OutletDef, SceneDef, ShapeDef, SolverDef, SolverMethod,
+    FluidDef, OutletDef, SceneDef, ShapeDef, SlidingWallDef, SolverDef, SolverMethod, WindDef,
 };
 pub use kernel::KernelKind;
 pub use math::{Real, Vec2};

@@ -22,6 +22,10 @@ pub struct Params {
     pub viscosity: Real,
     /// Monaghan artificial viscosity α between liquid particles.
     pub artificial_viscosity: Real,
+    /// The wind's velocity U, m/s (`def::WindDef`).
+    pub wind_velocity: Vec2,
+    /// ρ_air·C_D of the wind stress, kg/m³ (zero: no wind).
+    pub wind_stress_coefficient: Real,
     /// Monaghan artificial viscosity α between liquid and wall particles.
     pub wall_artificial_viscosity: Real,
     /// Numerical sound speed c₀, m/s.
@@ -160,6 +164,14 @@ impl Params {
             h: 0.5 * support,
             viscosity: f.viscosity,
             artificial_viscosity: f.artificial_viscosity,
+            wind_velocity: def
+                .wind
+                .as_ref()
+                .map_or(Vec2::ZERO, |w| Vec2::new(w.velocity[0], w.velocity[1])),
+            wind_stress_coefficient: def
+                .wind
+                .as_ref()
+                .map_or(0.0, |w| w.air_density * w.drag_coefficient),
             wall_artificial_viscosity: f.wall_artificial_viscosity,
             sound_speed,
             reference_speed: v_ref,

@@ -12,7 +12,8 @@
 //! ```text
 //!  neighbours    only when stale (particles added or removed since; for
 //!                PBF not when particles were only appended)
-//!  1 forces      a = g + non-pressure accelerations; reaction on bodies
+//!  1 forces      no-slip wall velocities (Adami 2012); a = g + non-pressure
+//!                accelerations; reaction on bodies
 //!  2 pressure    solver.explicit_pressure        (WCSPH: a −= ∇p/ρ)
 //!  3 time step   CFL, viscous and force limits   (solver's velocity limit)
 //!  4 predict     v* = v + dt·a; bodies likewise
@@ -156,10 +157,13 @@ fn non_pressure_accelerations(sim: &mut Sim, forces: &[Box<dyn NonPressureForce>
     let mut bodies = core::mem::take(&mut sim.bodies);
     {
         let mut none = NoCoupling;
-        let ctx = StepContext {
+        let mut ctx = StepContext {
             coupling: &mut none,
             ..sim.context()
         };
+        for f in forces {
+            f.prepare(&mut ctx);
+        }
         for f in forces {
             f.accumulate(&ctx, &mut acc);
         }

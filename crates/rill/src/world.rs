@@ -220,7 +220,7 @@ impl World {
             added: 0,
             flow_log: std::collections::VecDeque::with_capacity(64),
             clock,
-            forces: vec![Box::new(Viscosity)],
+            forces: vec![Box::new(Viscosity), Box::new(crate::force::wind::Wind)],
         })
     }
 
@@ -323,6 +323,19 @@ impl World {
         def.validate()?;
         self.def = def;
         self.sim.params.viscosity = mu;
+        Ok(())
+    }
+
+    /// The wind over the liquid (`None`: calm); see [`crate::def::WindDef`]
+    /// for units and ranges. Refused, changing nothing, if out of range.
+    pub fn set_wind(&mut self, wind: Option<crate::def::WindDef>) -> Result<(), DefError> {
+        let mut def = self.def.clone();
+        def.wind = wind;
+        def.validate()?;
+        let p = Params::from_def(&def);
+        self.sim.params.wind_velocity = p.wind_velocity;
+        self.sim.params.wind_stress_coefficient = p.wind_stress_coefficient;
+        self.def = def;
         Ok(())
     }
 

@@ -483,6 +483,7 @@ impl Bodies {
             b.psi0.push(psi);
             b.p.push(0.0);
             b.local.push(*l);
+            b.slide.push(Vec2::ZERO);
             b.owner.push(BODY_OWNER | k as u16);
         }
     }

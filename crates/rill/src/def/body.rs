@@ -232,22 +232,14 @@ impl BodyDef {
             20_000.0,
             "kg/m³",
         )?;
-        for a in 0..2 {
-            check_range(
-                &format!("{field}.position[{a}]"),
-                self.position[a],
-                -1e4,
-                1e4,
-                "m",
-            )?;
-            check_range(
-                &format!("{field}.velocity[{a}]"),
-                self.velocity[a],
-                -100.0,
-                100.0,
-                "m/s",
-            )?;
-        }
+        super::check_components(&format!("{field}.position"), self.position, -1e4, 1e4, "m")?;
+        super::check_components(
+            &format!("{field}.velocity"),
+            self.velocity,
+            -100.0,
+            100.0,
+            "m/s",
+        )?;
         check_range(
             &format!("{field}.angle_deg"),
             self.angle_deg,

@@ -328,6 +328,26 @@ pub struct OutletDef {
     pub open: bool,
 }
 
+/// A wall that slides along itself at a prescribed speed without moving
+/// (a conveyor belt, the lid of a driven cavity, the moving plate of
+/// Couette flow): its boundary particles carry the velocity, the outline
+/// stays where it is.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct SlidingWallDef {
+    /// Which edge of the container's `outline`: edge k runs from vertex k
+    /// to vertex k + 1 (the last of a closed outline back to vertex 0).
+    pub edge: usize,
+    /// Speed along the edge, m/s, positive from vertex k towards vertex
+    /// k + 1 (in the container's frame: it turns with the tilt); range
+    /// [−50, 50].
+    pub speed: Real,
+}
+
+/// Fastest sliding wall, m/s ([`SlidingWallDef::speed`]).
+pub const MAX_SLIDING_SPEED: Real = 50.0;
+
 /// A container: a preset `shape` or an `outline` polygon, in its local
 /// frame, placed at `position`, tilted and scaled. Closed outlines hold the
 /// fluid inside; open ones keep it on the left of travel from the first
@@ -376,6 +396,13 @@ pub struct ContainerDef {
         serde(default, skip_serializing_if = "Vec::is_empty")
     )]
     pub probes: Vec<[Real; 2]>,
+    /// Edges of the `outline` that slide along themselves (containers given
+    /// by an outline only).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty")
+    )]
+    pub sliding_walls: Vec<SlidingWallDef>,
 }
 
 #[cfg(feature = "serde")]
@@ -403,6 +430,7 @@ impl Default for ContainerDef {
             tilt_rate_deg: 90.0,
             outlets: Vec::new(),
             probes: Vec::new(),
+            sliding_walls: Vec::new(),
         }
     }
 }
@@ -662,7 +690,64 @@ impl ContainerDef {
                 ));
             }
         }
+        self.validate_sliding_walls(field)
+    }
+
+    fn validate_sliding_walls(&self, field: &str) -> Result<(), DefError> {
+        if self.sliding_walls.is_empty() {
+            return Ok(());
+        }
+        if self.shape.is_some() {
+            return Err(err(
+                format!("{field}.sliding_walls"),
+                "needs a container given by an `outline` (edge k runs from outline vertex k to k + 1), not a preset `shape`",
+            ));
+        }
+        let n = self.outline.len();
+        let edges = if self.closed { n } else { n.saturating_sub(1) };
+        let mut seen = vec![false; edges];
+        for (k, w) in self.sliding_walls.iter().enumerate() {
+            let f = format!("{field}.sliding_walls[{k}]");
+            if w.edge >= edges {
+                return Err(err(
+                    format!("{f}.edge"),
+                    format!(
+                        "is {}, but the outline has {edges} edges (0 to {})",
+                        w.edge,
+                        edges.saturating_sub(1)
+                    ),
+                ));
+            }
+            if core::mem::replace(&mut seen[w.edge], true) {
+                return Err(err(
+                    format!("{f}.edge"),
+                    format!("edge {} slides twice", w.edge),
+                ));
+            }
+            check_range(
+                &format!("{f}.speed"),
+                w.speed,
+                -MAX_SLIDING_SPEED,
+                MAX_SLIDING_SPEED,
+                "m/s",
+            )?;
+        }
         Ok(())
+    }
+
+    /// The sliding walls as local segments (in the outline's own vertex
+    /// order) with their velocities along them, m/s.
+    pub fn sliding_segments(&self) -> Vec<(crate::geometry::Segment, Vec2)> {
+        let v = self.vertices_local();
+        self.sliding_walls
+            .iter()
+            .filter(|w| self.shape.is_none() && w.edge < v.len())
+            .map(|w| {
+                let (a, b) = (v[w.edge], v[(w.edge + 1) % v.len()]);
+                let t = (b - a) / (b - a).length();
+                (crate::geometry::Segment { a, b }, t * w.speed)
+            })
+            .collect()
     }
 }
 
@@ -806,6 +891,82 @@ pub struct SceneDef {
     /// measured (`measure::surface_height`; `rill run` writes a column for
     /// each). Default none; at most 256, each in [−10⁴, 10⁴] m.
     pub gauges: Vec<Real>,
+    /// Wind over the liquid's free surface. Default none.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub wind: Option<WindDef>,
+}
+
+/// Air moving over the liquid: a stress τ = ρ_air C_D |U − v|(U − v) on
+/// its free surface (the bulk aerodynamic formula for wind stress on
+/// water; e.g. Large & Pond 1981, J. Phys. Oceanogr. 11, whose C_D is
+/// about 1.2e-3 for 4–11 m/s at 10 m height), U the air's velocity and v
+/// the liquid's. See `force::wind`.
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct WindDef {
+    /// The air's velocity U, m/s; each component in [−100, 100].
+    pub velocity: [Real; 2],
+    /// Drag coefficient C_D; default 1.3e-3 (wind over water); range
+    /// [0, 10] (a game may want far more than the sea's).
+    #[cfg_attr(feature = "serde", serde(default = "default_wind_drag"))]
+    pub drag_coefficient: Real,
+    /// Air density ρ_air, kg/m³; default 1.2; range [0, 100].
+    #[cfg_attr(feature = "serde", serde(default = "default_air_density"))]
+    pub air_density: Real,
+}
+
+/// [`WindDef::drag_coefficient`]'s default.
+pub const DEFAULT_WIND_DRAG: Real = 1.3e-3;
+/// [`WindDef::air_density`]'s default, kg/m³.
+pub const DEFAULT_AIR_DENSITY: Real = 1.2;
+
+#[cfg(feature = "serde")]
+fn default_wind_drag() -> Real {
+    DEFAULT_WIND_DRAG
+}
+#[cfg(feature = "serde")]
+fn default_air_density() -> Real {
+    DEFAULT_AIR_DENSITY
+}
+
+impl WindDef {
+    /// A wind of velocity `velocity` m/s with the default drag and air.
+    pub fn new(velocity: [Real; 2]) -> Self {
+        WindDef {
+            velocity,
+            drag_coefficient: DEFAULT_WIND_DRAG,
+            air_density: DEFAULT_AIR_DENSITY,
+        }
+    }
+
+    /// Checks the ranges; `field` is its path (`wind`).
+    pub fn validate(&self, field: &str) -> Result<(), DefError> {
+        check_components(
+            &format!("{field}.velocity"),
+            self.velocity,
+            -100.0,
+            100.0,
+            "m/s",
+        )?;
+        check_range(
+            &format!("{field}.drag_coefficient"),
+            self.drag_coefficient,
+            0.0,
+            10.0,
+            "",
+        )?;
+        check_range(
+            &format!("{field}.air_density"),
+            self.air_density,
+            0.0,
+            100.0,
+            "kg/m³",
+        )
+    }
 }
 
 impl Default for SceneDef {
@@ -827,6 +988,7 @@ impl Default for SceneDef {
             polygon_blocks: Vec::new(),
             events: Vec::new(),
             gauges: Vec::new(),
+            wind: None,
         }
     }
 }
@@ -933,6 +1095,20 @@ pub(crate) fn check_polygon(
 }
 
 /// Refuses a list longer than `max`, before anything proportional to it runs.
+/// [`check_range`] on each component of a vector: `field[0]`, `field[1]`.
+pub(crate) fn check_components(
+    field: &str,
+    v: [Real; 2],
+    lo: Real,
+    hi: Real,
+    unit: &str,
+) -> Result<(), DefError> {
+    for (a, &c) in v.iter().enumerate() {
+        check_range(&format!("{field}[{a}]"), c, lo, hi, unit)?;
+    }
+    Ok(())
+}
+
 fn check_count(field: &str, n: usize, max: usize, what: &str) -> Result<(), DefError> {
     if n > max {
         return Err(err(field, format!("{n} {what}, at most {max}")));
@@ -1133,6 +1309,9 @@ impl SceneDef {
         check_count("gauges", self.gauges.len(), MAX_GAUGES, "gauges")?;
         for (k, &x) in self.gauges.iter().enumerate() {
             check_range(&format!("gauges[{k}]"), x, -1e4, 1e4, "m")?;
+        }
+        if let Some(w) = &self.wind {
+            w.validate("wind")?;
         }
         for (i, c) in self.containers.iter().enumerate() {
             c.validate(&format!("containers[{i}]"), f.spacing)?;

@@ -1,6 +1,16 @@
 //! Viscosity: the laminar (physical) viscosity of Morris et al. (1997) and
 //! the artificial viscosity of Monaghan (1992), in one pass over the
 //! neighbour lists (both read the same offsets, velocities and densities).
+//!
+//! Walls are no-slip for the laminar term by Adami, Hu & Adams (2012), "A
+//! generalized wall boundary condition for smoothed particle
+//! hydrodynamics", J. Comput. Phys. 231, eq. (22)–(23): a wall particle b
+//! enters with 2·v_b − ṽ_b, where ṽ_b = Σ_f v_f W_bf / Σ_f W_bf is the
+//! fluid's velocity interpolated at b. The fluid's velocity, mirrored
+//! through the wall's, vanishes relative to it at the wall line itself; a
+//! wall particle that enters with its own velocity puts the zero further
+//! out, inside the wall band, and the liquid slips. The artificial term
+//! keeps the wall's own velocity: it damps approach, not shear.
 
 pub mod monaghan1992;
 pub mod morris1997;
@@ -19,6 +29,28 @@ impl NonPressureForce for Viscosity {
         "morris1997+monaghan1992"
     }
 
+    /// `boundary.v_no_slip`: Adami's 2·v_b − ṽ_b for the wall particles
+    /// with fluid near them (from the wall lists' Shepard weights), the
+    /// wall's own velocity for the rest.
+    fn prepare(&self, sim: &mut StepContext) {
+        let bd = &mut *sim.boundary;
+        bd.v_no_slip.clear();
+        bd.v_no_slip.extend_from_slice(&bd.v);
+        let wall = &sim.nb.wall;
+        if sim.params.viscosity == 0.0 || wall.start.len() != bd.v.len() + 1 {
+            return;
+        }
+        let v = &sim.fluid.v;
+        for &b in &wall.wet {
+            let b = b as usize;
+            let mut interpolated = Vec2::ZERO;
+            for e in wall.range(b) {
+                interpolated += v[wall.fluid[e] as usize] * wall.weight[e];
+            }
+            bd.v_no_slip[b] = bd.v[b] * 2.0 - interpolated;
+        }
+    }
+
     fn accumulate(&self, sim: &StepContext, acc: &mut [Vec2]) {
         let p = &sim.params;
         if p.viscosity == 0.0 && p.artificial_viscosity == 0.0 && p.wall_artificial_viscosity == 0.0
@@ -27,6 +59,7 @@ impl NonPressureForce for Viscosity {
         }
         let (x, v, rho) = (&sim.fluid.x, &sim.fluid.v, &sim.fluid.rho);
         let (bx, bv, psi) = (&sim.boundary.x, &sim.boundary.v, &sim.boundary.psi);
+        let bw = &sim.boundary.v_no_slip;
         let m = F4::splat(sim.fluid.mass);
         let k = F4::splat(p.artificial_viscosity * p.sound_speed * p.h);
         let kw = F4::splat(p.wall_artificial_viscosity * p.sound_speed * p.h);
@@ -75,13 +108,14 @@ impl NonPressureForce for Viscosity {
                 let (gx, gy) = (load(&bl.gx, e), load(&bl.gy, e));
                 let (xbx, xby) = gather2(bx, b);
                 let (vbx, vby) = gather2(bv, b);
+                let (wbx, wby) = gather2(bw, b);
                 let ps = gather(psi, b);
                 let (dx, dy) = (xix - xbx, xiy - xby);
                 let (ux, uy) = (vix - vbx, viy - vby);
                 let r2e = dx * dx + dy * dy + eta2;
                 let c = ps / rho0 * (dx * gx + dy * gy) / r2e;
-                lx += ux * c;
-                ly += uy * c;
+                lx += (vix - wbx) * c;
+                ly += (viy - wby) * c;
                 let vd = (ux * dx + uy * dy).min(F4::ZERO);
                 let pi = kw * vd / (r2e * half * (rhoi + rho0));
                 ax += gx * (ps * pi);
@@ -104,6 +138,7 @@ impl NonPressureForce for Viscosity {
         let (rho0, psi) = (p.rest_density, bd.psi[b]);
         let mut a = Vec2::ZERO;
         if p.viscosity != 0.0 {
+            let u = v[i] - bd.v_no_slip[b];
             a += morris1997::pair(2.0 * p.viscosity, eta2, rho[i], psi, rho0, d, u, g);
         }
         if p.wall_artificial_viscosity != 0.0 {

@@ -4,8 +4,8 @@
 //!   aᵢ = Σⱼ mⱼ (μᵢ + μⱼ)/(ρᵢ ρⱼ) · (xᵢⱼ·∇ᵢWᵢⱼ)/(|xᵢⱼ|² + 0.01 h²) · vᵢⱼ
 //!
 //! a consistent SPH estimate of (1/ρ) ∇·(μ∇v) = ν∇²v in any dimension, with
-//! μ the dynamic viscosity in Pa·s. Walls are no-slip: boundary particles
-//! enter with their own velocity and density ρ₀ (mass Ψ_b).
+//! μ the dynamic viscosity in Pa·s. Boundary particles enter with density
+//! ρ₀ (mass Ψ_b) and their no-slip velocity (see [`super`]).
 //!
 //! The pass over the neighbour lists is fused with the artificial viscosity
 //! in [`super::Viscosity`]; this is the term of one pair.

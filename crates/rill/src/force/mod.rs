@@ -1,4 +1,7 @@
-//! Non-pressure forces: one trait, one module per published method.
+//! Non-pressure forces: one trait, one module per published method
+//! (viscosity has its own module, `viscosity`).
+
+pub mod wind;
 
 use crate::math::Vec2;
 use crate::sim::StepContext;
@@ -8,6 +11,9 @@ use crate::sim::StepContext;
 pub trait NonPressureForce: Send + Sync {
     /// The name used in scene files and reports.
     fn name(&self) -> &'static str;
+    /// Work before any force accumulates, with the step's state writable
+    /// (the viscosity's no-slip wall velocities). Default: none.
+    fn prepare(&self, _sim: &mut StepContext) {}
     /// `acc[i] += aᵢ` for every fluid particle, from the neighbour lists in
     /// `sim.nb` (valid for the current positions); `sim.acc` is not to be
     /// read (the accelerations being summed are `acc`).
