@@ -14,10 +14,11 @@ pub use crate::def::shape::{
     cut_outlets, preset_outlets, preset_outline, Frame, Pose, PoseRate, MAX_SCALE, MIN_SCALE,
     RESAMPLE_DRIFT, ROUND_SEGMENTS, SCALE_RATE,
 };
-use crate::def::{ContainerDef, DefError, OutletDef};
+use crate::def::{ContainerDef, DefError, MotionDef, OutletDef};
 use crate::geometry::{outline_segments, point_in_polygon, Segment};
 use crate::grid::Grid;
 use crate::guard::WallGuard;
+use crate::math::Portable;
 use crate::math::{Real, Vec2};
 
 /// A container's runtime state: its outline and walls in the local frame,
@@ -48,6 +49,79 @@ pub struct Container {
     pub sampled_scale: Real,
     /// The wall guard, in the local frame (scale 1).
     pub guard: WallGuard,
+    /// Its motion over time, if the scene gives one.
+    pub motion: Option<Motion>,
+    /// The time at the start of the substep its motion was planned for, s.
+    pub clock: f64,
+}
+
+/// A container's motion over time (`def::MotionDef`): where its pivot is
+/// and how it is tilted at time t.
+#[derive(Clone, Debug)]
+pub struct Motion {
+    /// The pivot at rest, m.
+    pub base: Vec2,
+    /// The oscillation's amplitude A (m), angular frequency 2π/period
+    /// (rad/s) and start (s).
+    pub oscillation: Option<(Vec2, f64, f64)>,
+    /// Tilt keyframes (s, rad), the first the starting tilt at t = 0; empty
+    /// where the motion does not drive the tilt.
+    pub keys: Vec<(f64, f64)>,
+}
+
+impl Motion {
+    /// From its definition, for a container at rest at `position` (m) and
+    /// `tilt_deg` (°).
+    pub fn new(def: &MotionDef, position: Vec2, tilt_deg: Real) -> Motion {
+        let mut keys = Vec::new();
+        if !def.tilt.is_empty() {
+            keys.push((0.0, (tilt_deg as f64).to_radians()));
+            keys.extend(
+                def.tilt
+                    .iter()
+                    .map(|k| (k.time as f64, (k.tilt_deg as f64).to_radians())),
+            );
+        }
+        Motion {
+            base: position,
+            oscillation: def.oscillation.as_ref().map(|o| {
+                (
+                    Vec2::new(o.amplitude[0], o.amplitude[1]),
+                    core::f64::consts::TAU / o.period as f64,
+                    o.start as f64,
+                )
+            }),
+            keys,
+        }
+    }
+
+    /// The pivot and its velocity at time `t` (s): m, m/s.
+    pub fn position_at(&self, t: f64) -> (Vec2, Vec2) {
+        match self.oscillation {
+            Some((a, w, start)) if t > start => {
+                let phase = w * (t - start);
+                (
+                    self.base + a * phase.sin_p() as Real,
+                    a * (w * phase.cos_p()) as Real,
+                )
+            }
+            _ => (self.base, Vec2::ZERO),
+        }
+    }
+
+    /// The tilt and its rate at time `t` (s): rad, rad/s (the rate of the
+    /// segment that starts at t, at a keyframe); `None` where the motion
+    /// does not drive the tilt.
+    pub fn tilt_at(&self, t: f64) -> Option<(Real, Real)> {
+        let last = *self.keys.last()?;
+        let k = self.keys.iter().rposition(|&(tk, _)| tk <= t).unwrap_or(0);
+        if t >= last.0 || k + 1 >= self.keys.len() {
+            return Some((last.1 as Real, 0.0));
+        }
+        let ((t0, a0), (t1, a1)) = (self.keys[k], self.keys[k + 1]);
+        let rate = (a1 - a0) / (t1 - t0);
+        Some(((a0 + rate * (t - t0)) as Real, rate as Real))
+    }
 }
 
 impl Container {
@@ -75,6 +149,11 @@ impl Container {
             tilt_rate: def.tilt_rate_deg.to_radians(),
             sampled_scale: pose.scale,
             guard: WallGuard::new(Vec::new(), Grid::new(Vec2::ZERO, Vec2::ONE, 1.0), dx),
+            motion: def
+                .motion
+                .as_ref()
+                .map(|m| Motion::new(m, pose.position, def.tilt_deg)),
+            clock: 0.0,
         };
         c.cut();
         c.rebuild_guard(dx, support);
@@ -116,6 +195,7 @@ impl Container {
             return 0.0;
         }
         (self.rate.omega.abs() * self.pose.scale + self.rate.scale_rate.abs()) * self.radius()
+            + self.rate.velocity.length()
     }
 
     /// The sliding velocity (local frame, m/s) of a boundary particle at
@@ -183,12 +263,14 @@ impl Container {
         crate::geometry::signed_area(&self.local).abs() * self.pose.scale * self.pose.scale
     }
 
-    /// Sets the motion towards the target for the coming substep: full
-    /// tilt rate (or scale rate) until the target is reached.
-    pub fn plan_motion(&mut self) {
+    /// Sets the motion for the coming substep, which starts at time `t`
+    /// (s): a scheduled motion's rates at t, else full tilt rate (or scale
+    /// rate) until the target is reached.
+    pub fn plan_motion(&mut self, t: f64) {
+        self.clock = t;
         let da = angle_diff(self.pose.angle, self.target.angle);
         let ds = self.target.scale - self.pose.scale;
-        self.rate = PoseRate {
+        let mut rate = PoseRate {
             omega: if da == 0.0 {
                 0.0
             } else {
@@ -199,12 +281,29 @@ impl Container {
             } else {
                 SCALE_RATE * ds.signum()
             },
+            velocity: Vec2::ZERO,
         };
+        if let Some(m) = &self.motion {
+            rate.velocity = m.position_at(t).1;
+            if let Some((_, omega)) = m.tilt_at(t) {
+                rate.omega = omega;
+            }
+        }
+        self.rate = rate;
     }
 
     /// The pose after `dt` seconds of the planned motion (stopping at the
-    /// target).
+    /// target); a scheduled motion's pose at the substep's end, exactly.
     pub fn advanced(&self, dt: Real) -> Pose {
+        if let Some(m) = &self.motion {
+            let t = self.clock + dt as f64;
+            let mut p = self.pose;
+            p.position = m.position_at(t).0;
+            if let Some((angle, _)) = m.tilt_at(t) {
+                p.angle = angle;
+            }
+            return p;
+        }
         let mut p = self.pose;
         let da = angle_diff(p.angle, self.target.angle);
         p.angle = if da.abs() <= self.rate.omega.abs() * dt {

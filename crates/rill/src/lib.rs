@@ -36,7 +36,8 @@ pub use def::fill::FillDef;
 pub use def::polygon::PolygonBlockDef;
 pub use def::{
     BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, EventDef, ExplosionDef,
-    FluidDef, OutletDef, SceneDef, ShapeDef, SlidingWallDef, SolverDef, SolverMethod, WindDef,
+    FluidDef, MotionDef, OscillationDef, OutletDef, SceneDef, ShapeDef, SlidingWallDef, SolverDef,
+    SolverMethod, TiltKeyDef, WindDef,
 };
 pub use kernel::KernelKind;
 pub use math::{Real, Vec2};

@@ -156,14 +156,15 @@ impl Sim {
         true
     }
 
-    /// Stage: the walls' motion for the coming substep (each container
-    /// turns and scales towards its target at its rates); gives the wall
+    /// Stage: the walls' motion for the coming substep, which starts at
+    /// time `t` s (each container follows its scheduled motion, or turns
+    /// and scales towards its target at its rates); gives the wall
     /// particles the new velocities.
-    pub fn plan_wall_motion(&mut self) {
+    pub fn plan_wall_motion(&mut self, t: f64) {
         let mut changed = false;
         for (c, m) in self.containers.iter_mut().zip(self.moved.iter_mut()) {
             let old = c.rate;
-            c.plan_motion();
+            c.plan_motion(t);
             *m = c.rate != old;
             changed |= *m;
         }

@@ -241,7 +241,7 @@ impl World {
         let mut remaining = frame_dt;
         while remaining > 0.0 {
             self.sim.params.gravity = self.gravity_now();
-            self.sim.plan_wall_motion();
+            self.sim.plan_wall_motion(self.time);
             let s = crate::pipeline::substep(
                 &mut self.sim,
                 self.solver.as_mut(),
@@ -594,6 +594,13 @@ impl World {
         scale: Real,
     ) -> Result<(), DefError> {
         let field = self.container_field(index)?;
+        if self.def.containers[index].motion.is_some() {
+            return Err(DefError {
+                field: format!("{field}.motion"),
+                message: "the container follows its scheduled motion: it is not posed by hand"
+                    .into(),
+            });
+        }
         let mut d = self.def.containers[index].clone();
         d.tilt_deg = tilt_deg;
         d.scale = scale;

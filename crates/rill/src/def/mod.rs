@@ -348,6 +348,126 @@ pub struct SlidingWallDef {
 /// Fastest sliding wall, m/s ([`SlidingWallDef::speed`]).
 pub const MAX_SLIDING_SPEED: Real = 50.0;
 
+/// A container's motion as a function of time (forced sloshing, a tilt and
+/// back): the walls move with it and the liquid follows through their
+/// pressure. A container with a motion is not posed by hand
+/// (`World::set_container_pose` refuses it).
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct MotionDef {
+    /// A translation x(t) = position + A·sin(2π(t − start)/period).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub oscillation: Option<OscillationDef>,
+    /// Tilt keyframes, in time order, the tilt interpolated linearly
+    /// between them, from the container's `tilt_deg` at t = 0 to the first
+    /// and held after the last.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty")
+    )]
+    pub tilt: Vec<TiltKeyDef>,
+}
+
+/// A sinusoidal translation (see [`MotionDef::oscillation`]).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct OscillationDef {
+    /// A, m; each component in [−10, 10].
+    pub amplitude: [Real; 2],
+    /// s; range [0.01, 3600]; the peak speed 2π|A|/period at most
+    /// [`MAX_MOTION_SPEED`].
+    pub period: Real,
+    /// When it starts, s; default 0; range [0, 3600]. At rest before.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub start: Real,
+}
+
+/// One tilt keyframe (see [`MotionDef::tilt`]).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct TiltKeyDef {
+    /// s; in (0, 3600], after the keyframe before it.
+    pub time: Real,
+    /// °, counter-clockwise; range [−180, 180]; reached from the one
+    /// before at no more than 720°/s.
+    pub tilt_deg: Real,
+}
+
+/// Fastest translation of a container's motion, m/s.
+pub const MAX_MOTION_SPEED: Real = 20.0;
+/// Most tilt keyframes of one container's motion.
+pub const MAX_TILT_KEYS: usize = 256;
+
+impl MotionDef {
+    /// Checks it for the container at `field` whose tilt at t = 0 is
+    /// `tilt_deg`.
+    pub fn validate(&self, field: &str, tilt_deg: Real) -> Result<(), DefError> {
+        if let Some(o) = &self.oscillation {
+            let f = format!("{field}.oscillation");
+            check_components(&format!("{f}.amplitude"), o.amplitude, -10.0, 10.0, "m")?;
+            check_range(&format!("{f}.period"), o.period, 0.01, 3600.0, "s")?;
+            check_range(&format!("{f}.start"), o.start, 0.0, 3600.0, "s")?;
+            let a = Vec2::new(o.amplitude[0], o.amplitude[1]).length();
+            let speed = core::f64::consts::TAU as Real * a / o.period;
+            if speed > MAX_MOTION_SPEED {
+                return Err(err(
+                    format!("{f}.period"),
+                    format!(
+                        "{} s with an amplitude of {a} m moves the container at up to {speed:.3} m/s, more than {MAX_MOTION_SPEED} m/s",
+                        o.period
+                    ),
+                ));
+            }
+        }
+        check_count(
+            &format!("{field}.tilt"),
+            self.tilt.len(),
+            MAX_TILT_KEYS,
+            "keyframes",
+        )?;
+        let (mut t0, mut a0) = (0.0, tilt_deg);
+        for (k, key) in self.tilt.iter().enumerate() {
+            let f = format!("{field}.tilt[{k}]");
+            check_range(&format!("{f}.time"), key.time, 0.0, 3600.0, "s")?;
+            check_range(&format!("{f}.tilt_deg"), key.tilt_deg, -180.0, 180.0, "°")?;
+            if key.time <= t0 {
+                return Err(err(
+                    format!("{f}.time"),
+                    format!(
+                        "{} s is not after the keyframe before it ({t0} s)",
+                        key.time
+                    ),
+                ));
+            }
+            let rate = (key.tilt_deg - a0).abs() / (key.time - t0);
+            if rate > 720.0 {
+                return Err(err(
+                    format!("{f}.tilt_deg"),
+                    format!(
+                        "{}° at {} s turns the container at {rate:.1}°/s, more than 720°/s",
+                        key.tilt_deg, key.time
+                    ),
+                ));
+            }
+            (t0, a0) = (key.time, key.tilt_deg);
+        }
+        Ok(())
+    }
+
+    /// The largest displacement of its oscillation, m.
+    pub fn reach(&self) -> Real {
+        self.oscillation
+            .as_ref()
+            .map_or(0.0, |o| Vec2::new(o.amplitude[0], o.amplitude[1]).length())
+    }
+}
+
 /// A container: a preset `shape` or an `outline` polygon, in its local
 /// frame, placed at `position`, tilted and scaled. Closed outlines hold the
 /// fluid inside; open ones keep it on the left of travel from the first
@@ -403,6 +523,12 @@ pub struct ContainerDef {
         serde(default, skip_serializing_if = "Vec::is_empty")
     )]
     pub sliding_walls: Vec<SlidingWallDef>,
+    /// Its motion over time. Default none.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub motion: Option<MotionDef>,
 }
 
 #[cfg(feature = "serde")]
@@ -431,6 +557,7 @@ impl Default for ContainerDef {
             outlets: Vec::new(),
             probes: Vec::new(),
             sliding_walls: Vec::new(),
+            motion: None,
         }
     }
 }
@@ -690,7 +817,30 @@ impl ContainerDef {
                 ));
             }
         }
-        self.validate_sliding_walls(field)
+        self.validate_sliding_walls(field)?;
+        if let Some(m) = &self.motion {
+            m.validate(&format!("{field}.motion"), self.tilt_deg)?;
+        }
+        Ok(())
+    }
+
+    /// World bounds of everything it can cover: its outline at the starting
+    /// pose, or, with a motion, every tilt about every point its
+    /// oscillation reaches.
+    pub fn swept_bounds(&self) -> (Vec2, Vec2) {
+        match &self.motion {
+            None => crate::geometry::bounds(self.vertices()),
+            Some(m) => {
+                let r = self
+                    .local_outline()
+                    .iter()
+                    .fold(0.0 as Real, |r, p| r.max(p.length()))
+                    * self.scale
+                    + m.reach();
+                let p = Vec2::new(self.position[0], self.position[1]);
+                (p - Vec2::new(r, r), p + Vec2::new(r, r))
+            }
+        }
     }
 
     fn validate_sliding_walls(&self, field: &str) -> Result<(), DefError> {
@@ -1471,7 +1621,10 @@ impl SceneDef {
 
     /// Bounding box of the containers at their starting poses, m.
     pub fn containers_bounds(&self) -> (Vec2, Vec2) {
-        crate::geometry::bounds(self.containers.iter().flat_map(|c| c.vertices()))
+        crate::geometry::bounds(self.containers.iter().flat_map(|c| {
+            let (lo, hi) = c.swept_bounds();
+            [lo, hi]
+        }))
     }
 
     pub fn inside_some_container(&self, p: Vec2) -> bool {

@@ -190,22 +190,24 @@ impl Frame {
     }
 }
 
-/// How a pose is changing: ω in rad/s, ṡ in 1/s (absolute scale per second).
+/// How a pose is changing: ω in rad/s, ṡ in 1/s (absolute scale per
+/// second), the pivot's velocity in m/s.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PoseRate {
     pub omega: Real,
     pub scale_rate: Real,
+    pub velocity: Vec2,
 }
 
 impl PoseRate {
     pub fn is_zero(&self) -> bool {
-        self.omega == 0.0 && self.scale_rate == 0.0
+        self.omega == 0.0 && self.scale_rate == 0.0 && self.velocity == Vec2::ZERO
     }
     /// Velocity of the world point `w` moving with a container at `pose`, m/s.
     #[inline]
     pub fn velocity_at(&self, pose: &Pose, w: Vec2) -> Vec2 {
         let d = w - pose.position;
-        d.perp() * self.omega + d * (self.scale_rate / pose.scale)
+        self.velocity + d.perp() * self.omega + d * (self.scale_rate / pose.scale)
     }
 }
 
