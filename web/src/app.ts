@@ -2,7 +2,7 @@
 // The main thread only sends commands and draws the latest frame it has;
 // it never waits on the simulation.
 
-import { capacity, changed, effectiveGravity, effectivePourRate, PARAMS } from './params';
+import { capacity, changed, effectiveGravity, effectivePourRate, PARAMS, windVelocity } from './params';
 import type { ParamId, Params } from './params';
 import { fromQuery, toQuery } from './url';
 import { FRAME_DT, layout as makeLayout, sceneJson, viewBounds } from './scene';
@@ -147,6 +147,12 @@ function liveSettings(p: Params, id: ParamId): LiveSettings {
     case 'drain':
     case 'drainWidth':
       return { drain: p.drain, drainWidth: p.drainWidth };
+    case 'windSpeed':
+    case 'windDirection':
+    case 'windDrag': {
+      const [windX, windY] = windVelocity(p);
+      return { windX, windY, windDrag: p.windDrag };
+    }
     default:
       return {};
   }
@@ -162,6 +168,9 @@ const KEY_PARAM: Record<LiveKey, ParamId> = {
   capacity: 'size',
   drain: 'drain',
   drainWidth: 'drainWidth',
+  windX: 'windSpeed',
+  windY: 'windDirection',
+  windDrag: 'windDrag',
 };
 
 export class App {

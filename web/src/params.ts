@@ -25,6 +25,9 @@ export interface Params {
   gravity: number;
   zeroG: boolean;
   viscosity: number;
+  windSpeed: number;
+  windDirection: number;
+  windDrag: number;
   pour: boolean;
   pourRate: number;
   pourVolume: number;
@@ -305,6 +308,57 @@ export const PARAMS: ParamSpecs = {
       { label: 'glycerin-like', value: 0.1 },
     ],
   },
+  windSpeed: {
+    id: 'windSpeed',
+    kind: 'number',
+    label: 'Wind speed',
+    unit: 'm/s',
+    min: 0,
+    max: 30,
+    default: 0,
+    scale: 'lin',
+    digits: 1,
+    integer: false,
+    effect: 'live',
+    help: 'Speed of the air over the liquid: it drags the free surface with a stress ρ_air·C_D·|U − v|(U − v) (0: calm)',
+  },
+  windDirection: {
+    id: 'windDirection',
+    kind: 'number',
+    label: 'Wind direction',
+    unit: '°',
+    min: -180,
+    max: 180,
+    default: 0,
+    scale: 'lin',
+    digits: 0,
+    integer: true,
+    effect: 'live',
+    help: 'Where the wind blows to, counter-clockwise from the right: 0° to the right, 90° up, 180° to the left',
+    appliesTo: (p) => p.windSpeed > 0,
+  },
+  windDrag: {
+    id: 'windDrag',
+    kind: 'number',
+    label: 'Wind drag',
+    unit: '',
+    // The engine takes C_D in [0, 10]; the sea's 1.3e-3 (Large & Pond
+    // 1981) moves the app's tank only slowly, so the range goes to 1.
+    min: 0.001,
+    max: 1,
+    default: 0.0013,
+    scale: 'log',
+    digits: 2,
+    integer: false,
+    effect: 'live',
+    help: 'Drag coefficient C_D of the wind on the surface: 0.0013 is wind over the sea; larger values blow spray off the surface',
+    presets: [
+      { label: 'sea', value: 0.0013 },
+      { label: 'gale', value: 0.03 },
+      { label: 'storm', value: 0.3 },
+    ],
+    appliesTo: (p) => p.windSpeed > 0,
+  },
   pour: {
     id: 'pour',
     kind: 'toggle',
@@ -514,6 +568,9 @@ export const PARAM_IDS: readonly ParamId[] = [
   'gravity',
   'zeroG',
   'viscosity',
+  'windSpeed',
+  'windDirection',
+  'windDrag',
   'pour',
   'pourRate',
   'pourVolume',
@@ -542,6 +599,9 @@ export function defaults(): Params {
     gravity: PARAMS.gravity.default,
     zeroG: PARAMS.zeroG.default,
     viscosity: PARAMS.viscosity.default,
+    windSpeed: PARAMS.windSpeed.default,
+    windDirection: PARAMS.windDirection.default,
+    windDrag: PARAMS.windDrag.default,
     pour: PARAMS.pour.default,
     pourRate: PARAMS.pourRate.default,
     pourVolume: PARAMS.pourVolume.default,
@@ -566,6 +626,15 @@ export function bodyDensity(p: Params): number {
 /** Gravity the world gets, m/s² (downward). */
 export function effectiveGravity(p: Params): number {
   return p.zeroG ? ZERO_G : p.gravity;
+}
+
+/** The air's velocity the world gets, m/s: the wind speed towards its
+ * direction (counter-clockwise from +x). Rounded to µm/s so that a
+ * direction of 90° gives exactly zero across. */
+export function windVelocity(p: Params): [number, number] {
+  const a = (p.windDirection * Math.PI) / 180;
+  const r = (v: number): number => Math.round(v * 1e6) / 1e6 + 0;
+  return [r(p.windSpeed * Math.cos(a)), r(p.windSpeed * Math.sin(a))];
 }
 
 /** Pour rate the nozzle gets, particles/s (0 with the nozzle off). */

@@ -71,6 +71,11 @@ export interface LiveSettings {
   /** The drain (outlet 0 of container 0): open, and its width, m. */
   drain?: boolean;
   drainWidth?: number;
+  /** The wind: the air's velocity, m/s, and its drag coefficient C_D.
+   * Sent together. */
+  windX?: number;
+  windY?: number;
+  windDrag?: number;
 }
 
 export type LiveKey = keyof LiveSettings;
@@ -83,6 +88,9 @@ export const LIVE_KEYS: readonly LiveKey[] = [
   'capacity',
   'drain',
   'drainWidth',
+  'windX',
+  'windY',
+  'windDrag',
 ];
 
 /** Main thread → worker. */
@@ -353,7 +361,10 @@ export function isToWorker(x: unknown): x is ToWorker {
         optionalNum(x.size) &&
         optionalNum(x.capacity) &&
         optionalBool(x.drain) &&
-        optionalNum(x.drainWidth)
+        optionalNum(x.drainWidth) &&
+        optionalNum(x.windX) &&
+        optionalNum(x.windY) &&
+        optionalNum(x.windDrag)
       );
     case 'play':
     case 'pause':

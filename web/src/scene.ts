@@ -4,7 +4,7 @@
 // and size can change while the world runs; the outline the app needs for
 // itself comes from the same preset (geometry/presets.ts).
 
-import { capacity, effectiveGravity, effectivePourRate, PARAMS } from './params';
+import { capacity, effectiveGravity, effectivePourRate, PARAMS, windVelocity } from './params';
 import type { Params } from './params';
 import {
   area,
@@ -56,6 +56,8 @@ export interface SceneJson {
     total?: number;
   }[];
   max_particles: number;
+  /** Air over the liquid (absent: calm). */
+  wind?: { velocity: [number, number]; drag_coefficient: number };
 }
 
 /** Nozzle slots across the jet: wide enough for the top pour rate at a
@@ -301,6 +303,7 @@ export function sceneJson(p: Params): SceneJson {
       },
     ],
     max_particles: l.capacity,
+    ...(p.windSpeed > 0 ? { wind: { velocity: windVelocity(p), drag_coefficient: p.windDrag } } : {}),
   };
 }
 

@@ -611,6 +611,29 @@ pub extern "C" fn rill_set_viscosity(h: WorldId, mu: f32) -> i32 {
     h.world.set_viscosity(mu).map_or_else(|e| fail(&e), |()| 1)
 }
 
+/// Sets the wind over the liquid (`World::set_wind`): the air's velocity
+/// (ux, uy) m/s, each in [−100, 100], and the drag coefficient C_D in
+/// [0, 10], with air at 1.2 kg/m³; (0, 0) is calm. Returns 1, or 0 with the
+/// error set (nothing changed).
+#[no_mangle]
+pub extern "C" fn rill_set_wind(h: WorldId, ux: f32, uy: f32, drag_coefficient: f32) -> i32 {
+    let Some(h) = handle(h) else {
+        return 0;
+    };
+    let wind = rill::WindDef {
+        drag_coefficient,
+        ..rill::WindDef::new([ux, uy])
+    };
+    // A calm wind is checked like any other before it is dropped.
+    if let Err(e) = wind.validate("wind") {
+        return fail(&e);
+    }
+    let calm = ux == 0.0 && uy == 0.0;
+    h.world
+        .set_wind((!calm).then_some(wind))
+        .map_or_else(|e| fail(&e), |()| 1)
+}
+
 /// Sets the pour rate of emitter `index`, particles/s.
 #[no_mangle]
 pub extern "C" fn rill_set_emitter_rate(h: WorldId, index: u32, rate: f32) -> i32 {
@@ -1439,6 +1462,18 @@ pub(crate) mod tests {
             assert!(last_error().starts_with("emitters[3]"), "{}", last_error());
             assert_eq!(rill_burst(h, 0.15, 0.2, -1.0), -1);
             assert_eq!(rill_push(h, 0.15, 0.2, 0.05, f32::INFINITY, 0.0), 0);
+            assert_eq!(rill_set_wind(h, f32::NAN, 0.0, 0.01), 0);
+            assert!(
+                last_error().starts_with("wind.velocity[0]"),
+                "{}",
+                last_error()
+            );
+            assert_eq!(rill_set_wind(h, 0.0, 0.0, -1.0), 0);
+            assert!(
+                last_error().starts_with("wind.drag_coefficient"),
+                "{}",
+                last_error()
+            );
             assert_eq!(rill_step(h, 0.0), 0);
             // Nothing happened: no particles, no time.
             assert_eq!(rill_count(h), 0);
@@ -1447,6 +1482,8 @@ pub(crate) mod tests {
             assert_eq!(rill_set_gravity(h, 0.0, -2.0), 1);
             assert_eq!(rill_set_viscosity(h, 0.05), 1);
             assert_eq!(rill_set_emitter_rate(h, 0, 50.0), 1);
+            assert_eq!(rill_set_wind(h, 5.0, 0.0, 0.01), 1);
+            assert_eq!(rill_set_wind(h, 0.0, 0.0, 0.01), 1);
             rill_world_free(h);
         }
     }

@@ -55,6 +55,7 @@ enum Call {
     Step(u8, f32),
     Gravity(u8, f32, f32),
     Viscosity(u8, f32),
+    Wind(u8, [f32; 3]),
     Burst(u8, f32, f32, f32),
     Explode(u8, [f32; 4]),
     Push(u8, [f32; 5]),
@@ -99,6 +100,7 @@ fn call() -> impl Strategy<Value = Call> {
         6 => (h, prop_oneof![3 => 1e-4..0.05f32, 1 => real()]).prop_map(|(h, dt)| Call::Step(h, dt)),
         1 => (h, real(), real()).prop_map(|(h, x, y)| Call::Gravity(h, x, y)),
         1 => (h, real()).prop_map(|(h, m)| Call::Viscosity(h, m)),
+        1 => (h, [real(), real(), real()]).prop_map(|(h, a)| Call::Wind(h, a)),
         1 => (h, real(), real(), real()).prop_map(|(h, x, y, r)| Call::Burst(h, x, y, r)),
         1 => (h, [real(), real(), real(), real(), real()]).prop_map(|(h, a)| Call::Push(h, a)),
         1 => (h, [real(), real(), real(), real()]).prop_map(|(h, a)| Call::Explode(h, a)),
@@ -222,6 +224,10 @@ fn run(calls: &[Call]) -> Result<(), TestCaseError> {
             Call::Viscosity(k, m) => {
                 refused_with_reason(rill_set_viscosity(hs.pick(k), m) == 1, "rill_set_viscosity")?
             }
+            Call::Wind(k, a) => refused_with_reason(
+                rill_set_wind(hs.pick(k), a[0], a[1], a[2]) == 1,
+                "rill_set_wind",
+            )?,
             Call::Burst(k, x, y, r) => {
                 refused_with_reason(rill_burst(hs.pick(k), x, y, r) >= 0, "rill_burst")?
             }

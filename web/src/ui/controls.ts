@@ -63,6 +63,7 @@ const GROUPS: readonly { title: string; ids: readonly ParamId[] }[] = [
   { title: 'Container', ids: ['container', 'width', 'height', 'rampLength', 'rampAngle', 'tilt', 'size', 'fill'] },
   { title: 'Drain', ids: ['drain', 'drainWidth'] },
   { title: 'Liquid', ids: ['gravity', 'zeroG', 'viscosity', 'pour', 'pourRate', 'pourVolume'] },
+  { title: 'Wind', ids: ['windSpeed', 'windDirection', 'windDrag'] },
   { title: 'Simulation', ids: ['maxParticles', 'solver'] },
   { title: 'Display', ids: ['view', 'colour'] },
   { title: 'Clicks and bodies', ids: ['tool', 'blast', 'bodyShape', 'bodySize', 'bodyMaterial', 'bodyDensity'] },

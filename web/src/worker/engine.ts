@@ -35,6 +35,7 @@ interface RillExports {
   rill_walls_len(h: number): number;
   rill_set_gravity(h: number, gx: number, gy: number): number;
   rill_set_viscosity(h: number, mu: number): number;
+  rill_set_wind(h: number, ux: number, uy: number, dragCoefficient: number): number;
   rill_set_emitter_rate(h: number, index: number, rate: number): number;
   rill_burst(h: number, x: number, y: number, radius: number): number;
   rill_push(h: number, x: number, y: number, radius: number, dvx: number, dvy: number): number;
@@ -105,6 +106,7 @@ const FUNCTIONS = [
   'rill_walls_len',
   'rill_set_gravity',
   'rill_set_viscosity',
+  'rill_set_wind',
   'rill_set_emitter_rate',
   'rill_burst',
   'rill_push',
@@ -487,6 +489,11 @@ export class World {
   }
   setViscosity(mu: number): void {
     this.ok(this.engine.call((x) => x.rill_set_viscosity(this.h, mu)));
+  }
+  /** Wind over the liquid: the air's velocity (ux, uy) m/s and the drag
+   * coefficient C_D ((0, 0): calm). */
+  setWind(ux: number, uy: number, dragCoefficient: number): void {
+    this.ok(this.engine.call((x) => x.rill_set_wind(this.h, ux, uy, dragCoefficient)));
   }
   setEmitterRate(index: number, rate: number): void {
     this.ok(this.engine.call((x) => x.rill_set_emitter_rate(this.h, index, rate)));

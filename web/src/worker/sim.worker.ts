@@ -285,8 +285,11 @@ function applyLive(w: World, m: Extract<ToWorker, { type: 'setParams' }>): void 
       return false;
     }
   };
-  const { gravity, viscosity, pourRate, tilt, size, capacity, drain, drainWidth } = m;
+  const { gravity, viscosity, pourRate, tilt, size, capacity, drain, drainWidth, windX, windY, windDrag } = m;
   if (gravity !== undefined) trySet('gravity', () => { w.setGravity(0, -gravity); });
+  if (windX !== undefined && windY !== undefined && windDrag !== undefined) {
+    trySet('windX', () => { w.setWind(windX, windY, windDrag); });
+  }
   if (viscosity !== undefined) trySet('viscosity', () => { w.setViscosity(viscosity); });
   if (pourRate !== undefined) {
     trySet('pourRate', () => {

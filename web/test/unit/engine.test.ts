@@ -252,6 +252,47 @@ describe('engine (rill.wasm)', () => {
     expect(w.capacity).toBe(1000);
     w.setMaxParticles(4000);
     expect(w.capacity).toBe(4000);
+    expect(() => {
+      w.setWind(Number.NaN, 0, 0.01);
+    }).toThrow(/^wind\.velocity\[0\]/);
+    expect(() => {
+      w.setWind(5, 0, 20);
+    }).toThrow(/^wind\.drag_coefficient/);
     w.free();
+  });
+
+  it('blows the top of the liquid along the wind, from the scene and live', { timeout: 120_000 }, () => {
+    // The app's tank 40 % full, no pour; 20 m/s to the right at a storm's
+    // C_D of 0.3: the liquid within 2 cm of the surface moves right.
+    const calm = { ...small, fill: 40, pour: false };
+    const windy = { ...calm, windSpeed: 20, windDrag: 0.3 };
+    expect(sceneJson(calm)).not.toHaveProperty('wind');
+    expect(sceneJson(windy).wind).toEqual({ velocity: [20, 0], drag_coefficient: 0.3 });
+    const topSpeed = (w: ReturnType<Engine['createWorld']>): number => {
+      const x = w.positionsView();
+      const v = w.velocitiesView();
+      let top = -Infinity;
+      for (let i = 0; i < w.count; i++) top = Math.max(top, x[2 * i + 1] ?? -Infinity);
+      let sum = 0;
+      let n = 0;
+      for (let i = 0; i < w.count; i++) {
+        if ((x[2 * i + 1] ?? -Infinity) > top - 0.02) {
+          sum += v[2 * i] ?? 0;
+          n++;
+        }
+      }
+      return sum / n;
+    };
+    const run = (p: typeof calm, live: boolean): number => {
+      const w = engine.createWorld(JSON.stringify(sceneJson(p)));
+      if (live) w.setWind(20, 0, 0.3);
+      for (let k = 0; k < 30; k++) w.step(1 / 60);
+      const u = topSpeed(w);
+      w.free();
+      return u;
+    };
+    expect(Math.abs(run(calm, false))).toBeLessThan(0.01);
+    expect(run(windy, false)).toBeGreaterThan(0.05);
+    expect(run(calm, true)).toBeGreaterThan(0.05);
   });
 });
