@@ -161,7 +161,7 @@ impl Boundary {
                 b.psi.push(ps);
                 b.owner.push(ci as u16);
                 b.x.push(c.pose.apply(l));
-                b.v.push(c.wall_velocity(l, slide));
+                b.v.push(c.wall_velocity(&c.pose.frame(), l, slide));
             }
         }
         b.p = vec![0.0; b.x.len()];
@@ -186,16 +186,16 @@ impl Boundary {
     /// Moves the particles of every container to its pose and gives them
     /// its velocity; `moved[c]` says which containers to update.
     pub fn follow(&mut self, containers: &[Container], moved: &[bool]) {
+        let frames: Vec<_> = containers.iter().map(|c| c.pose.frame()).collect();
         for b in 0..self.x.len() {
             let ci = self.owner[b] as usize;
             // Bodies' particles (owner flag `BODY_OWNER`) follow their body.
             if !moved.get(ci).copied().unwrap_or(false) {
                 continue;
             }
-            let c = &containers[ci];
-            let x = c.pose.apply(self.local[b]);
-            self.x[b] = x;
-            self.v[b] = c.wall_velocity(self.local[b], self.slide[b]);
+            let (c, f) = (&containers[ci], &frames[ci]);
+            self.x[b] = f.apply(self.local[b]);
+            self.v[b] = c.wall_velocity(f, self.local[b], self.slide[b]);
             let r = c.pose.scale / c.sampled_scale;
             self.psi[b] = self.psi0[b] * r * r;
         }

@@ -221,9 +221,8 @@ impl Container {
     /// Velocity of a wall particle at the local point `l` (scale 1) with
     /// sliding velocity `slide` (local frame), m/s: the container's motion
     /// there plus the slide, turned with the container (a slide's speed
-    /// does not scale).
-    pub fn wall_velocity(&self, l: Vec2, slide: Vec2) -> Vec2 {
-        let f = self.pose.frame();
+    /// does not scale). `f` is `self.pose.frame()`.
+    pub fn wall_velocity(&self, f: &Frame, l: Vec2, slide: Vec2) -> Vec2 {
         let moving = self.rate.velocity_at(&self.pose, f.apply(l));
         if slide == Vec2::ZERO {
             return moving;
