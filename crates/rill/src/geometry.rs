@@ -134,23 +134,44 @@ pub fn signed_area(v: &[Vec2]) -> Real {
     (0.5 * a) as Real
 }
 
-/// Area of the polygon `v` below the height `y` (Sutherland–Hodgman clip
-/// by the half-plane, then the shoelace formula), m².
-pub fn area_below(v: &[Vec2], y: Real) -> Real {
-    let n = v.len();
-    let mut clipped = Vec::with_capacity(n + 2);
-    for k in 0..n {
-        let (a, b) = (v[k], v[(k + 1) % n]);
-        let (ina, inb) = (a.y <= y, b.y <= y);
-        if ina {
+/// The part of the polygon `v` where p·n ≤ c (Sutherland–Hodgman against
+/// one half-plane). A non-convex polygon cut into pieces comes back as one
+/// outline whose pieces are joined by zero-area bridges along the cut, so
+/// its area and centroid are still right.
+pub fn clip_half_plane(v: &[Vec2], n: Vec2, c: Real) -> Vec<Vec2> {
+    let mut clipped = Vec::with_capacity(v.len() + 2);
+    for k in 0..v.len() {
+        let (a, b) = (v[k], v[(k + 1) % v.len()]);
+        let (da, db) = (a.dot(n) - c, b.dot(n) - c);
+        if da <= 0.0 {
             clipped.push(a);
         }
-        if ina != inb {
-            let t = (y - a.y) / (b.y - a.y);
-            clipped.push(a + (b - a) * t);
+        if (da <= 0.0) != (db <= 0.0) {
+            clipped.push(a + (b - a) * (da / (da - db)));
         }
     }
-    signed_area(&clipped).abs()
+    clipped
+}
+
+/// Area of the polygon `v` below the height `y`, m².
+pub fn area_below(v: &[Vec2], y: Real) -> Real {
+    signed_area(&clip_half_plane(v, Vec2::new(0.0, 1.0), y)).abs()
+}
+
+/// Centroid of a simple polygon (either winding), m.
+pub fn centroid(v: &[Vec2]) -> Vec2 {
+    let (mut a, mut cx, mut cy) = (0.0f64, 0.0f64, 0.0f64);
+    for i in 0..v.len() {
+        let (p, q) = (v[i], v[(i + 1) % v.len()]);
+        let c = p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64;
+        a += c;
+        cx += (p.x as f64 + q.x as f64) * c;
+        cy += (p.y as f64 + q.y as f64) * c;
+    }
+    if a == 0.0 {
+        return Vec2::ZERO;
+    }
+    Vec2::new((cx / (3.0 * a)) as Real, (cy / (3.0 * a)) as Real)
 }
 
 /// Checks an outline and returns its edges with the fluid on their left.

@@ -122,14 +122,16 @@ fn every_preset_holds_its_liquid() {
         }
         assert_eq!(w.particle_count(), 300, "{shape:?}: the pour stops at max");
         // The level is where the container's cross-section below it holds
-        // the poured area (300 dx²), within 1.5 spacings.
+        // the poured area (300 dx²), within 0.2 spacings (1.5 while the
+        // level was read from the top particle; measured now: 0.3 mm at
+        // most, in the round-bottomed cylinder).
         let body = measure::main_body(&w, 0.02);
         let level = measure::fill_level(&w, 0, &body).unwrap();
         let outline = w.containers()[0].world_outline();
         let expected = level_for_area(&outline, 300.0 * 0.01 * 0.01);
         eprintln!("{shape:?}: fill level {level:.4} m, from geometry {expected:.4} m");
         assert!(
-            (level - expected).abs() <= 0.015,
+            (level - expected).abs() <= 0.002,
             "{shape:?}: level {level} m, geometry says {expected} m"
         );
     }

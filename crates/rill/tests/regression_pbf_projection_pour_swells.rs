@@ -11,11 +11,14 @@
 //! liquid cell below rest density for a convergent flow (the volume
 //! correction in `solver/coarse.rs`).
 //!
-//! The check: the same scene as the app writes it; at 1.2 s the fill level
-//! is within two spacings of volume ÷ width (the app's e2e bound) and the
-//! mean density, surface particles included, is at least 0.93 ρ₀.
+//! The check: the same scene as the app writes it; at 1.2 s the liquid's
+//! surface is within two spacings of volume ÷ width (the app's e2e bound)
+//! and the mean density, surface particles included, is at least 0.93 ρ₀.
 //! Measured: 0.219 m against 0.205 m (1.3 spacings), 0.951 ρ₀; without the
-//! correction 0.298 m (8.5 spacings), 0.852 ρ₀.
+//! correction 0.298 m (8.5 spacings), 0.852 ρ₀. The surface is read from
+//! the top particles (`measure::surface_height`, the median of gauges two
+//! spacings apart), as the fill level was when this was found: the fill
+//! level now reads the volume the liquid holds, so it cannot see a swell.
 
 use rill::{measure, World};
 
@@ -45,17 +48,23 @@ fn a_pour_with_the_coarse_projection_keeps_its_volume() {
         w.step_frame();
     }
     let body = measure::main_body(&w, 2.0 * dx);
-    let level = measure::fill_level(&w, 0, &body).unwrap();
+    // Gauges across the tank, clear of its walls (x = ±0.15 m).
+    let mut tops: Vec<f32> = (-6..=6)
+        .filter_map(|k| measure::surface_height(&w, &body, 0.02 * k as f32))
+        .collect();
+    tops.sort_by(|a, b| a.total_cmp(b));
+    assert_eq!(tops.len(), 13, "liquid under every gauge");
+    let level = tops[6];
     let volume = measure::liquid_volume(&w, 0);
     let f = w.fluid();
     let density = f.rho.iter().sum::<f32>() / (f.len() as f32 * def.fluid.rest_density);
     eprintln!(
-        "fill level {level:.4} m, volume / width {:.4} m, mean density {density:.3} ρ₀",
+        "surface {level:.4} m, volume / width {:.4} m, mean density {density:.3} ρ₀",
         volume / 0.3
     );
     assert!(
         (level - volume / 0.3).abs() < 2.0 * dx,
-        "fill level {level} m against volume / width {} m",
+        "surface {level} m against volume / width {} m",
         volume / 0.3
     );
     assert!(density >= 0.93, "mean density {density} ρ₀");

@@ -18,6 +18,13 @@
 //! Each run ramps gravity up over 1 s (Adami et al. 2012) with the body
 //! started at a draft of half its height, lets it settle, and averages the
 //! readouts over the last second.
+//!
+//! The bounds are ±2 % of Archimedes' figure. They were ±5 % (±10 % for
+//! the square) while the waterline was read from the top particle beside
+//! the body, which sat about a third of a spacing low: draft 0.685 H and
+//! fraction 0.488 for DFSPH then. It now reads the volume of the layer
+//! beside the body (`measure::bodies::waterline`), and the measured figures
+//! are within 0.8 % (each test's comment).
 
 use rill::measure::bodies as measure;
 use rill::{BlockDef, BodyDef, ContainerDef, SceneDef, SolverMethod, World};
@@ -89,6 +96,7 @@ fn settle(def: &SceneDef, seconds: f64) -> Settled {
     }
 }
 
+/// Measured: draft 0.7029 H, fraction 0.7029.
 #[test]
 fn box_of_density_700_floats_upright_at_draft_0_7_h() {
     let (w, h) = (0.4, 0.2);
@@ -106,12 +114,12 @@ fn box_of_density_700_floats_upright_at_draft_0_7_h() {
     assert_eq!(s.inside, 0, "fluid particles inside the body");
     let draft = s.draft / h as f64;
     assert!(
-        (draft / 0.70 - 1.0).abs() <= 0.05,
-        "draft {draft:.4} H, expected 0.70 H ± 5 %"
+        (draft / 0.70 - 1.0).abs() <= 0.02,
+        "draft {draft:.4} H, expected 0.70 H ± 2 %"
     );
     assert!(
-        (s.fraction / 0.70 - 1.0).abs() <= 0.05,
-        "fraction {:.4}, expected 0.70 ± 5 %",
+        (s.fraction / 0.70 - 1.0).abs() <= 0.02,
+        "fraction {:.4}, expected 0.70 ± 2 %",
         s.fraction
     );
     assert!(
@@ -121,6 +129,7 @@ fn box_of_density_700_floats_upright_at_draft_0_7_h() {
     );
 }
 
+/// Measured: fraction 0.5040.
 #[test]
 fn box_of_density_500_floats_half_submerged() {
     let (w, h) = (0.4, 0.2);
@@ -135,8 +144,8 @@ fn box_of_density_500_floats_half_submerged() {
     );
     assert_eq!(s.inside, 0, "fluid particles inside the body");
     assert!(
-        (s.fraction / 0.5 - 1.0).abs() <= 0.05,
-        "fraction {:.4}, expected 0.5 ± 5 %",
+        (s.fraction / 0.5 - 1.0).abs() <= 0.02,
+        "fraction {:.4}, expected 0.5 ± 2 %",
         s.fraction
     );
 }
@@ -145,9 +154,8 @@ fn box_of_density_500_floats_half_submerged() {
 fn square_of_density_500_turns_corner_down() {
     // Upright, its metacentric height is B/12·(1/s) − H(1 − s)/2 = −B/12 < 0
     // at s = ½: it tips until a diagonal is vertical (45°), and still
-    // floats with half its area under water. The fraction is read with
-    // the waterline's resolution (about a third of a spacing, 0.02 H here)
-    // at the narrow submerged corner, where it counts most: 10 %.
+    // floats with half its area under water. Measured: 45.25°, fraction
+    // 0.4984.
     let h = 0.2;
     let t = std::time::Instant::now();
     let s = settle(&floating(h, h, 500.0), 6.0);
@@ -161,8 +169,8 @@ fn square_of_density_500_turns_corner_down() {
     assert_eq!(s.inside, 0, "fluid particles inside the body");
     assert!(tilt < 5.0, "{:.1}° from corner-down", tilt);
     assert!(
-        (s.fraction / 0.5 - 1.0).abs() <= 0.10,
-        "fraction {:.4}",
+        (s.fraction / 0.5 - 1.0).abs() <= 0.02,
+        "fraction {:.4}, expected 0.5 ± 2 %",
         s.fraction
     );
 }
@@ -303,8 +311,8 @@ fn u_shaped_hull_of_density_800_floats_on_its_hold() {
     assert_eq!(inside, 0, "fluid particles inside the hull");
     assert_eq!(hold, 0, "liquid got into the hold");
     assert!(
-        (d / draft as f64 - 1.0).abs() <= 0.05,
-        "draft {d:.4} m, expected {draft} m ± 5 %"
+        (d / draft as f64 - 1.0).abs() <= 0.02,
+        "draft {d:.4} m, expected {draft} m ± 2 %"
     );
     assert!(
         angle.abs() < 5f64.to_radians(),
@@ -317,7 +325,8 @@ fn u_shaped_hull_of_density_800_floats_on_its_hold() {
 /// the other solvers' bound, upright, and no liquid gets inside it. Its
 /// impulses are the walls' share of the position corrections and the body
 /// guard's on the solve's moves (`solver/pbf.rs`, `Sim::guard_moves`).
-/// Measured: fraction 0.493, within ±0.0024 over the last second (with
+/// Measured: fraction 0.5031, within ±0.0057 over the last second (0.493
+/// with the top-particle waterline; with
 /// Akinci's wall term for the body's particles 0.518 ± 0.108; without the
 /// body guard after the solve 45 particles got inside and it floated at
 /// 0.556).
@@ -334,8 +343,8 @@ fn pbf_box_of_density_500_floats_half_submerged() {
     );
     assert_eq!(s.inside, 0, "fluid particles inside the body");
     assert!(
-        (s.fraction / 0.5 - 1.0).abs() <= 0.05,
-        "fraction {:.4}, expected 0.5 ± 5 %",
+        (s.fraction / 0.5 - 1.0).abs() <= 0.02,
+        "fraction {:.4}, expected 0.5 ± 2 %",
         s.fraction
     );
     assert!(

@@ -2,7 +2,7 @@
 //! defaults and ranges, checked by [`BodyDef::validate`].
 
 use super::{check_range, err, DefError};
-use crate::geometry::signed_area;
+use crate::geometry::{centroid, signed_area};
 use crate::math::{Portable, Real, Vec2};
 
 #[cfg(feature = "serde")]
@@ -281,22 +281,6 @@ impl BodyDef {
 pub fn ball_segments(radius: Real, dx: Real) -> usize {
     let n = (core::f64::consts::TAU * radius as f64 / (0.5 * dx as f64)).ceil() as usize;
     n.clamp(MIN_BALL_SEGMENTS, 4096)
-}
-
-/// Centroid of a simple polygon (either winding), m.
-pub fn centroid(v: &[Vec2]) -> Vec2 {
-    let (mut a, mut cx, mut cy) = (0.0f64, 0.0f64, 0.0f64);
-    for i in 0..v.len() {
-        let (p, q) = (v[i], v[(i + 1) % v.len()]);
-        let c = p.x as f64 * q.y as f64 - q.x as f64 * p.y as f64;
-        a += c;
-        cx += (p.x as f64 + q.x as f64) * c;
-        cy += (p.y as f64 + q.y as f64) * c;
-    }
-    if a == 0.0 {
-        return Vec2::ZERO;
-    }
-    Vec2::new((cx / (3.0 * a)) as Real, (cy / (3.0 * a)) as Real)
 }
 
 /// Is the (simple) polygon convex: every turn the same way?

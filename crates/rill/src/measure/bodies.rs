@@ -23,21 +23,25 @@ pub const WATERLINE_REACH_SPACINGS: Real = 8.0;
 /// The free surface beside body `k`, m along [`up`] (a height, the dot
 /// product of a point on it with up); `None` when no liquid is beside it.
 ///
-/// On either side of the body, four columns two spacings wide reach out
-/// eight spacings. In each, the surface is the top of the liquid that rises
-/// without a gap of more than two spacings from the column's lowest
-/// particle, plus half a spacing (the top particle's share): droplets and
-/// spray above are not liquid level. Columns under or over another body
-/// are left out (the liquid there ends at that body), and so are columns
-/// with fewer than half the particles of the fullest (a sliver cut by a
-/// wall). The waterline is the median over the rest.
+/// On either side of the body, four columns two spacings apart reach out
+/// eight spacings. In each, the level is the height at which the closed
+/// container around the body holds the column's liquid, m/ρ₀ per particle
+/// (as the fill level is read: [`super::fill_level`]); only the liquid that
+/// rises without a gap of more than two spacings from the column's lowest
+/// particle counts, so droplets and spray above are not liquid level.
+/// Outside every closed container, a column's floor is taken flat, half a
+/// spacing below its lowest particle. Columns under or over another body
+/// are left out (the liquid there ends at that body). The waterline is the
+/// median over the rest.
 pub fn waterline(w: &World, k: usize) -> Option<Real> {
     let bodies = w.bodies();
     let b = bodies.get(k)?;
     let dx = w.params().spacing;
     let up = up(w);
     let across = up.perp();
-    let (u0, u1) = extent(&b.world_outline(), across);
+    let hull = b.world_outline();
+    let (u0, u1) = extent(&hull, across);
+    let (bottom, _) = extent(&hull, up);
     let others: Vec<(Real, Real)> = bodies
         .iter()
         .enumerate()
@@ -46,57 +50,49 @@ pub fn waterline(w: &World, k: usize) -> Option<Real> {
         .collect();
     let col = WATERLINE_COLUMN_SPACINGS * dx;
     let n = (WATERLINE_REACH_SPACINGS / WATERLINE_COLUMN_SPACINGS).round() as usize;
-    let reach = n as Real * col;
-    // Columns 0..n beyond u0 (outwards), n..2n beyond u1, with their spans.
-    let span = |c: usize| {
-        if c < n {
-            (u0 - (c + 1) as Real * col, u0 - c as Real * col)
-        } else {
-            (u1 + (c - n) as Real * col, u1 + (c - n + 1) as Real * col)
+    let outline = w
+        .containers()
+        .iter()
+        .find(|c| c.contains(b.state.position))
+        .map(|c| c.world_outline());
+    let f = w.fluid();
+    let area = f.mass / w.params().rest_density;
+    // Tents centred one to n steps out from either side: their supports
+    // end at the body, not in it.
+    let sides = [-1.0, 1.0].map(|dir: Real| {
+        let edge = if dir < 0.0 { u0 } else { u1 };
+        super::level::Columns {
+            up,
+            across: across * dir,
+            first: edge * dir + col,
+            step: col,
+            count: n,
         }
-    };
-    let mut columns: Vec<Vec<Real>> = vec![Vec::new(); 2 * n];
-    for p in &w.fluid().x {
-        let u = p.dot(across);
-        let c = if u < u0 && u >= u0 - reach {
-            ((u0 - u) / col) as usize
-        } else if u > u1 && u <= u1 + reach {
-            n + ((u - u1) / col) as usize
-        } else {
-            continue;
-        };
-        if let Some(c) = columns.get_mut(c) {
-            c.push(p.dot(up));
-        }
-    }
-    let fullest = columns.iter().map(Vec::len).max().unwrap_or(0);
+    });
     let mut levels: Vec<Real> = Vec::new();
-    for (ci, c) in columns.iter_mut().enumerate() {
-        let (a, e) = span(ci);
-        if c.is_empty() || 2 * c.len() < fullest || others.iter().any(|&(o0, o1)| o0 < e && o1 > a)
-        {
-            continue;
-        }
-        c.sort_by(|a, b| a.total_cmp(b));
-        let mut top = c[0];
-        for &h in &c[1..] {
-            if h - top > 2.0 * dx {
-                break;
+    for columns in &sides {
+        let found = columns.levels_above(
+            outline.as_deref(),
+            Some(bottom),
+            f.x.iter().copied(),
+            area,
+            2.0 * dx,
+        );
+        for (c, l) in found.into_iter().enumerate() {
+            let (a, e) = columns.span(c);
+            // The span along `columns.across`, back along `across`.
+            let (a, e) = if columns.across.dot(across) < 0.0 {
+                (-e, -a)
+            } else {
+                (a, e)
+            };
+            if others.iter().any(|&(o0, o1)| o0 < e && o1 > a) {
+                continue;
             }
-            top = h;
+            levels.extend(l);
         }
-        levels.push(top + 0.5 * dx);
     }
-    if levels.is_empty() {
-        return None;
-    }
-    levels.sort_by(|a, b| a.total_cmp(b));
-    let m = levels.len();
-    Some(if m % 2 == 1 {
-        levels[m / 2]
-    } else {
-        0.5 * (levels[m / 2 - 1] + levels[m / 2])
-    })
+    super::level::median(&mut levels)
 }
 
 /// (least, greatest) of the points `o` along `axis`, m.
@@ -108,24 +104,7 @@ pub fn extent(o: &[Vec2], axis: Vec2) -> (Real, Real) {
 
 /// Area of the part of the polygon `v` below the height `h` along `up`, m².
 pub fn area_below(v: &[Vec2], up: Vec2, h: Real) -> Real {
-    // Sutherland–Hodgman against one half-plane.
-    let n = v.len();
-    let mut clipped: Vec<Vec2> = Vec::with_capacity(n + 2);
-    for i in 0..n {
-        let (a, b) = (v[i], v[(i + 1) % n]);
-        let (da, db) = (a.dot(up) - h, b.dot(up) - h);
-        if da <= 0.0 {
-            clipped.push(a);
-        }
-        if (da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0) {
-            let t = da / (da - db);
-            clipped.push(a + (b - a) * t);
-        }
-    }
-    if clipped.len() < 3 {
-        return 0.0;
-    }
-    crate::geometry::signed_area(&clipped).abs()
+    crate::geometry::signed_area(&crate::geometry::clip_half_plane(v, up, h)).abs()
 }
 
 /// Submerged fraction of body `k`'s area: the part of its outline below the

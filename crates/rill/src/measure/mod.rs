@@ -2,6 +2,7 @@
 //! None of these change the simulation.
 
 pub mod bodies;
+mod level;
 
 use crate::grid::Grid;
 use crate::kernel::SmoothingKernel;
@@ -219,20 +220,22 @@ fn up_direction(w: &World, index: usize) -> Vec2 {
     }
 }
 
-/// Width of the columns the fill level is read in, in particle spacings.
+/// Width of the columns the fill level is read in (the spacing of their
+/// centres), in particle spacings.
 pub const FILL_COLUMN_SPACINGS: Real = 2.0;
 
 /// Fill level of closed container `index`, m: the height of the free
 /// surface above the container's lowest point, measured along "up"
 /// (against gravity).
 ///
-/// The container is cut into vertical columns two spacings wide; in each,
-/// the surface is the top of the highest particle of the main body of
-/// liquid (half a spacing above its centre). The level is the median over
-/// the columns that hold liquid: droplets are not part of the main body,
-/// and a splash or the falling jet raises a few columns, not the median.
-/// Columns under a floating body are left out (the liquid there ends at
-/// its hull), unless all are.
+/// The container is cut into columns about two spacings apart; in each,
+/// the level is the height at which the container's cross-section holds
+/// the column's share of the main body of liquid, m/ρ₀ per particle
+/// ([`level`] says why: reading the top particle sits low). The fill level
+/// is the median over the columns that hold liquid: droplets are not part
+/// of the main body, and a splash or the falling jet raises a few columns,
+/// not the median. Columns under a floating body are left out (the liquid
+/// there ends at its hull), unless all are.
 /// `None` when the container holds no liquid.
 pub fn fill_level(w: &World, index: usize, body: &[bool]) -> Option<Real> {
     let c = w.containers().get(index)?;
@@ -244,21 +247,21 @@ pub fn fill_level(w: &World, index: usize, body: &[bool]) -> Option<Real> {
     let across = up.perp();
     let outline = c.world_outline();
     let floor = outline.iter().map(|p| p.dot(up)).fold(Real::MAX, Real::min);
-    let (u0, u1) = outline.iter().fold((Real::MAX, Real::MIN), |(a, b), p| {
-        (a.min(p.dot(across)), b.max(p.dot(across)))
-    });
-    let col = FILL_COLUMN_SPACINGS * dx;
-    let n = (((u1 - u0) / col).ceil() as usize).max(1);
-    let mut top = vec![Real::MIN; n];
+    let (u0, u1) = bodies::extent(&outline, across);
+    let count = ((u1 - u0) / (FILL_COLUMN_SPACINGS * dx)).ceil().max(1.0) as usize;
+    let columns = level::Columns {
+        up,
+        across,
+        first: u0,
+        step: (u1 - u0) / count as Real,
+        count: count + 1,
+    };
     let f = w.fluid();
-    for i in 0..f.len() {
-        let p = f.x[i];
-        if !body.get(i).copied().unwrap_or(false) || !c.contains(p) {
-            continue;
-        }
-        let k = (((p.dot(across) - u0) / col) as usize).min(n - 1);
-        top[k] = top[k].max(p.dot(up));
-    }
+    let liquid = (0..f.len())
+        .filter(|&i| body.get(i).copied().unwrap_or(false) && c.contains(f.x[i]))
+        .map(|i| f.x[i]);
+    let area = f.mass / w.params().rest_density;
+    let levels = columns.levels(Some(&outline), liquid, area, 2.0 * dx);
     // Columns under or over a body: the liquid there ends at the body's
     // hull, not at the free surface (a boat covering most of the tank would
     // otherwise give the level of its bottom). Left out unless every
@@ -268,32 +271,18 @@ pub fn fill_level(w: &World, index: usize, body: &[bool]) -> Option<Real> {
         .iter()
         .map(|bd| bodies::extent(&bd.world_outline(), across))
         .collect();
-    let covered: Vec<bool> = (0..n)
-        .map(|k| {
-            let (a, b) = (u0 + k as Real * col, u0 + (k + 1) as Real * col);
-            spans.iter().any(|&(lo, hi)| lo < b && hi > a)
-        })
-        .collect();
-    let open: Vec<Real> = (0..n)
-        .filter(|&k| !covered[k] && top[k] > Real::MIN)
-        .map(|k| top[k])
-        .collect();
-    let mut heights: Vec<Real> = if open.is_empty() {
-        top.into_iter().filter(|&t| t > Real::MIN).collect()
-    } else {
-        open
+    let covered = |k: usize| {
+        let (a, b) = columns.span(k);
+        spans.iter().any(|&(lo, hi)| lo < b && hi > a)
     };
-    if heights.is_empty() {
-        return None;
+    let mut open: Vec<Real> = (0..columns.count)
+        .filter(|&k| !covered(k))
+        .filter_map(|k| levels[k])
+        .collect();
+    if open.is_empty() {
+        open = levels.into_iter().flatten().collect();
     }
-    heights.sort_by(|a, b| a.total_cmp(b));
-    let m = heights.len();
-    let median = if m % 2 == 1 {
-        heights[m / 2]
-    } else {
-        0.5 * (heights[m / 2 - 1] + heights[m / 2])
-    };
-    Some(median + 0.5 * dx - floor)
+    level::median(&mut open).map(|m| m - floor)
 }
 
 /// Pressure at each probe of container `index` (at its current pose), Pa.
