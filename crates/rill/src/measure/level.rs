@@ -144,8 +144,8 @@ impl Columns {
     }
 
     /// The height along `up` at which column k's part of the region
-    /// `outline` below it holds the tent-weighted area `volume`, m, by
-    /// bisection (the held area only grows with the height); the top of
+    /// `outline` below it holds the tent-weighted area `volume`, m (the
+    /// held area only grows with the height, so the root is bracketed); the top of
     /// the region where it holds less. `None` where the column misses the
     /// region or `volume` is zero.
     fn level_holding(&self, k: usize, outline: &[Vec2], volume: Real) -> Option<Real> {
@@ -179,7 +179,7 @@ impl Columns {
                 })
                 .sum()
         };
-        let (mut lo, mut hi) = halves
+        let (lo, hi) = halves
             .iter()
             .flatten()
             .fold((Real::MAX, Real::MIN), |(a, b), p| {
@@ -188,22 +188,41 @@ impl Columns {
         if volume <= 0.0 || lo > hi {
             return None;
         }
-        if held(hi) <= volume {
+        let full = held(hi);
+        if full <= volume {
             return Some(hi);
         }
-        // 40 halvings reach f32's resolution from any tank size here.
-        for _ in 0..40 {
-            let mid = 0.5 * (lo + hi);
-            if mid <= lo || mid >= hi {
+        // Regula falsi with the Illinois rule: the held area is linear in
+        // the height wherever the walls are straight, so a few evaluations
+        // do what bisection takes 20–40 for. Stops at 1e-5 of the volume.
+        let (mut a, mut fa) = (lo, -volume);
+        let (mut b, mut fb) = (hi, full - volume);
+        let mut last = 0i8;
+        for _ in 0..60 {
+            let c = (a * fb - b * fa) / (fb - fa);
+            let c = if c > a && c < b { c } else { 0.5 * (a + b) };
+            if c <= a || c >= b {
                 break;
             }
-            if held(mid) < volume {
-                lo = mid;
+            let fc = held(c) - volume;
+            if fc.abs() <= 1e-5 * volume {
+                return Some(c);
+            }
+            if fc < 0.0 {
+                (a, fa) = (c, fc);
+                if last < 0 {
+                    fb *= 0.5;
+                }
+                last = -1;
             } else {
-                hi = mid;
+                (b, fb) = (c, fc);
+                if last > 0 {
+                    fa *= 0.5;
+                }
+                last = 1;
             }
         }
-        Some(0.5 * (lo + hi))
+        Some(0.5 * (a + b))
     }
 }
 
