@@ -88,8 +88,8 @@ export interface Recorded {
  * against the CSV.
  */
 export const RECORDED: readonly Recorded[] = [
-  { viscosity: 0.001, volumeL: 1.9999, fillTimeS: 13.883, crownMm: 97.9, settleS: 0.45, columnMm: 32.54, expectedMm: 33.33 },
-  { viscosity: 0.05, volumeL: 1.9999, fillTimeS: 13.883, crownMm: 72.1, settleS: 0.42, columnMm: 32.54, expectedMm: 33.33 },
+  { viscosity: 0.001, volumeL: 1.9999, fillTimeS: 13.883, crownMm: 95.3, settleS: 0.43, columnMm: 33.31, expectedMm: 33.33 },
+  { viscosity: 0.05, volumeL: 1.9999, fillTimeS: 13.883, crownMm: 68.7, settleS: 0.42, columnMm: 33.31, expectedMm: 33.33 },
 ];
 
 /** The recorded run's nozzle (scenes/worked-example.json): its exit under

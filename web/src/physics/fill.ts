@@ -1,7 +1,9 @@
-// The fill reading: the engine's measured fill level (the free surface of
-// the main body of liquid above the container's lowest point, the median
-// over columns two spacings wide, so a splash or the falling jet does not
-// raise it) and its measured liquid volume, put in world terms.
+// The fill reading: the engine's measured fill level (the level of the
+// main body of liquid above the container's lowest point: in columns about
+// two spacings apart, the height at which the container holds each
+// column's liquid, and the median over the columns, so a splash or the
+// falling jet does not raise it; crates/rill/src/measure/level.rs) and its
+// measured liquid volume, put in world terms.
 
 import { bounds } from '../geometry/polygon';
 import type { Polygon } from '../geometry/polygon';

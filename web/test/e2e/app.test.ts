@@ -718,7 +718,7 @@ void describe('Liquid Pour Simulator', () => {
     assert.match(status, /[\d,]+ of 2,083 particles poured; the pour takes 13\.9 s of simulated time\.$/);
     const recorded = await text('worked-recorded');
     assert.ok(recorded.includes('cargo run --release -p rill-cli --example worked_example'), recorded);
-    for (const v of ['32.5 mm', '98 mm', '72 mm', '13.9 s', '180 mm', '33.3 mm']) assert.ok(recorded.includes(v), v);
+    for (const v of ['33.3 mm', '95 mm', '69 mm', '13.9 s', '180 mm']) assert.ok(recorded.includes(v), v);
     assert.match(await text('worked-seed'), /180 mm column over 300 × 200 mm would hold 10\.8 L/);
     // The second run: viscosity 0.05 keeps it the worked example; another
     // value does not.

@@ -23,13 +23,16 @@ pub const WATERLINE_REACH_SPACINGS: Real = 8.0;
 /// The free surface beside body `k`, m along [`up`] (a height, the dot
 /// product of a point on it with up); `None` when no liquid is beside it.
 ///
-/// On either side of the body, four columns two spacings apart reach out
-/// eight spacings. In each, the level is the height at which the closed
+/// On either side of the body, four columns are centred two, four, six
+/// and eight spacings out (their tents reach from the body to ten). In
+/// each, the level is the height at which the closed
 /// container around the body holds the column's liquid, m/ρ₀ per particle
 /// (as the fill level is read: [`super::fill_level`]); only the liquid that
 /// rises without a gap of more than two spacings from the column's lowest
-/// particle counts, so droplets and spray above are not liquid level.
-/// Outside every closed container, a column's floor is taken flat, half a
+/// particle counts, so droplets and spray above are not liquid level; and
+/// only the liquid above the body's lowest point, the layer the body
+/// displaces, so the liquid below, which the solver may pack closer than
+/// the rest, does not move the waterline. Outside every closed container, a column's floor is taken flat, half a
 /// spacing below its lowest particle. Columns under or over another body
 /// are left out (the liquid there ends at that body). The waterline is the
 /// median over the rest.

@@ -124,6 +124,8 @@ impl Columns {
                 let floor = outline.map(<[Vec2]>::to_vec).unwrap_or_else(|| {
                     let bottom = cut.unwrap_or(lowest - 0.5 * side);
                     let (a, b) = self.span(k);
+                    // Headroom: packed closer than their area, the
+                    // particles may hold more than the span they cover.
                     let height = top - bottom + 4.0 * gap + 1.0;
                     [
                         (a, bottom),
