@@ -14,8 +14,9 @@ pub fn from_json(text: &str) -> Result<SceneDef, DefError> {
         let inner = e.into_inner();
         // serde_json reports positions; keep them, they help in long files.
         DefError {
-            // "." is the root; "?" a syntax error before any field.
-            field: if path == "." || path == "?" {
+            // "." is the root; "?" a syntax error before any field; ""
+            // an unknown field named "" at the root.
+            field: if path.is_empty() || path == "." || path == "?" {
                 "(scene)".to_string()
             } else {
                 path
@@ -35,7 +36,7 @@ pub fn body_from_json(text: &str) -> Result<rill::BodyDef, DefError> {
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
         DefError {
-            field: if path == "." || path == "?" {
+            field: if path.is_empty() || path == "." || path == "?" {
                 "body".to_string()
             } else {
                 format!("body.{path}")
@@ -89,6 +90,18 @@ mod tests {
         assert!(e.message.contains("unknown variant"), "{e}");
         let e = from_json(&OK.replace(r#""spacing""#, r#""spacnig""#)).unwrap_err();
         assert!(e.message.contains("unknown field"), "{e}");
+    }
+
+    #[test]
+    fn an_unknown_field_named_nothing_is_refused_at_the_top() {
+        // Found by `fuzz_scenes.rs` (a quote inserted before a key): the
+        // path of an unknown key "" at the root is empty, and the error
+        // named no field.
+        let e = from_json(&OK.replacen('{', r#"{"": 1,"#, 1)).unwrap_err();
+        assert_eq!(e.field, "(scene)");
+        assert!(e.message.contains("unknown field"), "{e}");
+        let e = body_from_json(r#"{"": 1}"#).unwrap_err();
+        assert_eq!(e.field, "body");
     }
 
     #[test]
