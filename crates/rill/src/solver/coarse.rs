@@ -188,6 +188,10 @@ pub struct CoarseProjection {
     v: [Vec<f64>; 4],
     /// Cells with a wall or body particle in them.
     walled: Vec<bool>,
+    /// Liquid cells whose eight neighbours are liquid cells without a wall
+    /// particle (their particles are too far from anything but liquid to
+    /// matter to the solid mask).
+    interior: Vec<bool>,
     /// On sub-cells ([`FINE`] per cell side): the squared distance, in
     /// sub-cells, to the nearest wall or body particle and to the nearest
     /// liquid particle within reach (infinite: none). A sub-cell is solid
@@ -403,20 +407,23 @@ impl CoarseProjection {
         // matters (the distances are read where a wall particle is within
         // reach, in cells of wall particles and no liquid, and in cells with
         // no particle), so the rest is left out: all reach less than a cell.
+        // Whether each cell and the eight around it are liquid with no wall
+        // particle, decided once per cell rather than once per particle.
         let (kind, walled) = (&self.kind, &self.walled);
-        let inside = |p: Vec2| {
-            let Some(c) = cell_at(local(p)) else {
-                return false;
-            };
+        self.interior.clear();
+        self.interior.extend((0..nx * ny).map(|c| {
             let (ci, cj) = (c % nx, c / nx);
-            ci > 0
+            kind[c] == LIQUID
+                && ci > 0
                 && cj > 0
                 && ci + 1 < nx
                 && cj + 1 < ny
                 && (cj - 1..=cj + 1).all(|j| {
                     (ci - 1..=ci + 1).all(|i| kind[j * nx + i] == LIQUID && !walled[j * nx + i])
                 })
-        };
+        }));
+        let interior = &self.interior;
+        let inside = |p: Vec2| cell_at(local(p)).is_some_and(|c| interior[c]);
         nearest(
             &mut self.liquid_d2,
             &mut x.iter().copied().filter(|&p| !inside(p)),
@@ -438,11 +445,13 @@ impl CoarseProjection {
             let enclosed = [c - 1, c + 1, c - nx, c + nx]
                 .iter()
                 .all(|&n| self.kind[n] != AIR);
-            let wet = (0..FINE * FINE).any(|k| {
-                let m = (FINE * cj + k / FINE) * mw + FINE * ci + k % FINE;
-                self.liquid_d2[m] < self.wall_d2[m]
-            });
-            if enclosed && wet {
+            let wet = || {
+                (0..FINE * FINE).any(|k| {
+                    let m = (FINE * cj + k / FINE) * mw + FINE * ci + k % FINE;
+                    self.liquid_d2[m] < self.wall_d2[m]
+                })
+            };
+            if enclosed && wet() {
                 self.kind[c] = LIQUID;
             }
         }
@@ -500,26 +509,34 @@ impl CoarseProjection {
                     .count();
                 open as f64 * share
             };
+        // Only faces beside a liquid cell are read (the flux and the
+        // matrix of the liquid cells, and `change`, which gives the others
+        // no change before it looks at the face): the rest stay closed.
+        let wet_face = |lo: usize, hi: usize| kind[lo] == LIQUID || kind[hi] == LIQUID;
         self.open_u.clear();
         self.open_u.resize(uf.w * uf.h, 0.0);
         for j in 0..ny {
             for i in 1..nx {
-                self.open_u[j * uf.w + i] =
-                    open_fraction(j * nx + i - 1, j * nx + i, (1, 0), &|s| {
+                let (lo, hi) = (j * nx + i - 1, j * nx + i);
+                if wet_face(lo, hi) {
+                    self.open_u[j * uf.w + i] = open_fraction(lo, hi, (1, 0), &|s| {
                         let b = FINE * j + s;
                         ((FINE * i - 1, b), (FINE * i, b))
                     });
+                }
             }
         }
         self.open_v.clear();
         self.open_v.resize(vf.w * vf.h, 0.0);
         for j in 1..ny {
             for i in 0..nx {
-                self.open_v[j * vf.w + i] =
-                    open_fraction((j - 1) * nx + i, j * nx + i, (0, 1), &|s| {
+                let (lo, hi) = ((j - 1) * nx + i, j * nx + i);
+                if wet_face(lo, hi) {
+                    self.open_v[j * vf.w + i] = open_fraction(lo, hi, (0, 1), &|s| {
                         let a = FINE * i + s;
                         ((a, FINE * j - 1), (a, FINE * j))
                     });
+                }
             }
         }
         let (open_u, open_v) = (&self.open_u, &self.open_v);
@@ -680,17 +697,17 @@ impl CoarseProjection {
                       wall: f64,
                       own: f64| {
             let (a, b) = (k_at(lo.0, lo.1), k_at(hi.0, hi.1));
-            let dp = p_at(hi.0, hi.1) - p_at(lo.0, lo.1);
+            let dp = || p_at(hi.0, hi.1) - p_at(lo.0, lo.1);
             let du = if a != LIQUID && b != LIQUID {
                 0.0
             } else if open == 0.0 {
                 wall - own
             } else if a != LIQUID {
-                g * dp / surface(cells.at(hi.0, hi.1), hi_side)
+                g * dp() / surface(cells.at(hi.0, hi.1), hi_side)
             } else if b != LIQUID {
-                g * dp / surface(cells.at(lo.0, lo.1), lo_side)
+                g * dp() / surface(cells.at(lo.0, lo.1), lo_side)
             } else {
-                g * dp
+                g * dp()
             };
             (du, a == LIQUID || b == LIQUID)
         };
@@ -799,6 +816,7 @@ impl CoarseProjection {
             + self.du_valid.capacity()
             + self.dv_valid.capacity()
             + self.walled.capacity()
+            + self.interior.capacity()
             + 4 * (self.wall_d2.capacity() + self.liquid_d2.capacity())
             + 16 * self.density.capacity()
     }
