@@ -18,6 +18,14 @@ use crate::sim::Sim;
 pub fn add_body(sim: &mut Sim, d: &BodyDef, field: &str) -> Result<usize, DefError> {
     let dx = sim.params.spacing;
     d.validate(field, dx)?;
+    if d.motion.is_some() {
+        return Err(DefError {
+            field: format!("{field}.motion"),
+            message: "a body with a prescribed motion is given in the scene, not added while \
+                      the world runs (its schedule is in scene time)"
+                .into(),
+        });
+    }
     if sim.bodies.len() >= def::MAX_BODIES {
         return Err(DefError {
             field: field.into(),
@@ -89,6 +97,12 @@ fn body_field(sim: &Sim, k: usize) -> Result<String, DefError> {
 pub fn drag_body(sim: &mut Sim, k: usize, grab_local: Vec2, target: Vec2) -> Result<(), DefError> {
     let field = body_field(sim, k)?;
     let b = &sim.bodies.list[k];
+    if b.is_kinematic() {
+        return Err(DefError {
+            field: format!("{field}.motion"),
+            message: "the body follows its prescribed motion: it cannot be dragged".into(),
+        });
+    }
     for (a, v) in [("x", grab_local.x), ("y", grab_local.y)] {
         crate::def::check_range(
             &format!("{field}.drag.grab_local.{a}"),

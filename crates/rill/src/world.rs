@@ -242,6 +242,7 @@ impl World {
         while remaining > 0.0 {
             self.sim.params.gravity = self.gravity_now();
             self.sim.plan_wall_motion(self.time);
+            self.sim.bodies.set_time(self.time);
             let s = crate::pipeline::substep(
                 &mut self.sim,
                 self.solver.as_mut(),
@@ -599,6 +600,19 @@ impl World {
                 field: format!("{field}.motion"),
                 message: "the container follows its scheduled motion: it is not posed by hand"
                     .into(),
+            });
+        }
+        let walls = self.sim.containers[index].world_outline();
+        let held = self.sim.bodies.list.iter().position(|b| {
+            b.is_kinematic() && crate::geometry::point_in_polygon(b.state.position, &walls)
+        });
+        if let Some(k) = held {
+            return Err(DefError {
+                field: format!("{field}.tilt_deg"),
+                message: format!(
+                    "bodies[{k}] follows a prescribed motion inside this container: its walls \
+                     would run into it"
+                ),
             });
         }
         let mut d = self.def.containers[index].clone();

@@ -43,7 +43,7 @@ pub mod engine;
 mod rapier;
 
 use crate::boundary::{sample_outline, Boundary, Outline};
-use crate::container::Container;
+use crate::container::{Container, Motion};
 use crate::def::body::BodyDef;
 use crate::def::DefError;
 use crate::geometry::{bounds, point_in_polygon, Segment};
@@ -193,6 +193,11 @@ pub struct Body {
     /// The pull of a pointer that holds the body, if one does (see
     /// [`Drag`]).
     pub drag: Option<Drag>,
+    /// The prescribed motion of a kinematic body (`BodyDef::motion`).
+    pub motion: Option<Motion>,
+    /// A kinematic body's pose at the end of the substep under way
+    /// (position, m; angle, rad), set by [`Bodies::predict`].
+    target: (Vec2, Real),
     /// Boundary particles, local, m, and their Ψ_b, kg/m.
     samples: Vec<Vec2>,
     psi: Vec<Real>,
@@ -242,10 +247,30 @@ impl Body {
             },
             fluid_force: FluidForce::default(),
             drag: None,
+            motion: def
+                .motion
+                .as_ref()
+                .map(|m| Motion::new(m, def.centre(), def.angle_deg)),
+            target: (def.centre(), t),
             samples,
             psi,
             guard: WallGuard::new(edges, grid, dx),
         }
+    }
+
+    /// Is it kinematic (it follows a prescribed motion)?
+    pub fn is_kinematic(&self) -> bool {
+        self.motion.is_some()
+    }
+
+    /// A kinematic body's pose at scene time `t`, s: centre (m) and angle
+    /// (rad).
+    fn scheduled_pose(&self, t: f64) -> Option<(Vec2, Real)> {
+        let m = self.motion.as_ref()?;
+        let angle = m
+            .tilt_at(t)
+            .map_or(self.def.angle_deg.to_radians(), |(a, _)| a);
+        Some((m.position_at(t).0, angle))
     }
 
     /// The outline at the current pose, m.
@@ -397,6 +422,9 @@ pub struct Bodies {
     to: Vec<Frame>,
     hits: Vec<Hit>,
     states: Vec<BodyState>,
+    /// Scene time at the start of the substep under way, s (kinematic
+    /// bodies' schedules).
+    time: f64,
 }
 
 impl Bodies {
@@ -602,9 +630,18 @@ impl Bodies {
         }
     }
 
-    /// Changes body k's velocities by the impulse of the forces `a` over `dt`.
+    /// The scene time at the start of the coming substep, s.
+    pub fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+
+    /// Changes body k's velocities by the impulse of the forces `a` over
+    /// `dt` (a kinematic body's not: nothing moves it).
     fn kick(&mut self, k: usize, a: &Acc, dt: Real) {
         let b = &mut self.list[k];
+        if b.is_kinematic() {
+            return;
+        }
         if b.mass.mass > 0.0 {
             b.state.velocity += a.linear() * (dt / b.mass.mass);
         }
@@ -638,6 +675,17 @@ impl Bodies {
         for k in 0..self.list.len() {
             let a = core::mem::take(&mut self.now[k]);
             self.frame[k].add_scaled(&a, dt as f64);
+            let b = &mut self.list[k];
+            if let Some(to) = b.scheduled_pose(self.time + dt as f64) {
+                // Kinematic: the velocities that take it to its scheduled
+                // pose at the end of the substep (the pose itself is set
+                // after the engine's step, so that it does not drift).
+                let inv = 1.0 / dt;
+                b.state.velocity = (to.0 - b.state.position) * inv;
+                b.state.omega = (to.1 - b.state.angle) * inv;
+                b.target = to;
+                continue;
+            }
             self.kick(k, &a, dt);
             self.list[k].state.velocity += gravity * dt;
             // After gravity and the explicit forces: the pull holds the
@@ -668,7 +716,12 @@ impl Bodies {
         self.to.clear();
         for (k, b) in self.list.iter_mut().enumerate() {
             self.from.push(Frame::of(&b.state));
-            b.state = engine.state(k);
+            let s = engine.state(k);
+            if b.is_kinematic() {
+                (b.state.position, b.state.angle) = b.target;
+            } else {
+                b.state = s;
+            }
             self.to.push(Frame::of(&b.state));
         }
     }

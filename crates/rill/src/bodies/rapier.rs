@@ -112,7 +112,14 @@ fn rapier_pose(p: &Pose) -> r::Pose {
 
 impl RigidEngine for Rapier {
     fn add_body(&mut self, def: &BodyDef, outline: &[Vec2], s: BodyState) -> MassProperties {
-        let body = r::RigidBodyBuilder::dynamic()
+        // A body with a prescribed motion is kinematic: it moves by the
+        // velocities it is given and pushes the dynamic ones.
+        let builder = if def.motion.is_some() {
+            r::RigidBodyBuilder::kinematic_velocity_based()
+        } else {
+            r::RigidBodyBuilder::dynamic()
+        };
+        let body = builder
             .translation(v(s.position))
             .rotation(s.angle)
             .linvel(v(s.velocity))

@@ -1,7 +1,7 @@
 //! Scene definitions of rigid bodies: plain data with documented units,
 //! defaults and ranges, checked by [`BodyDef::validate`].
 
-use super::{check_range, err, DefError};
+use super::{check_range, err, DefError, MotionDef};
 use crate::geometry::{centroid, signed_area};
 use crate::math::{Portable, Real, Vec2};
 
@@ -77,6 +77,22 @@ pub struct BodyDef {
     /// range [0, 1].
     #[cfg_attr(feature = "serde", serde(default))]
     pub restitution: Real,
+    /// A prescribed motion (a wave maker's paddle, a stirrer, an obstacle
+    /// held in place): with one the body is kinematic. Its centre follows
+    /// `position` + the oscillation and its angle the tilt keyframes from
+    /// `angle_deg` (as a container's [`MotionDef`], times in scene seconds;
+    /// `{}` holds it still). Nothing moves it: it pushes the liquid and the
+    /// other bodies, and the liquid's force on it is still measured. Its
+    /// `velocity` and `angular_velocity_deg` must then be 0; the disc it
+    /// sweeps (its extent from its centre plus the oscillation's
+    /// amplitude) must lie inside a closed container that does not move,
+    /// clear of the other kinematic bodies' discs; it is given in the scene
+    /// only (`World::add_body` refuses it). Default none (a free body).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub motion: Option<MotionDef>,
 }
 
 #[cfg(feature = "serde")]
@@ -97,6 +113,7 @@ impl BodyDef {
             angular_velocity_deg: 0.0,
             friction: 0.5,
             restitution: 0.0,
+            motion: None,
         }
     }
 
@@ -254,6 +271,24 @@ impl BodyDef {
             3600.0,
             "°/s",
         )?;
+        if let Some(m) = &self.motion {
+            let still = |f: &str, v: Real, unit: &str| {
+                if v != 0.0 {
+                    Err(err(
+                        format!("{field}.{f}"),
+                        format!(
+                            "{v} {unit}: a body with a motion moves only by it; give its speed in the motion"
+                        ),
+                    ))
+                } else {
+                    Ok(())
+                }
+            };
+            still("velocity[0]", self.velocity[0], "m/s")?;
+            still("velocity[1]", self.velocity[1], "m/s")?;
+            still("angular_velocity_deg", self.angular_velocity_deg, "°/s")?;
+            m.validate(&format!("{field}.motion"), self.angle_deg)?;
+        }
         check_range(&format!("{field}.friction"), self.friction, 0.0, 10.0, "")?;
         check_range(
             &format!("{field}.restitution"),
@@ -434,6 +469,107 @@ pub fn validate_bodies(scene: &crate::def::SceneDef) -> Result<(), DefError> {
                 return Err(err(
                     format!("{field}.position"),
                     format!("the body overlaps bodies[{j}]"),
+                ));
+            }
+        }
+        if b.motion.is_some() {
+            validate_sweep(scene, i)?;
+        }
+    }
+    Ok(())
+}
+
+/// The disc a body with a motion may sweep: its centre at the start and
+/// the radius of its outline about it plus the oscillation's amplitude, m
+/// (any turn and any point of the oscillation stay inside it; a
+/// conservative bound, used for bodies that turn and between kinematic
+/// bodies).
+pub fn swept_disc(b: &BodyDef, dx: Real) -> (Vec2, Real) {
+    let r = b
+        .local_outline(dx)
+        .iter()
+        .fold(0.0, |r: Real, q| r.max(q.length()));
+    let reach = b.motion.as_ref().map_or(0.0, |m| m.reach());
+    (b.centre(), r + reach)
+}
+
+/// Does the outline `o` (world, m), moved anywhere along the segment from
+/// −`a` to +`a`, stay inside the polygon `v`? Each vertex's path stays
+/// inside, and no vertex of `v` is ever inside the moving outline.
+fn translation_stays_inside(o: &[Vec2], a: Vec2, v: &[Vec2]) -> bool {
+    use crate::geometry::{closed_edges, path_hits_segment, point_in_polygon};
+    let crosses = |p: Vec2, poly: &[Vec2]| {
+        closed_edges(poly).any(|e| path_hits_segment(p - a, p + a, &e).is_some())
+    };
+    o.iter()
+        .all(|&q| point_in_polygon(q - a, v) && point_in_polygon(q + a, v) && !crosses(q, v))
+        && !v
+            .iter()
+            .any(|&p| point_in_polygon(p - a, o) || point_in_polygon(p + a, o) || crosses(p, o))
+}
+
+/// Checks that body `i` of `scene`, which has a motion, sweeps only the
+/// inside of a closed container that does not move, clear of the discs of
+/// the other bodies with a motion (nothing stops it: a wall or another such
+/// body in its way would squeeze the liquid between them). A motion that
+/// only translates is checked along its path; one that turns, by the disc
+/// of [`swept_disc`].
+fn validate_sweep(scene: &crate::def::SceneDef, i: usize) -> Result<(), DefError> {
+    let dx = scene.fluid.spacing;
+    let b = &scene.bodies[i];
+    let field = format!("bodies[{i}].motion");
+    let (c, r) = swept_disc(b, dx);
+    let turns = b.motion.as_ref().is_some_and(|m| !m.tilt.is_empty());
+    let amplitude = b
+        .motion
+        .as_ref()
+        .and_then(|m| m.oscillation.as_ref())
+        .map_or(Vec2::ZERO, |o| Vec2::new(o.amplitude[0], o.amplitude[1]));
+    let outline = b.world_outline(dx);
+    let holder = scene.containers.iter().position(|k| {
+        let v = k.vertices();
+        k.closed
+            && if turns {
+                crate::geometry::point_in_polygon(c, &v)
+                    && crate::geometry::closed_edges(&v)
+                        .all(|e| (e.closest_point(c) - c).length() >= r)
+            } else {
+                translation_stays_inside(&outline, amplitude, &v)
+            }
+    });
+    let Some(k) = holder else {
+        let what = if turns {
+            format!(
+                "the body may sweep a disc of {r:.4} m about ({}, {}) (its extent from its \
+                 centre plus the oscillation's amplitude) as it turns",
+                c.x, c.y
+            )
+        } else {
+            "the body's path".to_string()
+        };
+        return Err(err(
+            field,
+            format!(
+                "{what} is not wholly inside a closed container: move it away from the walls \
+                 or make the motion smaller"
+            ),
+        ));
+    };
+    if scene.containers[k].motion.is_some() {
+        return Err(err(
+            field,
+            format!(
+                "the body is in containers[{k}], which has a motion: its walls would run into it"
+            ),
+        ));
+    }
+    for (j, other) in scene.bodies.iter().enumerate().take(i) {
+        if other.motion.is_some() {
+            let (oc, or) = swept_disc(other, dx);
+            if (oc - c).length() < r + or {
+                return Err(err(
+                    field,
+                    format!("the discs this body and bodies[{j}] may sweep overlap"),
                 ));
             }
         }
