@@ -15,6 +15,10 @@ cargo fmt --all --check
 # The engine's modules import only those below them (docs/architecture.md).
 python3 .ci/layers.py crates/rill/src
 cargo clippy --workspace --all-targets --release -- -D warnings
+# The library crates' API documentation builds without a warning (broken or
+# private links). The CLI is left out: its binary is also called `rill`, and
+# cargo writes both into target/doc/rill (cargo issue 6313).
+RUSTDOCFLAGS="-D warnings" cargo doc -p rill -p rill-scene -p rill-wasm --no-deps
 # The validation tests run whole simulations: optimised build.
 cargo test --workspace --release
 

@@ -14,7 +14,7 @@
 //! (ρᵢ += Σ_b Ψ_b W_ib) and the pressure forces.
 //!
 //! The pressure response keeps particles out in practice, but nothing in SPH
-//! guarantees it. The [`WallGuard`] is the last resort: every substep it
+//! guarantees it. The [`crate::guard::WallGuard`] is the last resort: every substep it
 //! checks each particle's path against the wall segments near it and puts a
 //! particle that crossed one back on the fluid side, counting it.
 

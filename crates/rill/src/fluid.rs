@@ -99,7 +99,7 @@ impl Fluid {
         crate::math::max_length(&self.v)
     }
 
-    /// Reorders every array by `order` (slot k ← old index order[k]).
+    /// Reorders every array by `order` (slot k ← old index `order[k]`).
     pub fn permute(&mut self, order: &[u32]) {
         permute(&mut self.x, &mut self.scratch_v, order);
         permute(&mut self.v, &mut self.scratch_v, order);

@@ -538,7 +538,7 @@ impl World {
     }
 
     /// Adds a rigid body while the world runs (a drop tool); see
-    /// [`crate::bodies::add_body`] for what is refused. Returns its index.
+    /// [`crate::edit::add_body`] for what is refused. Returns its index.
     pub fn add_body(&mut self, body: crate::BodyDef) -> Result<usize, DefError> {
         let field = format!("bodies[{}]", self.sim.bodies.len());
         let k = crate::edit::add_body(&mut self.sim, &body, &field)?;

@@ -20,7 +20,7 @@
 //!    (x_b − c) × (−mᵢ a_ib) about the centre of mass c. The sums run over
 //!    a list of the (i, b) pairs in particle order, in f64, on one thread:
 //!    the same result for any thread count;
-//! 2. [`predict`], beside the fluid's v* = v + dt·a: V += dt (g + F/M),
+//! 2. [`Bodies::predict`], beside the fluid's v* = v + dt·a: V += dt (g + F/M),
 //!    ω += dt T/I with the explicit forces so far (viscosity; WCSPH's
 //!    pressure);
 //! 3. DFSPH's solves: each iteration's pressure impulse on the fluid moves
@@ -603,7 +603,7 @@ impl Bodies {
     /// coupling is implicit in the solve, as in Gissler et al. 2019,
     /// "Interlinked SPH pressure solvers for strong fluid-rigid coupling",
     /// ACM TOG 38(1)); call [`Bodies::refresh_velocities`] after. Without,
-    /// the reaction is a force that [`predict`] integrates.
+    /// the reaction is a force that [`Bodies::predict`] integrates.
     pub fn react_pairs(
         &mut self,
         nb: &Neighbourhood,

@@ -141,9 +141,9 @@ pub struct BodyReadout {
     pub omega: Real,
     /// See [`submerged_fraction`].
     pub submerged_fraction: Real,
-    /// Buoyant force along up, N/m (see [`super::FluidForce`]).
+    /// Buoyant force along up, N/m (see [`crate::bodies::FluidForce`]).
     pub buoyancy: Real,
-    /// Drag, N/m (see [`super::FluidForce`]).
+    /// Drag, N/m (see [`crate::bodies::FluidForce`]).
     pub drag: Vec2,
 }
 

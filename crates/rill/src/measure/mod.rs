@@ -231,7 +231,7 @@ pub const FILL_COLUMN_SPACINGS: Real = 2.0;
 /// The container is cut into columns about two spacings apart; in each,
 /// the level is the height at which the container's cross-section holds
 /// the column's share of the main body of liquid, m/ρ₀ per particle
-/// ([`level`] says why: reading the top particle sits low). The fill level
+/// (`measure/level.rs` says why: reading the top particle sits low). The fill level
 /// is the median over the columns that hold liquid: droplets are not part
 /// of the main body, and a splash or the falling jet raises a few columns,
 /// not the median. Columns under a floating body are left out (the liquid

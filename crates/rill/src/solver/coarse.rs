@@ -28,7 +28,7 @@
 //!    velocities, splatted likewise;
 //! 3. the pressure: (dt/ρ₀) ∇²p = ∇·u* − d in the liquid cells, each face
 //!    weighted by its open fraction, d < 0 only in interior cells below
-//!    rest density (the volume correction, [`VOLUME_RELAXATION`]), p = 0 at the
+//!    rest density (the volume correction, `VOLUME_RELAXATION`), p = 0 at the
 //!    free surface (half a spacing beyond the outermost particle of a
 //!    liquid cell next to air; the ghost-fluid condition),
 //!    ∂p/∂n from the wall velocity at solid faces; conjugate gradients

@@ -55,8 +55,8 @@
 //! Macklin et al. 2016) and projected, Λᵢ ≤ 0: an iteration may take back
 //! a push that overshot, never pull particles together (the paper clamps
 //! Cᵢ at 0 instead, so an overshoot stays). The projection needs the
-//! relaxation ω = ½ ([`RELAXATION`]); and half of the last substep's Λ is
-//! applied first ([`WARM_START`]): with four iterations the liquid's
+//! relaxation ω = ½ (`RELAXATION`); and half of the last substep's Λ is
+//! applied first (`WARM_START`): with four iterations the liquid's
 //! weight cannot travel down a column of twenty particles within one
 //! substep, so without it the bottom layers stayed compressed and bounced.
 //!
@@ -540,7 +540,7 @@ impl PressureSolver for Pbf {
     ///   not lift it: without it, Torricelli's draining at 2 substeps read
     ///   C_d = 0.729 (0.665 with it; the bound is 0.55–0.70), though every
     ///   tank at rest settled (README, "PBF's coarse projection");
-    /// - the depth limit dt ≤ κ h/√(|g| D), κ = [`DEPTH_LIMIT`]·√iterations,
+    /// - the depth limit dt ≤ κ h/√(|g| D), κ = `DEPTH_LIMIT`·√iterations,
     ///   for a liquid D deep (`liquid_depth`, at the last search's positions),
     ///   only where the substeps do not project (`coarse_projection` off, or
     ///   rigid bodies in the scene).
