@@ -195,9 +195,6 @@ pub struct Body {
     pub drag: Option<Drag>,
     /// The prescribed motion of a kinematic body (`BodyDef::motion`).
     pub motion: Option<Motion>,
-    /// A kinematic body's pose at the end of the substep under way
-    /// (position, m; angle, rad), set by [`Bodies::predict`].
-    target: (Vec2, Real),
     /// Boundary particles, local, m, and their Ψ_b, kg/m.
     samples: Vec<Vec2>,
     psi: Vec<Real>,
@@ -231,7 +228,7 @@ impl Body {
         let (samples, psi) = sample_outline(&o, lo, dx, p.rest_density, p.kernel, p.support);
         let m = Vec2::new(2.0 * p.support, 2.0 * p.support);
         let grid = Grid::new(lo - m, hi + m, p.support);
-        let radius = outline.iter().fold(0.0, |r: Real, q| r.max(q.length()));
+        let radius = crate::def::body::extent(&outline);
         let t = def.angle_deg.to_radians();
         Body {
             def: def.clone(),
@@ -251,7 +248,6 @@ impl Body {
                 .motion
                 .as_ref()
                 .map(|m| Motion::new(m, def.centre(), def.angle_deg)),
-            target: (def.centre(), t),
             samples,
             psi,
             guard: WallGuard::new(edges, grid, dx),
@@ -683,7 +679,6 @@ impl Bodies {
                 let inv = 1.0 / dt;
                 b.state.velocity = (to.0 - b.state.position) * inv;
                 b.state.omega = (to.1 - b.state.angle) * inv;
-                b.target = to;
                 continue;
             }
             self.kick(k, &a, dt);
@@ -714,13 +709,14 @@ impl Bodies {
         engine.step(dt, &self.states);
         self.from.clear();
         self.to.clear();
+        let end = self.time + dt as f64;
         for (k, b) in self.list.iter_mut().enumerate() {
             self.from.push(Frame::of(&b.state));
-            let s = engine.state(k);
-            if b.is_kinematic() {
-                (b.state.position, b.state.angle) = b.target;
-            } else {
-                b.state = s;
+            // A kinematic body is put exactly at its scheduled pose, which
+            // `predict` gave it the velocities to reach.
+            match b.scheduled_pose(end) {
+                Some(to) => (b.state.position, b.state.angle) = to,
+                None => b.state = engine.state(k),
             }
             self.to.push(Frame::of(&b.state));
         }

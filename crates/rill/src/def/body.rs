@@ -447,6 +447,13 @@ pub fn validate_bodies(scene: &crate::def::SceneDef) -> Result<(), DefError> {
         ));
     }
     let outlines: Vec<Vec<Vec2>> = scene.bodies.iter().map(|b| b.world_outline(dx)).collect();
+    // The discs of the bodies with a motion, once each (`validate_sweep`
+    // compares every pair).
+    let discs: Vec<Option<(Vec2, Real)>> = scene
+        .bodies
+        .iter()
+        .map(|b| b.motion.as_ref().map(|_| swept_disc(b, dx)))
+        .collect();
     for (i, b) in scene.bodies.iter().enumerate() {
         let field = format!("bodies[{i}]");
         b.validate(&field, dx)?;
@@ -472,11 +479,17 @@ pub fn validate_bodies(scene: &crate::def::SceneDef) -> Result<(), DefError> {
                 ));
             }
         }
-        if b.motion.is_some() {
-            validate_sweep(scene, i)?;
+        if let Some(disc) = discs[i] {
+            validate_sweep(scene, i, o, disc, &discs[..i])?;
         }
     }
     Ok(())
+}
+
+/// Largest distance of a local outline (centroid at the origin) from its
+/// centre, m: a body's extent.
+pub fn extent(outline: &[Vec2]) -> Real {
+    outline.iter().fold(0.0, |r: Real, q| r.max(q.length()))
 }
 
 /// The disc a body with a motion may sweep: its centre at the start and
@@ -485,10 +498,7 @@ pub fn validate_bodies(scene: &crate::def::SceneDef) -> Result<(), DefError> {
 /// conservative bound, used for bodies that turn and between kinematic
 /// bodies).
 pub fn swept_disc(b: &BodyDef, dx: Real) -> (Vec2, Real) {
-    let r = b
-        .local_outline(dx)
-        .iter()
-        .fold(0.0, |r: Real, q| r.max(q.length()));
+    let r = extent(&b.local_outline(dx));
     let reach = b.motion.as_ref().map_or(0.0, |m| m.reach());
     (b.centre(), r + reach)
 }
@@ -513,19 +523,24 @@ fn translation_stays_inside(o: &[Vec2], a: Vec2, v: &[Vec2]) -> bool {
 /// the other bodies with a motion (nothing stops it: a wall or another such
 /// body in its way would squeeze the liquid between them). A motion that
 /// only translates is checked along its path; one that turns, by the disc
-/// of [`swept_disc`].
-fn validate_sweep(scene: &crate::def::SceneDef, i: usize) -> Result<(), DefError> {
-    let dx = scene.fluid.spacing;
+/// of [`swept_disc`]. `outline` is its world outline at the start,
+/// `(c, r)` its disc and `before` the discs of the bodies before it
+/// (`None`: no motion).
+fn validate_sweep(
+    scene: &crate::def::SceneDef,
+    i: usize,
+    outline: &[Vec2],
+    (c, r): (Vec2, Real),
+    before: &[Option<(Vec2, Real)>],
+) -> Result<(), DefError> {
     let b = &scene.bodies[i];
     let field = format!("bodies[{i}].motion");
-    let (c, r) = swept_disc(b, dx);
     let turns = b.motion.as_ref().is_some_and(|m| !m.tilt.is_empty());
     let amplitude = b
         .motion
         .as_ref()
         .and_then(|m| m.oscillation.as_ref())
         .map_or(Vec2::ZERO, |o| Vec2::new(o.amplitude[0], o.amplitude[1]));
-    let outline = b.world_outline(dx);
     let holder = scene.containers.iter().position(|k| {
         let v = k.vertices();
         k.closed
@@ -534,7 +549,7 @@ fn validate_sweep(scene: &crate::def::SceneDef, i: usize) -> Result<(), DefError
                     && crate::geometry::closed_edges(&v)
                         .all(|e| (e.closest_point(c) - c).length() >= r)
             } else {
-                translation_stays_inside(&outline, amplitude, &v)
+                translation_stays_inside(outline, amplitude, &v)
             }
     });
     let Some(k) = holder else {
@@ -563,9 +578,8 @@ fn validate_sweep(scene: &crate::def::SceneDef, i: usize) -> Result<(), DefError
             ),
         ));
     }
-    for (j, other) in scene.bodies.iter().enumerate().take(i) {
-        if other.motion.is_some() {
-            let (oc, or) = swept_disc(other, dx);
+    for (j, other) in before.iter().enumerate() {
+        if let Some((oc, or)) = *other {
             if (oc - c).length() < r + or {
                 return Err(err(
                     field,
