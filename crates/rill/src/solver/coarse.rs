@@ -212,6 +212,8 @@ pub struct CoarseProjection {
     /// and each unknown's neighbours' unknowns (left, right, down, up).
     unknown: Vec<u32>,
     cells: Vec<u32>,
+    /// The column and row of each unknown's cell.
+    cell_ij: Vec<[u32; 2]>,
     neighbours: Vec<[u32; 4]>,
     /// Each cell's sum of its particles' densities, kg/m², and their count
     /// (the volume correction).
@@ -220,11 +222,14 @@ pub struct CoarseProjection {
     /// unknown's surface distance θ towards each side (1: no surface).
     extent: Vec<[Real; 4]>,
     theta: Vec<[f64; 4]>,
-    /// Conjugate gradients: right-hand side, pressure, residual,
-    /// preconditioned residual, direction, A·direction, diagonal.
+    /// Each unknown's pressure slopes for the readout (see `project`).
+    slopes: Vec<[(f64, f64); 4]>,
+    /// Conjugate gradients: right-hand side, pressure, residual, the
+    /// substitutions' scratch, preconditioned residual, direction, A·direction, diagonal.
     b: Vec<f64>,
     p: Vec<f64>,
     r: Vec<f64>,
+    y: Vec<f64>,
     z: Vec<f64>,
     d: Vec<f64>,
     q: Vec<f64>,
@@ -290,10 +295,12 @@ impl CoarseProjection {
         // Position in cell units from the grid's corner.
         let local = |p: Vec2| ((p.x - base.x) * inv, (p.y - base.y) * inv);
         let cells = Lattice { w: nx, h: ny };
-        // The cell at local coordinates (none outside, or at NaN).
+        // The cell at local coordinates, and its column and row (none
+        // outside, or at NaN).
         let cell_at = |(gx, gy): (Real, Real)| {
             if gx.is_finite() && gy.is_finite() {
-                cells.at(floor(gx) as isize, floor(gy) as isize)
+                let (i, j) = (floor(gx) as isize, floor(gy) as isize);
+                cells.at(i, j).map(|c| (c, i, j))
             } else {
                 None
             }
@@ -308,14 +315,14 @@ impl CoarseProjection {
         self.density.resize(nx * ny, (0.0, 0));
         for (i, &p) in x.iter().enumerate() {
             let (gx, gy) = local(p);
-            if let Some(c) = cell_at((gx, gy)) {
+            if let Some((c, ci, cj)) = cell_at((gx, gy)) {
                 // A particle without a density marks its cell all the same.
                 if let Some(&r) = rho.get(i) {
                     self.density[c].0 += r as f64;
                     self.density[c].1 += 1;
                 }
                 self.kind[c] = LIQUID;
-                let (ox, oy) = (gx - ((c % nx) as Real + 0.5), gy - ((c / nx) as Real + 0.5));
+                let (ox, oy) = (gx - (ci as Real + 0.5), gy - (cj as Real + 0.5));
                 let e = &mut self.extent[c];
                 *e = [e[0].max(-ox), e[1].max(ox), e[2].max(-oy), e[3].max(oy)];
             }
@@ -323,7 +330,7 @@ impl CoarseProjection {
         self.walled.clear();
         self.walled.resize(nx * ny, false);
         for &p in bx {
-            if let Some(c) = cell_at(local(p)) {
+            if let Some((c, _, _)) = cell_at(local(p)) {
                 self.walled[c] = true;
                 if self.kind[c] == AIR {
                     self.kind[c] = SOLID;
@@ -411,19 +418,18 @@ impl CoarseProjection {
         // particle, decided once per cell rather than once per particle.
         let (kind, walled) = (&self.kind, &self.walled);
         self.interior.clear();
-        self.interior.extend((0..nx * ny).map(|c| {
-            let (ci, cj) = (c % nx, c / nx);
-            kind[c] == LIQUID
-                && ci > 0
-                && cj > 0
-                && ci + 1 < nx
-                && cj + 1 < ny
-                && (cj - 1..=cj + 1).all(|j| {
-                    (ci - 1..=ci + 1).all(|i| kind[j * nx + i] == LIQUID && !walled[j * nx + i])
-                })
-        }));
+        self.interior.resize(nx * ny, false);
+        for cj in 1..ny - 1 {
+            for ci in 1..nx - 1 {
+                let c = cj * nx + ci;
+                self.interior[c] = kind[c] == LIQUID
+                    && (cj - 1..=cj + 1).all(|j| {
+                        (ci - 1..=ci + 1).all(|i| kind[j * nx + i] == LIQUID && !walled[j * nx + i])
+                    });
+            }
+        }
         let interior = &self.interior;
-        let inside = |p: Vec2| cell_at(local(p)).is_some_and(|c| interior[c]);
+        let inside = |p: Vec2| cell_at(local(p)).is_some_and(|(c, _, _)| interior[c]);
         nearest(
             &mut self.liquid_d2,
             &mut x.iter().copied().filter(|&p| !inside(p)),
@@ -434,12 +440,9 @@ impl CoarseProjection {
         // any wall) is liquid: a hole in the lattice, or in the column of
         // liquid beside a wall, read as air (p = 0) let the liquid around
         // it fall in.
-        for c in 0..nx * ny {
+        for (ci, cj) in (1..ny - 1).flat_map(|j| (1..nx - 1).map(move |i| (i, j))) {
+            let c = cj * nx + ci;
             if self.kind[c] == LIQUID {
-                continue;
-            }
-            let (ci, cj) = (c % nx, c / nx);
-            if ci == 0 || cj == 0 || ci + 1 == nx || cj + 1 == ny {
                 continue;
             }
             let enclosed = [c - 1, c + 1, c - nx, c + nx]
@@ -564,25 +567,25 @@ impl CoarseProjection {
         self.unknown.clear();
         self.unknown.resize(nx * ny, u32::MAX);
         self.cells.clear();
-        for (c, &k) in kind.iter().enumerate() {
-            if k == LIQUID {
-                self.unknown[c] = self.cells.len() as u32;
-                self.cells.push(c as u32);
+        self.cell_ij.clear();
+        for j in 0..ny {
+            for i in 0..nx {
+                let c = j * nx + i;
+                if kind[c] == LIQUID {
+                    self.unknown[c] = self.cells.len() as u32;
+                    self.cells.push(c as u32);
+                    self.cell_ij.push([i as u32, j as u32]);
+                }
             }
         }
         let n = self.cells.len();
-        for a in [
-            &mut self.b,
-            &mut self.p,
-            &mut self.r,
-            &mut self.z,
-            &mut self.d,
-            &mut self.q,
-            &mut self.diag,
-        ] {
+        for a in [&mut self.b, &mut self.diag] {
             a.clear();
             a.resize(n, 0.0);
         }
+        // One more: the zero slot of a missing neighbour (`conjugate_gradients`).
+        self.p.clear();
+        self.p.resize(n + 1, 0.0);
         // A p = b, with (A p)_c = Σ over the faces to liquid cells of
         // f (p_c − p_n), and of f p_c/θ to the others (air beyond the
         // open part, the surface θ cells away), f the face's open
@@ -592,6 +595,7 @@ impl CoarseProjection {
         self.neighbours.clear();
         let unknown = &self.unknown;
         let unknown_at = |i: isize, j: isize| cells.at(i, j).map_or(u32::MAX, |c| unknown[c]);
+        let none = n as u32;
         // The free surface towards an air side: half a spacing beyond the
         // cell's outermost particle on that side, at θ cells from the
         // centre (the ghost-fluid condition of Gibou et al. 2002), θ at
@@ -603,8 +607,8 @@ impl CoarseProjection {
         };
         self.theta.clear();
         self.coupling.clear();
-        for (k, &c) in self.cells.iter().enumerate() {
-            let (i, j) = ((c as usize % nx) as isize, (c as usize / nx) as isize);
+        for (k, (&c, &[i, j])) in self.cells.iter().zip(&self.cell_ij).enumerate() {
+            let (i, j) = (i as isize, j as isize);
             let mut flux = face_u(i + 1, j) - face_u(i, j) + face_v(i, j + 1) - face_v(i, j);
             // The volume correction: an interior cell whose particles are
             // below rest density asks for a convergent flow, ∇·u =
@@ -621,7 +625,7 @@ impl CoarseProjection {
             let sides = [(i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)];
             let mut th = [1.0; 4];
             let mut w = [0.0; 4];
-            let mut nb = [u32::MAX; 4];
+            let mut nb = [none; 4];
             let mut dg = 0.0;
             for (side, &(a, b)) in sides.iter().enumerate() {
                 let f = open_at(i, j, side);
@@ -647,9 +651,9 @@ impl CoarseProjection {
         }
         // Start from the last projection's pressure, cell by cell.
         let (lnx, lny, lox, loy) = self.last_grid;
-        for (k, &c) in self.cells.iter().enumerate() {
-            let gi = (c as usize % nx) as i64 + self.offset.0 - lox;
-            let gj = (c as usize / nx) as i64 + self.offset.1 - loy;
+        for (k, &[i, j]) in self.cell_ij.iter().enumerate() {
+            let gi = i as i64 + self.offset.0 - lox;
+            let gj = j as i64 + self.offset.1 - loy;
             if gi >= 0 && gj >= 0 && (gi as usize) < lnx && (gj as usize) < lny {
                 self.p[k] = self.last[gj as usize * lnx + gi as usize];
             }
@@ -662,6 +666,7 @@ impl CoarseProjection {
             &mut self.p,
             [
                 &mut self.r,
+                &mut self.y,
                 &mut self.z,
                 &mut self.d,
                 &mut self.q,
@@ -733,9 +738,42 @@ impl CoarseProjection {
                     change((i, j - 1), (i, j), (3, 2), open_v[f], sv[f], vv[f]);
             }
         }
+        // Each unknown's pressure slope towards each side, as (a, d): the
+        // change over a whole cell is a/d, so that a particle o cells
+        // from the centre reads (a·|o|)/d: to the neighbour's value
+        // (liquid: p_n − p, 1), to 0 at the surface θ cells away (air
+        // beyond an open face: −p, θ), flat (a closed face: 0, 1).
+        self.slopes.clear();
+        self.slopes
+            .extend(
+                self.cells
+                    .iter()
+                    .zip(&self.cell_ij)
+                    .enumerate()
+                    .map(|(k, (&c, &[i, j]))| {
+                        let (i, j, c) = (i as isize, j as isize, c as usize);
+                        let p0 = pc[c];
+                        let side = |s: usize, (a, b): (isize, isize)| {
+                            if open_at(i, j, s) == 0.0 {
+                                (0.0, 1.0)
+                            } else if k_at(a, b) == LIQUID {
+                                (p_at(a, b) - p0, 1.0)
+                            } else {
+                                (-p0, thetas[k][s])
+                            }
+                        };
+                        [
+                            side(0, (i - 1, j)),
+                            side(1, (i + 1, j)),
+                            side(2, (i, j - 1)),
+                            side(3, (i, j + 1)),
+                        ]
+                    }),
+            );
+        let slopes = &self.slopes;
         for ((&p, vel), out) in x.iter().zip(v.iter_mut()).zip(pressure.iter_mut()) {
             let (gx, gy) = local(p);
-            let Some(own) = cell_at((gx, gy)) else {
+            let Some((own, ci, cj)) = cell_at((gx, gy)) else {
                 continue;
             };
             vel.x += uf.sample(&self.du, &self.du_valid, gx, gy - 0.5) as Real;
@@ -748,31 +786,30 @@ impl CoarseProjection {
             if kind[own] != LIQUID {
                 continue;
             }
-            let (ci, cj) = ((own % nx) as isize, (own / nx) as isize);
             let k = unknown[own] as usize;
             let p0 = pc[own];
             let (ox, oy) = (
                 (gx - (ci as Real + 0.5)) as f64,
                 (gy - (cj as Real + 0.5)) as f64,
             );
-            let slope = |o: f64, side: usize, (a, b): (isize, isize)| -> f64 {
-                if open_at(ci, cj, side) == 0.0 {
-                    0.0
-                } else if k_at(a, b) == LIQUID {
-                    (p_at(a, b) - p0) * o.abs()
+            let [(al, dl), (ar, dr), (ad, dd), (au, du)] = slopes[k];
+            let slope = |o: f64, (a, d): (f64, f64)| {
+                let s = a * o.abs();
+                if d == 1.0 {
+                    s
                 } else {
-                    -p0 * o.abs() / thetas[k][side]
+                    s / d
                 }
             };
             let sx = if ox < 0.0 {
-                slope(ox, 0, (ci - 1, cj))
+                slope(ox, (al, dl))
             } else {
-                slope(ox, 1, (ci + 1, cj))
+                slope(ox, (ar, dr))
             };
             let sy = if oy < 0.0 {
-                slope(oy, 2, (ci, cj - 1))
+                slope(oy, (ad, dd))
             } else {
-                slope(oy, 3, (ci, cj + 1))
+                slope(oy, (au, du))
             };
             let s = p0 + sx + sy;
             *out = s.max(0.0) as Real;
@@ -792,6 +829,7 @@ impl CoarseProjection {
                 &self.b,
                 &self.p,
                 &self.r,
+                &self.y,
                 &self.z,
                 &self.d,
                 &self.q,
@@ -810,9 +848,11 @@ impl CoarseProjection {
         8 * f64s
             + self.kind.capacity()
             + 4 * (self.unknown.capacity() + self.cells.capacity())
+            + 8 * self.cell_ij.capacity()
             + 16 * self.neighbours.capacity()
             + 16 * self.extent.capacity()
             + 32 * self.theta.capacity()
+            + 64 * self.slopes.capacity()
             + self.du_valid.capacity()
             + self.dv_valid.capacity()
             + self.walled.capacity()
@@ -826,50 +866,65 @@ impl CoarseProjection {
 /// unknown's `diag`, its `neighbours` (left, right, down, up) and the
 /// off-diagonal entries −`w` towards them), from the `p` given, to
 /// [`TOLERANCE`] or [`MAX_ITERATIONS`], with scratch r, z, d, q and the
-/// factor. Returns
-/// the iterations.
+/// factor. Returns the iterations.
+///
+/// A missing neighbour is the slot `n` (the unknowns' count), with w = 0:
+/// every vector has that one more entry, held at 0, so the loops have no
+/// branch per neighbour (0·0 changes no sum).
 fn conjugate_gradients(
     nb: &[[u32; 4]],
     w: &[[f64; 4]],
     diag: &[f64],
     b: &[f64],
     p: &mut [f64],
-    [r, z, d, q, precon]: [&mut Vec<f64>; 5],
+    [r, y, z, d, q, precon]: [&mut Vec<f64>; 6],
 ) -> u32 {
+    let n = diag.len();
+    debug_assert!(p.len() == n + 1 && p[n] == 0.0);
+    for a in [&mut *r, &mut *y, &mut *z, &mut *d, &mut *q] {
+        a.clear();
+        a.resize(n + 1, 0.0);
+    }
+    // A·s into `out`, and s·(A s) (summed in unknown order).
     let apply = |s: &[f64], out: &mut [f64]| {
-        for (k, (o, nb)) in out.iter_mut().zip(nb).enumerate() {
-            let mut a = diag[k] * s[k];
-            for (&u, &wu) in nb.iter().zip(&w[k]) {
-                if u != u32::MAX {
-                    a -= wu * s[u as usize];
-                }
-            }
-            *o = a;
+        let mut sq = -0.0;
+        for k in 0..n {
+            let [l, rt, dn, up] = nb[k];
+            let [wl, wr, wd, wu] = w[k];
+            let sk = s[k];
+            let a = diag[k] * sk
+                - wl * s[l as usize]
+                - wr * s[rt as usize]
+                - wd * s[dn as usize]
+                - wu * s[up as usize];
+            out[k] = a;
+            sq += sk * a;
         }
+        sq
     };
-    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let dot = |a: &[f64], b: &[f64]| a[..n].iter().zip(&b[..n]).map(|(x, y)| x * y).sum::<f64>();
     // The modified incomplete Cholesky factor MIC(0) (Bridson 2015, §5.3,
     // τ = 0.97, σ = 0.25), over the unknowns in cell order (left and down
     // neighbours come first). A cell walled in on four sides has diagonal 0
     // and no equation (its right-hand side is 0).
     const TAU: f64 = 0.97;
     const SIGMA: f64 = 0.25;
-    let has = |u: u32| u != u32::MAX;
+    let none = n as u32;
     precon.clear();
-    precon.resize(p.len(), 0.0);
-    for k in 0..p.len() {
+    precon.resize(n + 1, 0.0);
+    for k in 0..n {
         if diag[k] == 0.0 {
             continue;
         }
         let [l, _, dn, _] = nb[k];
         let mut e = diag[k];
-        if has(l) {
+        if l != none {
             // The left neighbour's couplings to its right (this unknown)
             // and up.
             let (pl, [_, r, _, u]) = (precon[l as usize], w[l as usize]);
             e -= (r * pl) * (r * pl) + TAU * r * u * pl * pl;
         }
-        if has(dn) {
+        if dn != none {
             let (pd, [_, r, _, u]) = (precon[dn as usize], w[dn as usize]);
             e -= (u * pd) * (u * pd) + TAU * u * r * pd * pd;
         }
@@ -878,65 +933,87 @@ fn conjugate_gradients(
         }
         precon[k] = 1.0 / e.sqrt();
     }
-    let precondition = |r: &[f64], z: &mut [f64]| {
-        // Forward: L q = r (into z), then backward: Lᵀ z = q.
-        for k in 0..r.len() {
-            let [l, _, dn, _] = nb[k];
-            let mut t = r[k];
-            if has(l) {
-                t += w[l as usize][1] * precon[l as usize] * z[l as usize];
-            }
-            if has(dn) {
-                t += w[dn as usize][3] * precon[dn as usize] * z[dn as usize];
-            }
-            z[k] = t * precon[k];
-        }
-        for k in (0..r.len()).rev() {
-            let [_, rt, _, up] = nb[k];
+    // The substitutions, written for short dependency chains: a left
+    // neighbour is always the unknown before (cells are numbered row by
+    // row), a right one the unknown after, so each carries its
+    // predecessor in a register, and the diagonal's scaling is taken out
+    // of the chain. With y = q/precon (forward) and x = z/precon
+    // (backward), MIC(0)'s L q = r and Lᵀ z = q read
+    //   y_k = r_k + c_d y_down + c_l y_(k−1),   c = w·precon²,
+    //   x_k = precon_k y_k + c_u x_up + c_r x_(k+1),   c = w·precon_k·precon_n,
+    // and z = precon·x. The factor's entries, once per solve (0 towards
+    // the zero slot):
+    let factor: Vec<[f64; 4]> = (0..n)
+        .map(|k| {
+            let [l, rt, dn, up] = nb[k];
             let [_, wr, _, wu] = w[k];
-            let mut t = z[k];
-            if has(rt) {
-                t += wr * precon[k] * z[rt as usize];
-            }
-            if has(up) {
-                t += wu * precon[k] * z[up as usize];
-            }
-            z[k] = t * precon[k];
+            let (pk, pr, pu) = (precon[k], precon[rt as usize], precon[up as usize]);
+            let towards = |u: u32, side: usize| {
+                if u == none {
+                    0.0
+                } else {
+                    let pu = precon[u as usize];
+                    w[u as usize][side] * pu * pu
+                }
+            };
+            [towards(l, 1), towards(dn, 3), wr * pk * pr, wu * pk * pu]
+        })
+        .collect();
+    // z = M⁻¹ r, with `y` the scratch of the substitutions; returns r·z.
+    let precondition = |r: &[f64], y: &mut [f64], z: &mut [f64]| {
+        let mut last = 0.0;
+        for k in 0..n {
+            let [_, _, dn, _] = nb[k];
+            let [cl, cd, _, _] = factor[k];
+            last = (r[k] + cd * y[dn as usize]) + cl * last;
+            y[k] = last;
         }
+        let mut next = 0.0;
+        for k in (0..n).rev() {
+            let [_, _, _, up] = nb[k];
+            let [_, _, cr, cu] = factor[k];
+            next = (precon[k] * y[k] + cu * z[up as usize]) + cr * next;
+            z[k] = next;
+        }
+        let mut rz = -0.0;
+        for k in 0..n {
+            z[k] *= precon[k];
+            rz += r[k] * z[k];
+        }
+        rz
     };
     apply(p, q);
-    for ((r, &b), &q) in r.iter_mut().zip(b).zip(q.iter()) {
-        *r = b - q;
+    for k in 0..n {
+        r[k] = b[k] - q[k];
     }
     let stop = TOLERANCE * dot(b, b).sqrt();
     let mut iterations = 0;
     if dot(r, r).sqrt() <= stop {
         return 0;
     }
-    precondition(r, z);
+    let mut rz = precondition(r, y, z);
     d.copy_from_slice(z);
-    let mut rz = dot(r, z);
     while iterations < MAX_ITERATIONS {
-        apply(d, q);
-        let dq = dot(d, q);
+        let dq = apply(d, q);
         if dq <= 0.0 || rz <= 0.0 {
             break;
         }
         let alpha = rz / dq;
-        for k in 0..p.len() {
+        let mut rr = -0.0;
+        for k in 0..n {
             p[k] += alpha * d[k];
             r[k] -= alpha * q[k];
+            rr += r[k] * r[k];
         }
         iterations += 1;
-        if dot(r, r).sqrt() <= stop {
+        if rr.sqrt() <= stop {
             break;
         }
-        precondition(r, z);
-        let rz1 = dot(r, z);
+        let rz1 = precondition(r, y, z);
         let beta = rz1 / rz;
         rz = rz1;
-        for (d, &z) in d.iter_mut().zip(z.iter()) {
-            *d = z + beta * *d;
+        for k in 0..n {
+            d[k] = z[k] + beta * d[k];
         }
     }
     iterations
