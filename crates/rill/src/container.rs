@@ -340,13 +340,22 @@ impl Container {
             return self.guard.correct(p0, p1, v);
         }
         // The guard's segments are the walls in the local frame (scale 1).
+        // At rest, the walls' velocity is zero (velocity_at would give a
+        // signed zero, after a division).
+        let at_rest = self.rate.is_zero();
+        let wall_velocity = |p: Vec2| {
+            if at_rest {
+                Vec2::ZERO
+            } else {
+                self.rate.velocity_at(&to.pose, p)
+            }
+        };
         let l0 = from.inverse(p0);
         let mut l1 = to.inverse(*p1);
-        let vw = self.rate.velocity_at(&to.pose, *p1);
-        let mut vl = to.inverse_vector(*v - vw);
+        let mut vl = to.inverse_vector(*v - wall_velocity(*p1));
         if self.guard.correct(l0, &mut l1, &mut vl) {
             *p1 = to.apply(l1);
-            *v = to.apply_vector(vl) + self.rate.velocity_at(&to.pose, *p1);
+            *v = to.apply_vector(vl) + wall_velocity(*p1);
             true
         } else {
             false

@@ -194,7 +194,14 @@ impl Frame {
     #[inline]
     pub fn inverse_vector(&self, d: Vec2) -> Vec2 {
         let (c, s) = (self.cos, self.sin);
-        Vec2::new(c * d.x + s * d.y, -s * d.x + c * d.y) / self.pose.scale
+        let l = Vec2::new(c * d.x + s * d.y, -s * d.x + c * d.y);
+        // x/1 is x: the division (the guard maps every particle) is left
+        // out at scale 1, with the same result.
+        if self.pose.scale == 1.0 {
+            l
+        } else {
+            l / self.pose.scale
+        }
     }
 }
 
