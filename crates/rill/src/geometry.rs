@@ -6,7 +6,9 @@ use crate::math::{Real, Vec2};
 /// (counter-clockwise normal `(b - a).perp()`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
+    /// Start, m.
     pub a: Vec2,
+    /// End, m.
     pub b: Vec2,
 }
 
@@ -27,6 +29,7 @@ impl Segment {
         let t = ((p - self.a).dot(d) / d.length_squared()).clamp(0.0, 1.0);
         self.a + d * t
     }
+    /// Length, m.
     pub fn length(&self) -> Real {
         (self.b - self.a).length()
     }
@@ -85,10 +88,31 @@ fn segments_intersect(a: &Segment, b: &Segment) -> bool {
 /// Why an outline was refused.
 #[derive(Clone, Debug, PartialEq)]
 pub enum OutlineError {
-    TooFewVertices { needed: usize, got: usize },
-    NonFinite { vertex: usize },
-    ZeroLengthEdge { edge: usize },
-    SelfIntersection { edge_a: usize, edge_b: usize },
+    /// Fewer vertices than the outline needs.
+    TooFewVertices {
+        /// The least number.
+        needed: usize,
+        /// The number given.
+        got: usize,
+    },
+    /// A coordinate is NaN or infinite.
+    NonFinite {
+        /// Index of the vertex.
+        vertex: usize,
+    },
+    /// Two consecutive vertices coincide.
+    ZeroLengthEdge {
+        /// Index of the edge (from vertex `edge` to the next).
+        edge: usize,
+    },
+    /// Two edges cross.
+    SelfIntersection {
+        /// Index of the first edge.
+        edge_a: usize,
+        /// Index of the second.
+        edge_b: usize,
+    },
+    /// The outline encloses no area.
     ZeroArea,
 }
 

@@ -12,18 +12,24 @@ pub type Real = f32;
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[repr(C)]
 pub struct Vec2 {
+    /// The x component.
     pub x: Real,
+    /// The y component (up, against gravity in most scenes).
     pub y: Real,
 }
 
 impl Vec2 {
+    /// (0, 0).
     pub const ZERO: Vec2 = Vec2 { x: 0.0, y: 0.0 };
+    /// (1, 1).
     pub const ONE: Vec2 = Vec2 { x: 1.0, y: 1.0 };
 
+    /// (x, y).
     #[inline(always)]
     pub const fn new(x: Real, y: Real) -> Self {
         Vec2 { x, y }
     }
+    /// Scalar product.
     #[inline(always)]
     pub fn dot(self, o: Vec2) -> Real {
         self.x * o.x + self.y * o.y
@@ -33,10 +39,12 @@ impl Vec2 {
     pub fn cross(self, o: Vec2) -> Real {
         self.x * o.y - self.y * o.x
     }
+    /// |v|².
     #[inline(always)]
     pub fn length_squared(self) -> Real {
         self.dot(self)
     }
+    /// |v|.
     #[inline(always)]
     pub fn length(self) -> Real {
         self.length_squared().sqrt()
@@ -56,12 +64,15 @@ impl Vec2 {
             Vec2::ZERO
         }
     }
+    /// Both components finite (no NaN, no infinity)?
     pub fn is_finite(self) -> bool {
         self.x.is_finite() && self.y.is_finite()
     }
+    /// Component-wise minimum.
     pub fn min(self, o: Vec2) -> Vec2 {
         Vec2::new(self.x.min(o.x), self.y.min(o.y))
     }
+    /// Component-wise maximum.
     pub fn max(self, o: Vec2) -> Vec2 {
         Vec2::new(self.x.max(o.x), self.y.max(o.y))
     }

@@ -36,8 +36,9 @@ pub const MAX_EXPLOSION_SPEED: Real = 50.0;
 pub struct FrameStats {
     /// Substeps taken.
     pub substeps: u32,
-    /// Shortest and longest substep, s.
+    /// Shortest substep, s.
     pub dt_min: Real,
+    /// Longest substep, s.
     pub dt_max: Real,
     /// Pressure-solve iterations, summed over substeps.
     pub density_iterations: u32,
@@ -755,18 +756,23 @@ impl World {
     pub fn time(&self) -> f64 {
         self.time
     }
+    /// Frames stepped since the start.
     pub fn frames(&self) -> u64 {
         self.frames
     }
+    /// What the last frame did (substeps, iterations, stage times).
     pub fn last_frame(&self) -> FrameStats {
         self.last
     }
+    /// The scene as it stands (runtime changes included).
     pub fn def(&self) -> &SceneDef {
         &self.def
     }
+    /// The constants derived from the scene (mass, support, sound speed).
     pub fn params(&self) -> &Params {
         &self.sim.params
     }
+    /// The pressure solver's name (`dfsph`, `wcsph`, `pbf`).
     pub fn solver_name(&self) -> &'static str {
         self.solver.name()
     }
@@ -774,6 +780,7 @@ impl World {
     pub fn fluid(&self) -> &Fluid {
         &self.sim.fluid
     }
+    /// Wall and body particles.
     pub fn boundary(&self) -> &Boundary {
         &self.sim.boundary
     }
@@ -795,6 +802,7 @@ impl World {
     pub fn neighbourhood(&self) -> &crate::neighbourhood::Neighbourhood {
         &self.sim.nb
     }
+    /// Fluid particles now.
     pub fn particle_count(&self) -> usize {
         self.sim.fluid.len()
     }

@@ -28,15 +28,26 @@ pub const MIN_BODY_SPACINGS: Real = 4.0;
 pub enum BodyShapeDef {
     /// A rectangle width × height, both at least 4 particle spacings and
     /// at most 100 m.
-    Box { width: Real, height: Real },
+    Box {
+        /// Width, m.
+        width: Real,
+        /// Height, m.
+        height: Real,
+    },
     /// A disc; radius at least 2 spacings (a diameter of 4) and at most 50 m.
-    Ball { radius: Real },
+    Ball {
+        /// Radius, m.
+        radius: Real,
+    },
     /// A simple polygon, convex or not (a boat's hull, an L), vertices in
     /// the local frame (either winding), m; 3 to 64 vertices. A convex one
     /// is at least 4 spacings wide in every direction; a concave one at
     /// least 4 spacings thick everywhere ([`min_thickness`]). The body's
     /// position is that of its centroid (see [`BodyDef::position`]).
-    Polygon { vertices: Vec<[Real; 2]> },
+    Polygon {
+        /// The outline in the body's frame, m.
+        vertices: Vec<[Real; 2]>,
+    },
 }
 
 /// Edges of the polygon that stands for a ball's outline on the liquid's
@@ -50,6 +61,7 @@ pub const MIN_BALL_SEGMENTS: usize = 24;
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct BodyDef {
+    /// Its outline.
     pub shape: BodyShapeDef,
     /// Density, kg/m³ (its mass per metre of depth is density × area);
     /// range [1, 20000]. Lighter than the liquid floats, heavier sinks.

@@ -24,6 +24,7 @@ use serde::{Deserialize, Serialize};
 pub struct DefError {
     /// Path of the field, e.g. `fluid.spacing` or `containers[0].outline`.
     pub field: String,
+    /// What is wrong, and where it can be, for a person to read.
     pub message: String,
 }
 
@@ -114,6 +115,7 @@ pub enum SolverMethod {
 }
 
 impl SolverMethod {
+    /// Its name in scene files (`dfsph`, `wcsph`, `pbf`).
     pub fn name(self) -> &'static str {
         match self {
             SolverMethod::Dfsph => "dfsph",
@@ -281,21 +283,34 @@ impl Default for SolverDef {
 )]
 pub enum ShapeDef {
     /// A rectangular tank: width × height.
-    Rect { width: Real, height: Real },
+    Rect {
+        /// Inner width, m; at least 4 spacings, at most 1000.
+        width: Real,
+        /// Inner height, m; as the width.
+        height: Real,
+    },
     /// The axial cross-section of an upright cylinder (width = its
     /// diameter), with a round bottom (default) or a flat one.
     Cylinder {
+        /// Diameter, m; at least 4 spacings, at most 1000.
         width: Real,
+        /// Height, m; as the width.
         height: Real,
+        /// A half-round bottom (true, default) or a flat one.
         #[cfg_attr(feature = "serde", serde(default = "default_true"))]
         round_bottom: bool,
     },
     /// A cone frustum standing on its small end (a funnel), with an
     /// optional opening of `opening` m at the bottom (default 0: closed).
     Cone {
+        /// Width at the top, m; at least 4 spacings, at most 1000.
         top_width: Real,
+        /// Width at the bottom, m; at least 2 spacings.
         bottom_width: Real,
+        /// Height, m; at least 4 spacings, at most 1000.
         height: Real,
+        /// Width of the hole in the bottom, m: 0 (closed, default), or
+        /// from one spacing to `bottom_width`.
         #[cfg_attr(feature = "serde", serde(default))]
         opening: Real,
     },
@@ -303,9 +318,14 @@ pub enum ShapeDef {
     /// `length` m at `angle_deg` degrees above the floor, running down from
     /// the left wall.
     Ramp {
+        /// Width of the basin, m; at least 4 spacings, at most 1000.
         width: Real,
+        /// Height of the basin, m; as the width.
         height: Real,
+        /// Length of the ramp along its slope, m; it must fit in the basin
+        /// with two spacings to spare.
         length: Real,
+        /// The ramp's angle above the floor, degrees; [5, 80].
         angle_deg: Real,
     },
 }
@@ -952,6 +972,8 @@ impl EmitterDef {
         (self.width / dx).floor().max(1.0) * self.speed / dx
     }
 
+    /// Checks the nozzle at particle spacing `dx`; `field` is its path,
+    /// e.g. `emitters[0]`.
     pub fn validate(&self, field: &str, dx: Real) -> Result<(), DefError> {
         for a in 0..2 {
             check_range(
@@ -1002,7 +1024,9 @@ impl EmitterDef {
 pub struct SceneDef {
     /// Free text.
     pub name: String,
+    /// The liquid (see [`FluidDef`]).
     pub fluid: FluidDef,
+    /// The pressure solver and its time stepping (see [`SolverDef`]).
     pub solver: SolverDef,
     /// Gravity, m/s². Default [0, −9.81]; each component in [−100, 100].
     pub gravity: [Real; 2],
@@ -1015,7 +1039,10 @@ pub struct SceneDef {
     pub frame_dt: Real,
     /// How long the runner simulates, s. Default 2; range (0, 3600].
     pub duration: Real,
+    /// The containers (at least one; at most [`MAX_CONTAINERS`]).
     pub containers: Vec<ContainerDef>,
+    /// Rectangles of liquid at rest at the start (particles on the
+    /// lattice of the spacing).
     pub blocks: Vec<BlockDef>,
     /// Pouring nozzles.
     pub emitters: Vec<EmitterDef>,
@@ -1193,6 +1220,7 @@ pub struct ExplosionDef {
 pub struct EventDef {
     /// Simulated time, s; [0, 3600].
     pub time: Real,
+    /// The explosion that happens then.
     pub explosion: ExplosionDef,
 }
 
@@ -1318,6 +1346,7 @@ impl BlockDef {
             })
         })
     }
+    /// How many particles the block holds at spacing `dx`.
     pub fn count(&self, dx: Real) -> u64 {
         let nx = ((self.max[0] - self.min[0]) / dx + 1e-3).floor().max(0.0) as u64;
         let ny = ((self.max[1] - self.min[1]) / dx + 1e-3).floor().max(0.0) as u64;
@@ -1627,6 +1656,7 @@ impl SceneDef {
         }))
     }
 
+    /// Is the point `p` (world, m) inside one of the containers?
     pub fn inside_some_container(&self, p: Vec2) -> bool {
         self.containers
             .iter()

@@ -112,10 +112,12 @@ pub struct Pose {
     pub position: Vec2,
     /// rad, counter-clockwise.
     pub angle: Real,
+    /// Size relative to the outline as given (1: as given).
     pub scale: Real,
 }
 
 impl Pose {
+    /// At the origin, unturned, at scale 1.
     pub fn identity() -> Pose {
         Pose {
             position: Vec2::ZERO,
@@ -159,6 +161,7 @@ impl Pose {
 /// sine and cosine per point (the wall guard maps every particle).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frame {
+    /// The pose it maps by.
     pub pose: Pose,
     cos: Real,
     sin: Real,
@@ -209,12 +212,16 @@ impl Frame {
 /// second), the pivot's velocity in m/s.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PoseRate {
+    /// Angular velocity ω, rad/s, counter-clockwise.
     pub omega: Real,
+    /// Rate of the scale ṡ, 1/s.
     pub scale_rate: Real,
+    /// Velocity of the pivot (the pose's position), m/s.
     pub velocity: Vec2,
 }
 
 impl PoseRate {
+    /// At rest?
     pub fn is_zero(&self) -> bool {
         self.omega == 0.0 && self.scale_rate == 0.0 && self.velocity == Vec2::ZERO
     }

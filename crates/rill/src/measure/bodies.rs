@@ -147,6 +147,7 @@ pub struct BodyReadout {
     pub drag: Vec2,
 }
 
+/// Body `k`'s readout (none: no such body).
 pub fn readout(w: &World, k: usize) -> Option<BodyReadout> {
     let b = w.bodies().get(k)?;
     let up = up(w);
