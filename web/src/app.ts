@@ -26,6 +26,7 @@ import { cssToWorld, fitView, worldToCss } from './renderer/view';
 import type { View } from './renderer/view';
 import { Controls } from './ui/controls';
 import { Readouts } from './ui/readouts';
+import { CanvasRecorder, composite, copyText, download, SeriesLog, stamp } from './ui/export';
 import { FillPlot } from './ui/plot';
 import { TheoryPanel } from './ui/theory';
 import { attachKeyboard } from './ui/keyboard';
@@ -183,6 +184,14 @@ export class App {
   private readonly controls: Controls;
   private readonly readouts: Readouts;
   private readonly plot: FillPlot;
+  /** The readouts over time (CSV), the canvas recorder, and the canvas
+   * the liquid and the overlay are drawn into for a PNG or a video. */
+  private readonly series = new SeriesLog();
+  private readonly recorder = new CanvasRecorder();
+  private readonly capture = document.createElement('canvas');
+  private pngWanted = false;
+  private readonly glCanvas: HTMLCanvasElement;
+  private readonly overlayCanvas: HTMLCanvasElement;
   private readonly theory: TheoryPanel;
   private readonly bodyPanel: BodyPanel;
   private readonly status: HTMLElement;
@@ -235,7 +244,9 @@ export class App {
     this.badge = byId('speed-badge', HTMLElement);
     this.wrap = byId('canvas-wrap', HTMLElement);
     const gl = byId('gl', HTMLCanvasElement);
-    this.overlay = new Overlay(byId('overlay', HTMLCanvasElement));
+    this.glCanvas = gl;
+    this.overlayCanvas = byId('overlay', HTMLCanvasElement);
+    this.overlay = new Overlay(this.overlayCanvas);
     try {
       this.renderer = new LiquidRenderer(gl);
     } catch (e) {
@@ -309,6 +320,7 @@ export class App {
     byId('reset', HTMLButtonElement).addEventListener('click', () => {
       this.reset();
     });
+    this.attachExport();
     attachKeyboard(window, {
       togglePlay: () => {
         this.togglePlay();
@@ -466,6 +478,7 @@ export class App {
     this.renderer?.setWalls(m.walls, m.spacing);
     this.pressureSamples = [];
     this.plot.clear();
+    this.series.clear();
     this.drainRun.clear();
     this.law = null;
     this.fill = null;
@@ -591,6 +604,16 @@ export class App {
     const law = this.law;
     const dx2 = w.particleVolume;
     if (prev?.time !== m.time) {
+      this.series.add({
+        time: m.time,
+        particles: m.count,
+        levelMm: m.fillLevel === null ? null : f.height * 1000,
+        volumeL: f.litres,
+        inflowLs: litres(m.flow.inflow * dx2),
+        outflowLs: litres(m.flow.outflow * dx2),
+        probePa: m.probePressure,
+        maxSpeed: m.maxSpeed,
+      });
       this.plot.add({
         time: m.time,
         levelMm: f.height * 1000,
@@ -694,6 +717,7 @@ export class App {
   private reset(): void {
     this.rebuild(this.params, null);
     this.plot.clear();
+    this.series.clear();
     this.pressureSamples = [];
     this.drainRun.clear();
   }
@@ -702,7 +726,7 @@ export class App {
     history.replaceState(null, '', `${location.pathname}${toQuery(this.params)}`);
   }
 
-  private message(text: string, level: 'warn' | 'error'): void {
+  private message(text: string, level: 'info' | 'warn' | 'error'): void {
     const li = document.createElement('li');
     li.className = level;
     li.textContent = text;
@@ -796,6 +820,67 @@ export class App {
         selected: b.index === (this.hovered ?? this.selected),
       })),
       grab: this.grabLine(),
+    });
+    // A PNG or a video frame: read the WebGL canvas now, in the task that
+    // drew it (its buffer is not kept once the frame is shown).
+    if (this.pngWanted || this.recorder.recording) {
+      composite(this.glCanvas, this.overlayCanvas, this.capture);
+    }
+    if (this.pngWanted) {
+      this.pngWanted = false;
+      const name = `rill-${stamp(this.stats?.time ?? 0)}.png`;
+      this.capture.toBlob((b) => {
+        if (b === null) this.message('Could not make the PNG: the browser gave no image.', 'error');
+        else download(name, b);
+      }, 'image/png');
+    }
+  }
+
+  /** The Share, CSV, PNG and Record buttons (issue 18, item 6). */
+  private attachExport(): void {
+    byId('share', HTMLButtonElement).addEventListener('click', () => {
+      const url = location.href;
+      void copyText(url).then((ok) => {
+        this.message(
+          ok
+            ? 'Link copied: it opens this view with every setting as it is now.'
+            : `Copy this link to share the view (the browser did not allow copying): ${url}`,
+          ok ? 'info' : 'warn',
+        );
+      });
+    });
+    byId('export-csv', HTMLButtonElement).addEventListener('click', () => {
+      if (this.series.length === 0) {
+        this.message('Nothing to export yet: press Play, and the readouts are kept from then on.', 'warn');
+        return;
+      }
+      const name = `rill-series-${stamp(this.stats?.time ?? 0)}.csv`;
+      download(name, new Blob([this.series.toCsv()], { type: 'text/csv' }));
+    });
+    byId('export-png', HTMLButtonElement).addEventListener('click', () => {
+      this.pngWanted = true;
+      this.needsDraw = true;
+    });
+    const record = byId('record', HTMLButtonElement);
+    if (!CanvasRecorder.supported()) {
+      record.disabled = true;
+      record.title = 'This browser cannot record a canvas (no MediaRecorder with WebM)';
+    }
+    record.addEventListener('click', () => {
+      if (this.recorder.recording) {
+        const name = `rill-${stamp(this.stats?.time ?? 0)}.webm`;
+        record.textContent = 'Record';
+        record.classList.remove('recording');
+        void this.recorder.stop().then((b) => {
+          download(name, b);
+        });
+        return;
+      }
+      composite(this.glCanvas, this.overlayCanvas, this.capture);
+      this.recorder.start(this.capture);
+      this.needsDraw = true;
+      record.textContent = 'Stop recording';
+      record.classList.add('recording');
     });
   }
 

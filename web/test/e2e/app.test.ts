@@ -3,6 +3,7 @@
 // on two cores with software WebGL.
 
 import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
 import { after, afterEach, before, describe, it } from 'node:test';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
@@ -747,6 +748,62 @@ void describe('Liquid Pour Simulator', () => {
     const later = await step(page, 12);
     assert.equal(later.count, 21, 'the nozzle poured past its total');
     assert.match(await readout(page, 'poured'), /^21 particles · 0\.50 L; the nozzle stops at 21 \(0\.50 L\)$/);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  void it('shares its link and exports the series (CSV), the canvas (PNG) and a recording (WebM)', LONG, async () => {
+    const { page, errors } = await open('?pourRate=200&maxParticles=1000');
+    await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: served.url });
+    await simUntil(page, 1.0);
+    // Share: the page's own address, which holds every setting.
+    await page.locator('#share').click();
+    await page.waitForFunction(() => document.querySelector('#status')?.textContent.includes('Link copied') === true, null, {
+      timeout: 10_000,
+    });
+    assert.equal(await page.evaluate(() => navigator.clipboard.readText()), page.url());
+    assert.match(page.url(), /pourRate=200/);
+    // CSV: a header with units, then a row per readout, time increasing,
+    // the particle count rising while it pours.
+    const csvDownload = page.waitForEvent('download');
+    await page.locator('#export-csv').click();
+    const csv = await csvDownload;
+    assert.match(csv.suggestedFilename(), /^rill-series-t[\d.]+s\.csv$/);
+    const lines = (await readFile(await csv.path(), 'utf8')).trim().split('\n');
+    assert.equal(
+      lines[0],
+      'time_s,particles,fill_level_mm,volume_l,inflow_l_per_s,outflow_l_per_s,probe_pressure_pa,max_speed_m_per_s',
+    );
+    const rows = lines.slice(1).map((l) => l.split(','));
+    assert.ok(rows.length >= 5, `${rows.length} rows after 1 s`);
+    const col = (k: number): number[] => rows.map((r) => Number(r[k] ?? NaN));
+    const times = col(0);
+    assert.ok(times.every((t, k) => k === 0 || t > (times[k - 1] ?? Infinity)), `times ${times.join(' ')}`);
+    const counts = col(1);
+    assert.ok((counts.at(-1) ?? 0) > (counts[0] ?? Infinity), `counts ${counts.join(' ')}`);
+    assert.ok(col(4).every((v) => Number.isFinite(v) && v >= 0), 'inflow');
+    // PNG: the canvas as drawn, liquid and all (not one flat colour).
+    const pngDownload = page.waitForEvent('download');
+    await page.locator('#export-png').click();
+    const png = await pngDownload;
+    assert.match(png.suggestedFilename(), /^rill-t[\d.]+s\.png$/);
+    const image = PNG.sync.read(await readFile(await png.path()));
+    assert.ok(image.width > 100 && image.height > 100, `${image.width} × ${image.height}`);
+    const colours = new Set<number>();
+    for (let k = 0; k < image.data.length; k += 4 * 97) colours.add(image.data.readUInt32BE(k));
+    assert.ok(colours.size > 20, `${colours.size} colours in the PNG`);
+    // WebM: about a second of the running canvas.
+    await page.locator('#record').click();
+    assert.equal(await page.locator('#record').textContent(), 'Stop recording');
+    await page.waitForTimeout(1500);
+    const webmDownload = page.waitForEvent('download');
+    await page.locator('#record').click();
+    const webm = await webmDownload;
+    assert.match(webm.suggestedFilename(), /^rill-t[\d.]+s\.webm$/);
+    const video = await readFile(await webm.path());
+    assert.ok(video.length > 1000, `${video.length} bytes of video`);
+    assert.equal(video.readUInt32BE(0), 0x1a45dfa3, 'not a WebM (EBML) file');
+    assert.equal(await page.locator('#record').textContent(), 'Record');
     assert.deepEqual(errors, []);
     await page.close();
   });
