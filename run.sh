@@ -3,7 +3,9 @@
 # the Liquid Pour Simulator on localhost, printing the URL. Ctrl-C stops it.
 #   ./run.sh                    the browser app (PORT=8080 ./run.sh for another port)
 #   ./run.sh --headless [ARGS]  the Martin & Moyce dam break headless instead,
-#                               writing results.csv (ARGS go to `rill run`)
+#                               with the default solver (DFSPH), writing
+#                               results.csv (ARGS go to `rill run`, e.g.
+#                               --solver wcsph)
 set -euo pipefail
 cd "$(dirname "$0")"
 if ! command -v cargo >/dev/null 2>&1; then
@@ -13,8 +15,14 @@ fi
 
 if [ "${1:-}" = "--headless" ]; then
   shift
+  echo "== run.sh: building the runner (Rust, optimised; a few minutes the first time)"
   cargo build --release -p rill-cli
-  ./target/release/rill run scenes/dam-break.json --out results.csv "$@"
+  # The scene file names WCSPH (its validation test's method); the default
+  # solver of scene files and of the README is DFSPH.
+  solver=(--solver dfsph)
+  for a in "$@"; do [ "$a" = "--solver" ] && solver=(); done
+  echo "== run.sh: the dam break (scenes/dam-break.json${solver[*]:+, ${solver[*]}})"
+  ./target/release/rill run scenes/dam-break.json --out results.csv "${solver[@]}" "$@"
   echo "time series in results.csv (columns: $(head -1 results.csv))"
   exit 0
 fi
@@ -26,8 +34,10 @@ fi
 cd web
 # Install the pinned packages when they are missing or the lock file changed.
 if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+  echo "== run.sh: installing the web app's packages (npm ci, about a minute)"
   npm ci
 fi
+echo "== run.sh: building the engine to WebAssembly and the app (about a minute)"
 npm run build
 port="${PORT:-4173}"
 echo
