@@ -43,6 +43,9 @@ try {
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
       await page.goto(`${served.url}?solver=${solver}&maxParticles=${String(2 * n)}&fill=50&pourRate=500`);
+      // The page opens paused.
+      await page.waitForFunction(() => window.rill?.state().ready === true, null, { timeout: 300_000 });
+      await page.locator('#play').click();
       await page.waitForFunction((f) => (window.rill?.state().frames ?? 0) > f, WARMUP_FRAMES, { timeout: 300_000 });
       // In the page: count animation frames and simulated time over the
       // window (a string: see the e2e test on tsx helpers).

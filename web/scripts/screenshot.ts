@@ -25,6 +25,9 @@ try {
   });
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(`${served.url}${QUERY}`);
+  // The page opens paused.
+  await page.waitForFunction(() => window.rill?.state().ready === true, null, { timeout: 180_000 });
+  await page.locator('#play').click();
   if (DROPS.length > 0) {
     // Let some liquid in first, then drop the bodies onto it.
     await page.waitForFunction(() => (window.rill?.state().time ?? 0) >= 0.3, null, { timeout: 180_000 });

@@ -499,9 +499,11 @@ export class App {
       for (const id of liveChanged) Object.assign(live, liveSettings(merged, id));
       if (Object.keys(live).length > 0) this.client.send({ type: 'setParams', ...live });
     }
+    // The page opens paused on its ready scene (issue 18, item 4): the
+    // pour starts when the person presses Play (or space).
     if (!this.started) {
       this.started = true;
-      this.client.send({ type: 'play' });
+      this.playButton.classList.add('ready');
     }
     this.needsDraw = true;
   }
@@ -709,6 +711,7 @@ export class App {
   }
 
   private togglePlay(): void {
+    this.playButton.classList.remove('ready');
     this.client.send({ type: this.playing ? 'pause' : 'play' });
     this.playing = !this.playing;
     this.playButton.textContent = this.playing ? 'Pause' : 'Play';

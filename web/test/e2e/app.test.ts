@@ -51,6 +51,10 @@ async function open(query: string): Promise<Opened> {
   await page.waitForFunction(() => window.rill?.state().ready === true && window.rill.state().frames > 0, null, {
     timeout: 60_000,
   });
+  // The page opens paused (tested below); the tests start it as a person
+  // would.
+  await page.locator('#play').click();
+  await page.waitForFunction(() => window.rill?.state().playing === true, null, { timeout: 10_000 });
   return { page, errors };
 }
 
@@ -186,6 +190,34 @@ void describe('Liquid Pour Simulator', () => {
     assert.notEqual(s.renderFormat, 'none', 'no WebGL2 renderer');
     assert.match((await page.locator('#speed-badge').textContent()) ?? '', /sim speed [\d.]+×|paused/);
     await page.waitForTimeout(500);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  void it('opens paused on a ready scene, and Play (or space) starts the pour', LONG, async () => {
+    const page = await browser.context.newPage();
+    openPages.add(page);
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(`${served.url}?maxParticles=1000`);
+    await page.waitForFunction(() => window.rill?.state().ready === true && window.rill.state().frames > 0, null, {
+      timeout: 60_000,
+    });
+    await page.waitForTimeout(1000);
+    const s = await state(page);
+    assert.equal(s.playing, false);
+    assert.equal(s.time, 0, 'time ran before Play');
+    assert.equal(s.count, 0, 'it poured before Play');
+    assert.equal(await page.locator('#play').textContent(), 'Play');
+    assert.ok(await page.locator('#play.ready').isVisible(), 'Play is not marked as the way to start');
+    assert.equal(await page.locator('#speed-badge').textContent(), 'paused');
+    // Space, with the pointer over the canvas, as the hint says.
+    await page.locator('#canvas-wrap').hover({ position: { x: 5, y: 5 } });
+    await page.keyboard.press('Space');
+    const t = await simUntil(page, 0.3);
+    assert.ok(t.count > 0, 'nothing poured after Play');
+    assert.equal(await page.locator('#play').textContent(), 'Pause');
+    assert.equal(await page.locator('#play.ready').count(), 0);
     assert.deepEqual(errors, []);
     await page.close();
   });
