@@ -28,6 +28,7 @@ import { Controls } from './ui/controls';
 import { Readouts } from './ui/readouts';
 import { CanvasRecorder, composite, copyText, download, SeriesLog, stamp } from './ui/export';
 import { FillPlot } from './ui/plot';
+import { bodyRefusal } from './ui/refusal';
 import { TheoryPanel } from './ui/theory';
 import { attachKeyboard } from './ui/keyboard';
 import { attachPointer } from './ui/pointer';
@@ -679,10 +680,16 @@ export class App {
 
   private onError(m: Extract<FromWorker, { type: 'error' }>): void {
     if (m.context === 'dropBody') {
-      // The engine's reason, as it gave it (over the liquid, over another
-      // body, outside the container, too small, ...).
-      if (m.message.includes('.shape.')) this.controls.showError('bodySize', `Refused by the engine: ${m.message}`);
-      this.message(`Body not dropped: ${m.message}`, 'error');
+      // What to do, in plain words, with the engine's reason (over the
+      // liquid, over another body, outside the container, too small, ...)
+      // as the details.
+      const r = bodyRefusal(m.message);
+      if (m.message.includes('.shape.')) this.controls.showError('bodySize', `${r.text} (${m.message})`);
+      this.message(r.text, 'error', r.details);
+      return;
+    }
+    if (m.context === 'burst' && !m.fatal) {
+      this.message(m.message, 'warn');
       return;
     }
     if (m.context === 'init' && m.requestId !== undefined) {
@@ -729,10 +736,18 @@ export class App {
     history.replaceState(null, '', `${location.pathname}${toQuery(this.params)}`);
   }
 
-  private message(text: string, level: 'info' | 'warn' | 'error'): void {
+  private message(text: string, level: 'info' | 'warn' | 'error', details?: string): void {
     const li = document.createElement('li');
     li.className = level;
-    li.textContent = text;
+    const body = document.createElement('span');
+    body.textContent = text;
+    if (details !== undefined) {
+      const small = document.createElement('small');
+      small.className = 'details';
+      small.textContent = details;
+      body.append(small);
+    }
+    li.append(body);
     const close = document.createElement('button');
     close.type = 'button';
     close.textContent = '×';

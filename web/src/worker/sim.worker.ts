@@ -388,7 +388,19 @@ async function handle(m: ToWorker): Promise<void> {
       const w = state.world;
       if (w === null) return;
       try {
-        w.burst(m.x, m.y, m.radius);
+        const added = w.burst(m.x, m.y, m.radius);
+        if (added === 0) {
+          // Nothing to show for the click: say why (issue 18, item 5).
+          const full = w.count >= w.capacity;
+          post({
+            type: 'error',
+            context: 'burst',
+            fatal: false,
+            message: full
+              ? `No liquid added: the particle limit (${String(w.capacity)}) is reached. Raise "max particles", open the drain, or press Reset.`
+              : 'No liquid added: that spot is already full of liquid (or wall). Click in open space, above the liquid.',
+          });
+        }
         if (!state.playing) postFrame();
       } catch (e) {
         report('burst', e);

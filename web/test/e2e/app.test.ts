@@ -266,6 +266,21 @@ void describe('Liquid Pour Simulator', () => {
     await page.close();
   });
 
+  void it('says why a burst clicked inside the liquid adds nothing', LONG, async () => {
+    const { page, errors } = await open('?fill=60&pour=0&maxParticles=1000');
+    await pause(page);
+    const before = await state(page);
+    // Deep in the liquid (the tank is 0.4 m tall, 60 % full): no free site.
+    const [cx, cy] = await settledClient(page, 0, 0.08);
+    await page.mouse.click(cx, cy);
+    const warn = page.locator('#status li.warn').last();
+    await warn.waitFor({ state: 'visible', timeout: 30_000 });
+    assert.match((await warn.textContent()) ?? '', /^No liquid added: that spot is already full of liquid \(or wall\)\. Click in open space, above the liquid\./);
+    assert.equal((await state(page)).count, before.count);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
   void it('throws the liquid up where the canvas is clicked with the explosion tool', LONG, async () => {
     const { page, errors } = await open('?fill=40&pour=0&maxParticles=1000&tool=explode&blast=5');
     await simUntil(page, 1.0);
@@ -921,9 +936,14 @@ void describe('Liquid Pour Simulator', () => {
     // Into the liquid: the engine refuses, and says why.
     await click(0, 0.08);
     await lastError.waitFor({ state: 'visible', timeout: 30_000 });
+    // In plain words, what to do; the engine's own words as the details.
     assert.match(
       (await lastError.textContent()) ?? '',
-      /^Body not dropped: bodies\[0\]\.position: the body would cover \d+ particles of liquid/,
+      /^Body not dropped: it would land inside the liquid \(on \d+ particles of it\): click above the liquid to drop it\./,
+    );
+    assert.match(
+      (await lastError.locator('.details').textContent()) ?? '',
+      /^bodies\[0\]\.position: the body would cover \d+ particles of liquid/,
     );
     // Too small (under 4 spacings, 0.044 m here): refused with the
     // engine's minimum, shown under the size control too.
