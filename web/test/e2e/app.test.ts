@@ -855,6 +855,54 @@ void describe('Liquid Pour Simulator', () => {
     await page.close();
   });
 
+  void it('reads the level of the liquid in the tank, not of the falling jet: a pour starting, a drain with the nozzle on, a nearly empty tank', LONG, async () => {
+    // The nozzle is 0.36 m above the floor: a level read from the jet shows
+    // about 350 mm (issue 18). Each shown level is the readout's, in mm.
+    const shown = async (page: Page): Promise<{ mm: number; torricelliMm: number | null }> => {
+      // Both in one read: a stats message between two reads changes both.
+      const [fill, t] = await page.evaluate(() => [
+        document.querySelector('[data-readout="fill"]')?.textContent ?? '',
+        document.querySelector('[data-theory="torricelli-predicted"]')?.textContent ?? '',
+      ]);
+      const mm = fill === 'empty' ? 0 : Number(/^(\d+) mm/.exec(fill)?.[1] ?? NaN);
+      const at = /at h = (\d+) mm/.exec(t);
+      return { mm, torricelliMm: at === null ? null : Number(at[1]) };
+    };
+    const levels = async (page: Page, from: number, to: number): Promise<number[]> => {
+      const out: number[] = [];
+      for (let t = from; t <= to; t += 0.2) {
+        await simUntil(page, t);
+        const r = await shown(page);
+        assert.ok(Number.isFinite(r.mm), `unreadable level at ${t.toFixed(1)} s`);
+        // The theory panel uses the same level.
+        if (r.torricelliMm !== null) assert.equal(r.torricelliMm, r.mm, `theory at ${r.torricelliMm} mm, readout ${r.mm} mm`);
+        out.push(r.mm);
+      }
+      return out;
+    };
+    // A pour starting into an empty tank: the jet is all there is at first.
+    let { page, errors } = await open('?maxParticles=2000');
+    const start = await levels(page, 0.1, 1.0);
+    assert.ok(Math.max(...start) <= 40, `levels at the start of the pour: ${start.join(', ')} mm`);
+    assert.deepEqual(errors, []);
+    await page.close();
+    // Draining with the nozzle on: about 30 particles stay in the tank (a
+    // pool about 13 mm deep if it were flat) while the jet falls through.
+    ({ page, errors } = await open('?fill=5&drain=1&maxParticles=1000'));
+    const draining = await levels(page, 1.0, 4.0);
+    assert.ok(Math.max(...draining) <= 60, `levels while draining with the nozzle on: ${draining.join(', ')} mm`);
+    assert.deepEqual(errors, []);
+    await page.close();
+    // Nearly empty: a handful of particles on the floor.
+    ({ page, errors } = await open('?fill=3&drain=1&pour=0&maxParticles=1000'));
+    const s = await simUntil(page, 2.5);
+    const last = await shown(page);
+    assert.ok(s.count <= 10, `${s.count} particles left`);
+    assert.ok(last.mm <= 11, `a nearly empty tank reads ${last.mm} mm`);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
   void it('reads out the fill level, liquid volume, inflow and outflow', LONG, async () => {
     const { page, errors } = await open('?fill=30&pourRate=200&maxParticles=1000');
     await simUntil(page, 0.2);
