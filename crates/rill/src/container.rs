@@ -333,12 +333,6 @@ impl Container {
     #[inline]
     pub fn guard(&self, from: &Frame, to: &Frame, p0: Vec2, p1: &mut Vec2, v: &mut Vec2) -> bool {
         debug_assert_eq!(to.pose, self.pose);
-        // A container at rest in the identity frame (most scenes): the maps
-        // below would change nothing but the sign of a zero, and they cost
-        // two divisions per particle.
-        if self.rate.is_zero() && to.is_identity() && from == to {
-            return self.guard.correct(p0, p1, v);
-        }
         // The guard's segments are the walls in the local frame (scale 1).
         // At rest, the walls' velocity is zero (velocity_at would give a
         // signed zero, after a division).

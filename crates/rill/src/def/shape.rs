@@ -168,14 +168,6 @@ pub struct Frame {
 }
 
 impl Frame {
-    /// Is this the identity map (at the origin, unturned, scale 1)?
-    #[inline]
-    pub fn is_identity(&self) -> bool {
-        self.pose.position == Vec2::ZERO
-            && self.cos == 1.0
-            && self.sin == 0.0
-            && self.pose.scale == 1.0
-    }
     /// Local → world.
     #[inline]
     pub fn apply(&self, l: Vec2) -> Vec2 {

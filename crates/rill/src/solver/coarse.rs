@@ -209,7 +209,8 @@ pub struct CoarseProjection {
     /// is not liquid.
     coupling: Vec<[f64; 4]>,
     /// Unknown of each cell (`u32::MAX`: none), the cell of each unknown,
-    /// and each unknown's neighbours' unknowns (left, right, down, up).
+    /// and each unknown's neighbours' unknowns (left, right, down, up; the
+    /// unknowns' count, the zero slot, for none).
     unknown: Vec<u32>,
     cells: Vec<u32>,
     /// The column and row of each unknown's cell.
@@ -224,12 +225,12 @@ pub struct CoarseProjection {
     theta: Vec<[f64; 4]>,
     /// Each unknown's pressure slopes for the readout (see `project`).
     slopes: Vec<[(f64, f64); 4]>,
-    /// Conjugate gradients: right-hand side, pressure, residual, the
-    /// substitutions' scratch, preconditioned residual, direction, A·direction, diagonal.
+    /// Conjugate gradients: right-hand side, pressure (with the zero slot,
+    /// see `conjugate_gradients`), residual, preconditioned residual,
+    /// direction, A·direction, diagonal.
     b: Vec<f64>,
     p: Vec<f64>,
     r: Vec<f64>,
-    y: Vec<f64>,
     z: Vec<f64>,
     d: Vec<f64>,
     q: Vec<f64>,
@@ -666,7 +667,6 @@ impl CoarseProjection {
             &mut self.p,
             [
                 &mut self.r,
-                &mut self.y,
                 &mut self.z,
                 &mut self.d,
                 &mut self.q,
@@ -829,7 +829,6 @@ impl CoarseProjection {
                 &self.b,
                 &self.p,
                 &self.r,
-                &self.y,
                 &self.z,
                 &self.d,
                 &self.q,
@@ -877,11 +876,11 @@ fn conjugate_gradients(
     diag: &[f64],
     b: &[f64],
     p: &mut [f64],
-    [r, y, z, d, q, precon]: [&mut Vec<f64>; 6],
+    [r, z, d, q, precon]: [&mut Vec<f64>; 5],
 ) -> u32 {
     let n = diag.len();
     debug_assert!(p.len() == n + 1 && p[n] == 0.0);
-    for a in [&mut *r, &mut *y, &mut *z, &mut *d, &mut *q] {
+    for a in [&mut *r, &mut *z, &mut *d, &mut *q] {
         a.clear();
         a.resize(n + 1, 0.0);
     }
@@ -933,54 +932,33 @@ fn conjugate_gradients(
         }
         precon[k] = 1.0 / e.sqrt();
     }
-    // The substitutions, written for short dependency chains: a left
-    // neighbour is always the unknown before (cells are numbered row by
-    // row), a right one the unknown after, so each carries its
-    // predecessor in a register, and the diagonal's scaling is taken out
-    // of the chain. With y = q/precon (forward) and x = z/precon
-    // (backward), MIC(0)'s L q = r and Lᵀ z = q read
-    //   y_k = r_k + c_d y_down + c_l y_(k−1),   c = w·precon²,
-    //   x_k = precon_k y_k + c_u x_up + c_r x_(k+1),   c = w·precon_k·precon_n,
-    // and z = precon·x. The factor's entries, once per solve (0 towards
-    // the zero slot):
-    let factor: Vec<[f64; 4]> = (0..n)
-        .map(|k| {
-            let [l, rt, dn, up] = nb[k];
-            let [_, wr, _, wu] = w[k];
-            let (pk, pr, pu) = (precon[k], precon[rt as usize], precon[up as usize]);
-            let towards = |u: u32, side: usize| {
-                if u == none {
-                    0.0
-                } else {
-                    let pu = precon[u as usize];
-                    w[u as usize][side] * pu * pu
-                }
-            };
-            [towards(l, 1), towards(dn, 3), wr * pk * pr, wu * pk * pu]
-        })
-        .collect();
-    // z = M⁻¹ r, with `y` the scratch of the substitutions; returns r·z.
-    let precondition = |r: &[f64], y: &mut [f64], z: &mut [f64]| {
-        let mut last = 0.0;
+    // z = M⁻¹ r: forward, L q = r (into z), then backward, Lᵀ z = q;
+    // returns r·z.
+    let precondition = |r: &[f64], z: &mut [f64]| {
         for k in 0..n {
-            let [_, _, dn, _] = nb[k];
-            let [cl, cd, _, _] = factor[k];
-            last = (r[k] + cd * y[dn as usize]) + cl * last;
-            y[k] = last;
+            let [l, _, dn, _] = nb[k];
+            let mut t = r[k];
+            if l != none {
+                t += w[l as usize][1] * precon[l as usize] * z[l as usize];
+            }
+            if dn != none {
+                t += w[dn as usize][3] * precon[dn as usize] * z[dn as usize];
+            }
+            z[k] = t * precon[k];
         }
-        let mut next = 0.0;
         for k in (0..n).rev() {
-            let [_, _, _, up] = nb[k];
-            let [_, _, cr, cu] = factor[k];
-            next = (precon[k] * y[k] + cu * z[up as usize]) + cr * next;
-            z[k] = next;
+            let [_, rt, _, up] = nb[k];
+            let [_, wr, _, wu] = w[k];
+            let mut t = z[k];
+            if rt != none {
+                t += wr * precon[k] * z[rt as usize];
+            }
+            if up != none {
+                t += wu * precon[k] * z[up as usize];
+            }
+            z[k] = t * precon[k];
         }
-        let mut rz = -0.0;
-        for k in 0..n {
-            z[k] *= precon[k];
-            rz += r[k] * z[k];
-        }
-        rz
+        dot(r, z)
     };
     apply(p, q);
     for k in 0..n {
@@ -991,7 +969,7 @@ fn conjugate_gradients(
     if dot(r, r).sqrt() <= stop {
         return 0;
     }
-    let mut rz = precondition(r, y, z);
+    let mut rz = precondition(r, z);
     d.copy_from_slice(z);
     while iterations < MAX_ITERATIONS {
         let dq = apply(d, q);
@@ -1009,7 +987,7 @@ fn conjugate_gradients(
         if rr.sqrt() <= stop {
             break;
         }
-        let rz1 = precondition(r, y, z);
+        let rz1 = precondition(r, z);
         let beta = rz1 / rz;
         rz = rz1;
         for k in 0..n {
