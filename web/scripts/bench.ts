@@ -12,6 +12,7 @@ import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { launch, CHROMIUM } from './lib/chromium';
 import { serveDist, WEB_ROOT } from './lib/server';
+import { CONTAINER_DEPTH } from '../src/physics/theory';
 import { execFileSync } from 'node:child_process';
 
 const OUT = join(WEB_ROOT, '..', 'bench', 'web-pour.csv');
@@ -42,7 +43,10 @@ try {
       const page = await browser.context.newPage();
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
-      await page.goto(`${served.url}?solver=${solver}&maxParticles=${String(2 * n)}&fill=50&pourRate=500`);
+      // 500 particles/s, as the runs in bench/web-pour.csv poured: the
+      // default tank (0.12 m², 0.2 m deep) at 2n particles.
+      const flow = ((500 * CONTAINER_DEPTH * 0.12) / (2 * n)) * 1000;
+      await page.goto(`${served.url}?solver=${solver}&maxParticles=${String(2 * n)}&fill=50&pourFlow=${flow.toPrecision(3)}`);
       // The page opens paused.
       await page.waitForFunction(() => window.rill?.state().ready === true, null, { timeout: 300_000 });
       await page.locator('#play').click();

@@ -10,7 +10,7 @@ import { serveDist, WEB_ROOT } from './lib/server';
 
 const OUT = process.argv[2] ?? join(WEB_ROOT, '..', 'docs', 'screenshot.png');
 /** A view worth showing: half full and pouring, with the readouts under it. */
-const QUERY = process.env.SHOT_QUERY ?? '?fill=40&pourRate=300&maxParticles=3000';
+const QUERY = process.env.SHOT_QUERY ?? '?fill=40&pourFlow=2.4&maxParticles=3000';
 const WAIT_S = Number(process.env.SHOT_SIM_S ?? '1.5');
 /** Bodies dropped before the shot, "x,y,material" (world m) separated by ";". */
 const DROPS = (process.env.SHOT_DROPS ?? '-0.08,0.3,wood;0.07,0.3,ice').split(';').filter((d) => d !== '');

@@ -2,10 +2,10 @@
 // The main thread only sends commands and draws the latest frame it has;
 // it never waits on the simulation.
 
-import { capacity, changed, effectiveGravity, effectivePourRate, PARAMS, windVelocity } from './params';
+import { capacity, changed, effectiveGravity, PARAMS, windVelocity } from './params';
 import type { ParamId, Params } from './params';
 import { fromQuery, toQuery } from './url';
-import { FRAME_DT, layout as makeLayout, sceneJson, viewBounds } from './scene';
+import { FRAME_DT, layout as makeLayout, particleRate, pourOf, sceneJson, viewBounds } from './scene';
 import type { Layout } from './scene';
 import type { BodyShape, Domain, FromWorker, LiveKey, LiveSettings, NozzleMount, PoseMsg } from './protocol';
 import { bodyAt, bodyDrop, bodyOutline, MATERIAL_COLOUR, readBodies, toBodyFrame } from './bodies';
@@ -128,12 +128,25 @@ function nozzleMount(l: Layout, p: Params): NozzleMount {
     depth: l.nozzle.depth,
     width: l.nozzle.width,
     speed: l.nozzle.speed,
-    rate: effectivePourRate(p),
+    rate: pourOf(l, p).rate,
   };
 }
 
-/** The live settings that carry parameter `id` (one engine call each). */
-function liveSettings(p: Params, id: ParamId): LiveSettings {
+/** The line under the pour rate: the particle rate it takes at the
+ * resolution set, and where the seed's 5–500 particles/s lie in litres. */
+export function pourNote(p: Params): string {
+  const rate = particleRate({ ...p, pour: true });
+  const perParticle = p.pourFlow / rate;
+  const seed = (n: number): string => fmt.sig3(n * perParticle);
+  return (
+    `= ${fmt.sig3(rate)} particles/s at ${fmt.count(p.maxParticles)} particles ` +
+    `(the seed's 5–500 particles/s: ${seed(5)}–${seed(500)} L/s here)`
+  );
+}
+
+/** The live settings that carry parameter `id` (one engine call each)
+ * for the world built with layout `l`. */
+function liveSettings(p: Params, id: ParamId, l: Layout): LiveSettings {
   switch (id) {
     case 'gravity':
     case 'zeroG':
@@ -141,8 +154,10 @@ function liveSettings(p: Params, id: ParamId): LiveSettings {
     case 'viscosity':
       return { viscosity: p.viscosity };
     case 'pour':
-    case 'pourRate':
-      return { pourRate: effectivePourRate(p) };
+    case 'pourFlow': {
+      const { rate, speed } = pourOf(l, p);
+      return { pourRate: rate, nozzleSpeed: speed };
+    }
     case 'tilt':
     case 'size':
       return { tilt: p.tilt, size: p.size, capacity: capacity(p) };
@@ -164,7 +179,8 @@ function liveSettings(p: Params, id: ParamId): LiveSettings {
 const KEY_PARAM: Record<LiveKey, ParamId> = {
   gravity: 'gravity',
   viscosity: 'viscosity',
-  pourRate: 'pourRate',
+  pourRate: 'pourFlow',
+  nozzleSpeed: 'pourFlow',
   tilt: 'tilt',
   size: 'size',
   capacity: 'size',
@@ -266,13 +282,14 @@ export class App {
           label: 'Worked example: 2 L into 300 × 400 mm',
           help:
             "The seed's worked example: a rectangular 0.3 m × 0.4 m container (0.2 m deep), empty, 25,000 particles, " +
-            'water poured at 150 particles/s until 2 L are in (see the theory panel)',
+            "water poured at 0.144 L/s (the seed's 150 particles/s) until 2 L are in (see the theory panel)",
           apply: workedExample,
         },
       ],
       (next) => {
         this.applyPreset(next);
       },
+      { pourFlow: pourNote },
     );
     this.readouts = new Readouts(byId('readouts', HTMLElement));
     this.plot = new FillPlot(byId('plot', HTMLElement));
@@ -418,7 +435,7 @@ export class App {
     }
     this.params = next;
     this.syncUrl();
-    if (effect === 'live') this.client.send({ type: 'setParams', ...liveSettings(next, id) });
+    if (effect === 'live') this.client.send({ type: 'setParams', ...liveSettings(next, id, this.layout) });
     this.needsDraw = true;
   }
 
@@ -497,7 +514,7 @@ export class App {
       this.controls.set(merged);
       this.syncUrl();
       const live: LiveSettings = {};
-      for (const id of liveChanged) Object.assign(live, liveSettings(merged, id));
+      for (const id of liveChanged) Object.assign(live, liveSettings(merged, id, this.layout));
       if (Object.keys(live).length > 0) this.client.send({ type: 'setParams', ...live });
     }
     // The page opens paused on its ready scene (issue 18, item 4): the
@@ -634,7 +651,7 @@ export class App {
       predictedPressure: predicted,
       height: m.fillLevel,
       measuredPressure: measured,
-      nozzleSpeed: this.layout.nozzle.speed,
+      nozzleSpeed: pourOf(this.layout, this.params).speed,
       drop: Math.max(0, nozzle[1] - f.level),
       maxSpeed: m.maxSpeed,
       drainOpen: open,
@@ -650,7 +667,7 @@ export class App {
       particleArea: dx2,
       pourTotal: total,
       added: m.flow.added,
-      pourRate: effectivePourRate(this.params),
+      pourRate: pourOf(this.layout, this.params).rate,
       workedExample: isWorkedExample(this.params),
       viscosity: this.params.viscosity,
       nozzleBelowLid: this.layout.nozzle.depth,
@@ -819,7 +836,7 @@ export class App {
         spacing: world?.spacing ?? this.layout.spacing,
         level: fill?.level ?? b.minY,
         depthRef: b.maxY - b.minY,
-        speedRef: freeFallSpeed(this.layout.nozzle.speed, g, b.maxY - b.minY),
+        speedRef: freeFallSpeed(pourOf(this.layout, this.params).speed, g, b.maxY - b.minY),
       });
     }
     this.overlay.resize(w, h, dpr);

@@ -29,7 +29,7 @@ export interface Params {
   windDirection: number;
   windDrag: number;
   pour: boolean;
-  pourRate: number;
+  pourFlow: number;
   pourVolume: number;
   maxParticles: number;
   solver: SolverKind;
@@ -367,19 +367,29 @@ export const PARAMS: ParamSpecs = {
     help: 'Pour from the nozzle at the pour rate (off: no inflow, e.g. to watch the tank drain)',
     default: true,
   },
-  pourRate: {
-    id: 'pourRate',
+  pourFlow: {
+    id: 'pourFlow',
     kind: 'number',
     label: 'Pour rate',
-    unit: 'particles/s',
-    min: 5,
-    max: 500,
-    default: 100,
+    unit: 'L/s',
+    // Litres per second into the 3D container CONTAINER_DEPTH (0.2 m) deep,
+    // so that a pour fills the same at any resolution; the nozzle gets
+    // Q/(depth·dx²) particles/s (scene.ts, nozzlePour). The seed's 5–500
+    // particles/s at its 25,000 particles are 0.0048–0.48 L/s, inside the
+    // range; at 1,000 particles they are 0.12–12 L/s.
+    min: 0.002,
+    max: 12,
+    default: 1,
     scale: 'log',
-    digits: 2,
-    integer: true,
+    digits: 3,
+    integer: false,
     effect: 'live',
-    help: 'Particles the nozzle adds per second of simulated time',
+    help: 'Volume the nozzle pours per second (for a 0.2 m deep container); the particles per second this takes at the resolution set are shown below',
+    presets: [
+      { label: 'trickle', value: 0.02 },
+      { label: 'worked example', value: 0.144 },
+      { label: 'bucket', value: 3 },
+    ],
   },
   pourVolume: {
     id: 'pourVolume',
@@ -388,14 +398,17 @@ export const PARAMS: ParamSpecs = {
     unit: 'L',
     // Litres of the 3D container CONTAINER_DEPTH (0.2 m) deep; the nozzle
     // pours round(V / depth / dx²) particles (the engine's emitter total).
+    // The default, 10 L at 1 L/s, fills the default tank (24 L) to 42 % in
+    // 10 s and stops, so the liquid comes to rest and the theory rows can
+    // be compared (issue 18, item 4).
     min: 0,
     max: 20,
-    default: 0,
+    default: 10,
     scale: 'lin',
     digits: 2,
     integer: false,
     effect: 'rebuild',
-    help: 'Litres to pour (for a 0.2 m deep container), then the nozzle stops; 0: no limit. Changing it starts the pour again',
+    help: 'Litres to pour (for a 0.2 m deep container), then the nozzle stops so the liquid comes to rest; 0: no limit. Changing it starts the pour again',
   },
   maxParticles: {
     id: 'maxParticles',
@@ -572,7 +585,7 @@ export const PARAM_IDS: readonly ParamId[] = [
   'windDirection',
   'windDrag',
   'pour',
-  'pourRate',
+  'pourFlow',
   'pourVolume',
   'view',
   'colour',
@@ -603,7 +616,7 @@ export function defaults(): Params {
     windDirection: PARAMS.windDirection.default,
     windDrag: PARAMS.windDrag.default,
     pour: PARAMS.pour.default,
-    pourRate: PARAMS.pourRate.default,
+    pourFlow: PARAMS.pourFlow.default,
     pourVolume: PARAMS.pourVolume.default,
     maxParticles: PARAMS.maxParticles.default,
     solver: PARAMS.solver.default,
@@ -637,9 +650,9 @@ export function windVelocity(p: Params): [number, number] {
   return [r(p.windSpeed * Math.cos(a)), r(p.windSpeed * Math.sin(a))];
 }
 
-/** Pour rate the nozzle gets, particles/s (0 with the nozzle off). */
-export function effectivePourRate(p: Params): number {
-  return p.pour ? p.pourRate : 0;
+/** Volume flow the nozzle pours, L/s (0 with the nozzle off). */
+export function effectivePourFlow(p: Params): number {
+  return p.pour ? p.pourFlow : 0;
 }
 
 /** Particle capacity: maxParticles fill the container at size 1, so a
@@ -660,7 +673,7 @@ export type Parsed<T> = { ok: true; value: T } | { ok: false; message: string };
  * Plain decimal numbers only: `Number()` alone would accept "", " ", "0x10"
  * and "Infinity", none of which a person means as a value.
  */
-const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+export const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 
 /** Rounds to the parameter's resolution (what the control shows). */
 export function roundTo(spec: NumberSpec, v: number): number {

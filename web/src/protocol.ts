@@ -63,6 +63,8 @@ export interface LiveSettings {
   viscosity?: number;
   /** particles/s (0: the nozzle is off). */
   pourRate?: number;
+  /** The nozzle's exit speed for that rate, m/s (sent with it). */
+  nozzleSpeed?: number;
   /** Container 0's target tilt, degrees, and size (scale). Sent together. */
   tilt?: number;
   size?: number;
@@ -83,6 +85,7 @@ export const LIVE_KEYS: readonly LiveKey[] = [
   'gravity',
   'viscosity',
   'pourRate',
+  'nozzleSpeed',
   'tilt',
   'size',
   'capacity',
@@ -357,6 +360,7 @@ export function isToWorker(x: unknown): x is ToWorker {
         optionalNum(x.gravity) &&
         optionalNum(x.viscosity) &&
         optionalNum(x.pourRate) &&
+        optionalNum(x.nozzleSpeed) &&
         optionalNum(x.tilt) &&
         optionalNum(x.size) &&
         optionalNum(x.capacity) &&

@@ -4,7 +4,7 @@
 // and size can change while the world runs; the outline the app needs for
 // itself comes from the same preset (geometry/presets.ts).
 
-import { capacity, effectiveGravity, effectivePourRate, PARAMS, windVelocity } from './params';
+import { capacity, effectiveGravity, effectivePourFlow, windVelocity } from './params';
 import type { Params } from './params';
 import {
   area,
@@ -28,13 +28,13 @@ import {
   worldOutline,
 } from './geometry/presets';
 import type { Pose, ShapeJson } from './geometry/presets';
-import { pourTotal } from './physics/theory';
+import { pourTotal, sectionArea } from './physics/theory';
 
 /** The fields of rill's SceneDef this app writes. */
 export interface SceneJson {
   name: string;
   fluid: { spacing: number; viscosity: number };
-  solver: { method: string; sound_speed?: number; coarse_projection?: boolean };
+  solver: { method: string; sound_speed: number; coarse_projection?: boolean };
   gravity: [number, number];
   frame_dt: number;
   containers: {
@@ -60,15 +60,22 @@ export interface SceneJson {
   wind?: { velocity: [number, number]; drag_coefficient: number };
 }
 
-/** Nozzle slots across the jet: wide enough for the top pour rate at a
- * modest exit speed. */
-export const NOZZLE_SLOTS = 6;
+/** Nozzle width, m: the same jet at any resolution (a fifth of the
+ * container's width at most, and at least NOZZLE_MIN_SLOTS spacings). */
+export const NOZZLE_WIDTH = 0.02;
+/** Particles across the nozzle at the coarsest resolution. */
+export const NOZZLE_MIN_SLOTS = 2;
+/** Widest nozzle as a fraction of the container's width. */
+const NOZZLE_MAX_FRACTION = 0.2;
 /** Nozzle exit below the lid, in spacings. */
 export const NOZZLE_DEPTH = 4;
-/** Lowest exit speed, m/s. */
+/** Lowest exit speed, m/s. Below the flow that fills the nozzle at this
+ * speed (2 L/s through 2 cm), the nozzle's rows are partly filled; above
+ * it the liquid leaves faster, as from a real nozzle (Q = width·depth·v). */
 export const NOZZLE_MIN_SPEED = 0.5;
-/** Headroom of the exit speed over what the top pour rate needs. */
-const RATE_HEADROOM = 1.2;
+/** Headroom of the exit speed over what the rate needs: the engine refuses
+ * a rate over (width/dx)·(speed/dx) (EmitterDef::max_rate). */
+const RATE_HEADROOM = 1.05;
 /** Pressure probe clearance from every wall, in spacings (clear of the
  * wall layer, whose kernel sums are least accurate). */
 export const PROBE_HEIGHT = 3;
@@ -99,7 +106,8 @@ export interface Layout {
   capacity: number;
   /** `position` is world (at the built pose); `local` rides with the
    * container: the worker keeps the nozzle `depth` m (world) under the lid
-   * as it turns and grows. */
+   * as it turns and grows. `speed` is the exit speed for the pour rate as
+   * built; a live change of the rate changes it too (nozzlePour). */
   nozzle: { position: Point; local: Point; depth: number; width: number; speed: number };
   /** Where the bottom pressure is measured: world (at the built pose) and
    * local, m. */
@@ -132,13 +140,9 @@ export function layout(p: Params): Layout {
   const pose: Pose = { x: position[0], y: position[1], tilt: p.tilt, scale: p.size };
   const outline = worldOutline(local, pose);
   const b = bounds(outline);
-  // The resolution is the container's at size 1, so that it does not
-  // change as the size does.
-  const spacing = Number(Math.sqrt(area(local) / p.maxParticles).toPrecision(4));
-  const width = NOZZLE_SLOTS * spacing * 1.01; // 1 %: floor(width/dx) must be NOZZLE_SLOTS
-  const rateMax = PARAMS.pourRate.max;
-  // The engine needs rate ≤ (width/dx)·(speed/dx).
-  const speed = tidy(Math.max(NOZZLE_MIN_SPEED, (RATE_HEADROOM * rateMax * spacing) / NOZZLE_SLOTS));
+  const spacing = spacingOf(p);
+  const width = nozzleWidth(spacing, p.width * p.size);
+  const speed = nozzlePour(effectivePourFlow(p), spacing, width).speed;
   const depth = NOZZLE_DEPTH * spacing;
   const nozzleLocal: Point = [nozzleLocalX(shape, (4 * spacing) / p.size), tidy(0.5 * p.height - depth / p.size)];
   const r = radius(local) * p.size;
@@ -173,6 +177,51 @@ export function layout(p: Params): Layout {
     soundSpeed,
     pourTotal: pourTotal(p.pourVolume, spacing),
   };
+}
+
+/** Particle spacing for the settings `p`, m. The resolution is the
+ * container's at size 1 (it holds maxParticles), so that it does not change
+ * as the size does. */
+export function spacingOf(p: Params): number {
+  return Number(Math.sqrt(area(presetOutline(shapeJson(p))) / p.maxParticles).toPrecision(4));
+}
+
+/** The pour rate as the engine takes it, particles/s, for the settings `p`
+ * (what a pour of p.pourFlow L/s is at their resolution). */
+export function particleRate(p: Params): number {
+  return nozzlePour(effectivePourFlow(p), spacingOf(p), Infinity).rate;
+}
+
+/** The nozzle's width, m, at particle spacing `spacing` in a container
+ * `containerWidth` m wide: a whole number of spacings nearest NOZZLE_WIDTH
+ * (a fifth of the container at most), at least NOZZLE_MIN_SLOTS, and 1 %
+ * over it so that floor(width/dx) is that number whatever the rounding.
+ * Whole spacings keep the exit speed for a flow the same at any
+ * resolution: the rows are full at speed Q/(depth·width). */
+export function nozzleWidth(spacing: number, containerWidth: number): number {
+  const w = Math.min(NOZZLE_WIDTH, NOZZLE_MAX_FRACTION * containerWidth);
+  return tidy(Math.max(NOZZLE_MIN_SLOTS, Math.round(w / spacing)) * spacing * 1.01);
+}
+
+/** What the nozzle gets for a pour of `litresPerS`. */
+export interface NozzlePour {
+  /** Particles per second: the volume flow over one particle's volume
+   * (CONTAINER_DEPTH·dx²), so that it fills the same at any resolution. */
+  rate: number;
+  /** Exit speed, m/s: at least NOZZLE_MIN_SPEED, and fast enough for the
+   * rate to fit through the nozzle's width/dx slots. */
+  speed: number;
+}
+
+export function nozzlePour(litresPerS: number, spacing: number, width: number): NozzlePour {
+  const rate = sectionArea(litresPerS) / (spacing * spacing);
+  const slots = Math.max(1, Math.floor(width / spacing));
+  return { rate, speed: tidy(Math.max(NOZZLE_MIN_SPEED, (RATE_HEADROOM * rate * spacing) / slots)) };
+}
+
+/** The pour the nozzle of layout `l` gets for the settings `p`. */
+export function pourOf(l: Layout, p: Params): NozzlePour {
+  return nozzlePour(effectivePourFlow(p), l.spacing, l.nozzle.width);
 }
 
 /**
@@ -263,21 +312,35 @@ export function fillBlocks(l: Layout, fill: number): SceneJson['blocks'] {
   return blocks;
 }
 
+/**
+ * The signal speed of PBF's artificial viscosity, m/s: the engine's own
+ * reference speed (crates/rill/src/params.rs: free fall over the tallest
+ * block, or from the nozzle to the floor plus the exit speed), taken with
+ * the lowest exit speed. Given explicitly because the exit speed follows
+ * the pour rate (nozzlePour): the liquid's numerical viscosity must not.
+ */
+export function pbfSignalSpeed(l: Layout, blocks: SceneJson['blocks'], g: number): number {
+  const gm = Math.max(Math.abs(g), 0.1);
+  const height = blocks.reduce((h, b) => Math.max(h, b.max[1] - b.min[1]), 10 * l.spacing);
+  const drop = Math.max(0, l.nozzle.position[1] - l.bounds.minY);
+  return tidy(Math.max(Math.sqrt(2 * gm * height), Math.sqrt(2 * gm * drop) + NOZZLE_MIN_SPEED));
+}
+
 export function sceneJson(p: Params): SceneJson {
   const l = layout(p);
   const g = effectiveGravity(p);
+  const blocks = fillBlocks(l, p.fill);
   return {
     name: `Liquid Pour Simulator: ${p.container} ${String(p.width)} m × ${String(p.height)} m, tilt ${String(p.tilt)}°, size ${String(p.size)}`,
     fluid: { spacing: l.spacing, viscosity: p.viscosity },
-    // PBF has no equation of state: the engine takes its artificial
-    // viscosity's signal speed from the flow itself (crates/rill/src/params.rs).
-    // It runs with the coarse projection, which holds the app's deep tanks
+    // PBF has no equation of state: its sound_speed is only the signal
+    // speed of its artificial viscosity (pbfSignalSpeed). It runs with the coarse projection, which holds the app's deep tanks
     // at rest at 3 substeps per frame where the depth limit takes 14–20
     // (README, "PBF's coarse projection"); with a rigid body in the tank the
     // engine falls back to the depth limit.
     solver:
       p.solver === 'pbf'
-        ? { method: p.solver, coarse_projection: true }
+        ? { method: p.solver, coarse_projection: true, sound_speed: pbfSignalSpeed(l, blocks, g) }
         : { method: p.solver, sound_speed: l.soundSpeed },
     gravity: [0, -g],
     frame_dt: tidy(FRAME_DT),
@@ -291,14 +354,14 @@ export function sceneJson(p: Params): SceneJson {
         probes: [tidyPoint(l.probeLocal)],
       },
     ],
-    blocks: fillBlocks(l, p.fill),
+    blocks,
     emitters: [
       {
         position: tidyPoint(l.nozzle.position),
         direction: [0, -1],
         width: l.nozzle.width,
         speed: l.nozzle.speed,
-        rate: effectivePourRate(p),
+        rate: pourOf(l, p).rate,
         ...(l.pourTotal === null ? {} : { total: l.pourTotal }),
       },
     ],

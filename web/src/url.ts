@@ -3,8 +3,14 @@
 // bad or unknown key is reported (and ignored) rather than guessed at: in a
 // few messages however long the query, never echoing a long value.
 
-import { defaults, PARAM_IDS, valueText, withText } from './params';
+import { DECIMAL, defaults, formatNumber, PARAM_IDS, PARAMS, valueText, withText } from './params';
 import type { ParamId, Params } from './params';
+import { CONTAINER_DEPTH } from './physics/theory';
+import { spacingOf } from './scene';
+
+/** Links made before the pour rate was a volume flow carry `pourRate` in
+ * particles/s; it is read as the flow it was at the link's resolution. */
+const LEGACY_POUR_RATE = 'pourRate';
 
 export interface FromQuery {
   params: Params;
@@ -45,8 +51,10 @@ export function fromQuery(search: string): FromQuery {
   const errors: string[] = [];
   const unknown: string[] = [];
   let unknownCount = 0;
+  let legacyRate: string | null = null;
   for (const [key, value] of new URLSearchParams(search)) {
-    if (!isParamId(key)) {
+    const id = key === LEGACY_POUR_RATE ? 'pourFlow' : key;
+    if (!isParamId(id)) {
       unknownCount += 1;
       if (unknown.length < NAMED_UNKNOWN) unknown.push(`"${shown(key)}"`);
       continue;
@@ -54,15 +62,36 @@ export function fromQuery(search: string): FromQuery {
     // Refused unseen: a long value is never echoed onto the page.
     if (value.length > MAX_VALUE_LENGTH) {
       errors.push(
-        `URL: the value of ${key} is ${String(value.length)} characters long (at most ${String(MAX_VALUE_LENGTH)}); using ${valueText(params, key)}`,
+        `URL: the value of ${key} is ${String(value.length)} characters long (at most ${String(MAX_VALUE_LENGTH)}); using ${valueText(params, id)}`,
       );
       continue;
     }
-    const r = withText(params, key, value);
+    if (key === LEGACY_POUR_RATE) {
+      legacyRate = value; // read once the resolution is known
+      continue;
+    }
+    const r = withText(params, id, value);
     if (r.ok) {
       params = r.value;
     } else {
-      errors.push(`URL: ${r.message}; using ${valueText(params, key)}`);
+      errors.push(`URL: ${r.message}; using ${valueText(params, id)}`);
+    }
+  }
+  if (legacyRate !== null && !new URLSearchParams(search).has('pourFlow')) {
+    const rate = Number(legacyRate);
+    if (!DECIMAL.test(legacyRate) || !Number.isFinite(rate) || rate <= 0) {
+      errors.push(`URL: pourRate "${legacyRate}" is not a particle rate (particles/s); using pourFlow ${valueText(params, 'pourFlow')}`);
+    } else {
+      // Particles/s times one particle's volume at this resolution, L.
+      const dx = spacingOf(params);
+      const flow = rate * CONTAINER_DEPTH * dx * dx * 1000;
+      const r = withText(params, 'pourFlow', formatNumber(PARAMS.pourFlow, flow));
+      if (r.ok) params = r.value;
+      else {
+        errors.push(
+          `URL: pourRate ${legacyRate} particles/s (${flow.toPrecision(3)} L/s at this resolution): ${r.message}; using ${valueText(params, 'pourFlow')}`,
+        );
+      }
     }
   }
   if (unknownCount > 0) {

@@ -14,6 +14,10 @@ export const SEED = {
   depth: 0.2,
   height: 0.4,
   rate: 150,
+  /** The seed's 150 particles/s as a volume flow, L/s: each of its 25,000
+   * particles holds 0.2 m × (2.191 mm)² = 0.960 mL, so 0.144 L/s, and the
+   * 2 L pour takes 13.9 s (the seed says 13). */
+  flowL: 0.144,
   maxParticles: 25000,
   viscosities: [0.001, 0.05],
   /** What the seed page quotes for the result. */
@@ -39,7 +43,7 @@ export function workedExample(p: Params): Params {
     zeroG: false,
     viscosity: SEED.viscosities[0],
     pour: true,
-    pourRate: SEED.rate,
+    pourFlow: SEED.flowL,
     pourVolume: SEED.volumeL,
     maxParticles: SEED.maxParticles,
     solver: 'dfsph',

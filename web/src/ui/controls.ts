@@ -32,9 +32,14 @@ export interface Preset {
 
 export type OnPreset = (next: Params) => void;
 
+/** A line under a control that follows the settings, e.g. the particle
+ * rate a pour rate in litres per second takes at the resolution set. */
+export type Notes = Partial<Record<ParamId, (p: Params) => string>>;
+
 interface Widgets {
   root: HTMLElement;
   error: HTMLElement;
+  note?: HTMLElement;
   slider?: HTMLInputElement;
   box?: HTMLInputElement;
   select?: HTMLSelectElement;
@@ -62,7 +67,7 @@ function rangeText(spec: NumberSpec): string {
 const GROUPS: readonly { title: string; ids: readonly ParamId[] }[] = [
   { title: 'Container', ids: ['container', 'width', 'height', 'rampLength', 'rampAngle', 'tilt', 'size', 'fill'] },
   { title: 'Drain', ids: ['drain', 'drainWidth'] },
-  { title: 'Liquid', ids: ['gravity', 'zeroG', 'viscosity', 'pour', 'pourRate', 'pourVolume'] },
+  { title: 'Liquid', ids: ['gravity', 'zeroG', 'viscosity', 'pour', 'pourFlow', 'pourVolume'] },
   { title: 'Wind', ids: ['windSpeed', 'windDirection', 'windDrag'] },
   { title: 'Simulation', ids: ['maxParticles', 'solver'] },
   { title: 'Display', ids: ['view', 'colour'] },
@@ -79,6 +84,7 @@ export class Controls {
     private readonly onChange: OnChange,
     presets: readonly Preset[] = [],
     onPreset: OnPreset = () => undefined,
+    private readonly notes: Notes = {},
   ) {
     this.params = initial;
     const covered = new Set(GROUPS.flatMap((g) => g.ids));
@@ -128,7 +134,7 @@ export class Controls {
           class: 'num',
           autocomplete: 'off',
           spellcheck: 'false',
-          'aria-describedby': `p-${id}-error p-${id}-range`,
+          'aria-describedby': `p-${id}-error p-${id}-range${this.notes[id] === undefined ? '' : ` p-${id}-note`}`,
         });
         row.append(slider, box, el('span', { class: 'unit' }, spec.unit));
         root.append(row, el('div', { class: 'range', id: `p-${id}-range` }, rangeText(spec)));
@@ -188,6 +194,10 @@ export class Controls {
         break;
       }
     }
+    if (this.notes[id] !== undefined) {
+      w.note = el('div', { class: 'note', id: `p-${id}-note`, 'aria-live': 'polite' });
+      root.append(w.note);
+    }
     root.append(error);
     this.widgets.set(id, w);
     return root;
@@ -209,6 +219,7 @@ export class Controls {
     }
     this.params = r.value;
     this.reflect(id, r.value);
+    this.showNotes(r.value);
     this.onChange(r.value, id);
   }
 
@@ -235,15 +246,23 @@ export class Controls {
       w.check.checked = v === true;
     }
     if (id === 'gravity' || id === 'zeroG') this.widgets.get('gravity')?.root.classList.toggle('disabled', p.zeroG);
-    if (id === 'pourRate' || id === 'pour') this.widgets.get('pourRate')?.root.classList.toggle('disabled', !p.pour);
+    if (id === 'pourFlow' || id === 'pour') this.widgets.get('pourFlow')?.root.classList.toggle('disabled', !p.pour);
+  }
+
+  private showNotes(p: Params): void {
+    for (const [id, note] of Object.entries(this.notes) as [ParamId, (p: Params) => string][]) {
+      const e = this.widgets.get(id)?.note;
+      if (e !== undefined) e.textContent = note(p);
+    }
   }
 
   /** Shows `p` in every control (after a refusal upstream, or the URL). */
   set(p: Params): void {
     this.params = p;
     for (const id of PARAM_IDS) this.reflect(id, p);
+    this.showNotes(p);
     this.widgets.get('gravity')?.root.classList.toggle('disabled', p.zeroG);
-    this.widgets.get('pourRate')?.root.classList.toggle('disabled', !p.pour);
+    this.widgets.get('pourFlow')?.root.classList.toggle('disabled', !p.pour);
     // Settings of one preset only (the ramp's) are hidden for the others.
     for (const id of PARAM_IDS) {
       const w = this.widgets.get(id);

@@ -29,3 +29,10 @@ export function flow(particlesPerS: number, particleVolume: number, depth: numbe
   const ls = particlesPerS * particleVolume * depth * 1000;
   return `${fixed(particlesPerS, 0)} particles/s · ${fixed(ls, 3)} L/s`;
 }
+
+/** Three significant digits, grouped: 0.0421, 4.21, 421, 4,210. */
+export function sig3(v: number): string {
+  if (!Number.isFinite(v)) return '–';
+  return Number(v.toPrecision(3)).toLocaleString('en-US', { maximumSignificantDigits: 3 });
+}
+

@@ -104,9 +104,19 @@ function followNozzle(w: World): void {
   const n = state.nozzle;
   if (n === null) return;
   const pose = poseOf(w);
-  const key = `${String(pose.tilt)} ${String(pose.scale)} ${String(n.rate)}`;
+  const key = nozzleKey(pose, n);
   if (key === state.nozzlePose) return;
+  placeNozzle(w, pose, n);
   state.nozzlePose = key;
+}
+
+function nozzleKey(pose: PoseMsg, n: NozzleMount): string {
+  return `${String(pose.tilt)} ${String(pose.scale)} ${String(n.rate)} ${String(n.speed)}`;
+}
+
+/** Puts emitter 0 where mount `n` says for the container at `pose`
+ * (throws the engine's refusal). */
+function placeNozzle(w: World, pose: PoseMsg, n: NozzleMount): void {
   const position = applyPose(pose, [n.x, n.top - n.depth / pose.scale]);
   w.setEmitter(0, {
     position: [position[0], position[1]],
@@ -285,7 +295,8 @@ function applyLive(w: World, m: Extract<ToWorker, { type: 'setParams' }>): void 
       return false;
     }
   };
-  const { gravity, viscosity, pourRate, tilt, size, capacity, drain, drainWidth, windX, windY, windDrag } = m;
+  const { gravity, viscosity, pourRate, nozzleSpeed, tilt, size, capacity, drain, drainWidth, windX, windY, windDrag } =
+    m;
   if (gravity !== undefined) trySet('gravity', () => { w.setGravity(0, -gravity); });
   if (windX !== undefined && windY !== undefined && windDrag !== undefined) {
     trySet('windX', () => { w.setWind(windX, windY, windDrag); });
@@ -293,8 +304,19 @@ function applyLive(w: World, m: Extract<ToWorker, { type: 'setParams' }>): void 
   if (viscosity !== undefined) trySet('viscosity', () => { w.setViscosity(viscosity); });
   if (pourRate !== undefined) {
     trySet('pourRate', () => {
-      w.setEmitterRate(0, pourRate);
-      if (state.nozzle !== null) state.nozzle = { ...state.nozzle, rate: pourRate };
+      const n = state.nozzle;
+      if (n === null || nozzleSpeed === undefined) {
+        w.setEmitterRate(0, pourRate);
+        if (n !== null) state.nozzle = { ...n, rate: pourRate };
+        return;
+      }
+      // Rate and exit speed in one engine call: a faster pour leaves the
+      // nozzle faster, and the pair is refused or taken whole.
+      const next = { ...n, rate: pourRate, speed: nozzleSpeed };
+      const pose = poseOf(w);
+      placeNozzle(w, pose, next);
+      state.nozzle = next;
+      state.nozzlePose = nozzleKey(pose, next);
     });
   }
   let poseOk = true;

@@ -223,7 +223,7 @@ void describe('Liquid Pour Simulator', () => {
   });
 
   void it('pours at the set rate (within 10 %)', LONG, async () => {
-    const { page, errors } = await open('?pourRate=200&maxParticles=1000');
+    const { page, errors } = await open('?pourFlow=4.8&maxParticles=1000');
     const a = await simUntil(page, 0.2);
     const b = await simUntil(page, a.time + 1.0);
     const rate = (b.count - a.count) / (b.time - a.time);
@@ -235,8 +235,44 @@ void describe('Liquid Pour Simulator', () => {
     await page.close();
   });
 
+  // Issue 18, item 2: the pour rate is litres per second, so a pour fills
+  // the same at any max particles; the particle rate it takes is shown.
+  void it('pours the litres per second set at any resolution, and shows the particle rate', LONG, async () => {
+    for (const n of [1000, 10000]) {
+      const { page, errors } = await open(`?pourFlow=0.5&maxParticles=${String(n)}`);
+      const s0 = await state(page);
+      const litres = 0.2 * s0.spacing * s0.spacing * 1000; // one particle, L
+      const note = (await page.locator('#p-pourFlow-note').textContent()) ?? '';
+      const m = /^= ([\d,.]+) particles\/s at ([\d,]+) particles \(the seed's 5–500 particles\/s: ([\d.]+)–([\d.,]+) L\/s here\)$/.exec(note);
+      assert.ok(m !== null, note);
+      const num = (k: number): number => Number((m[k] ?? '').replaceAll(',', ''));
+      assert.equal(num(2), n);
+      // Three significant digits.
+      assert.ok(Math.abs(num(1) * litres - 0.5) <= 0.005 * 0.5, note);
+      assert.ok(Math.abs(num(3) / (5 * litres) - 1) <= 0.005, note);
+      assert.ok(Math.abs(num(4) / (500 * litres) - 1) <= 0.005, note);
+      // What the nozzle pours over 1 s, within one nozzle row.
+      const row = (Math.floor(((await page.evaluate(() => window.rill?.layout().nozzle.width)) ?? 0) / s0.spacing) + 1) * litres;
+      const a = await simUntil(page, 0.2);
+      const b = await simUntil(page, a.time + 1);
+      const poured = ((b.count - a.count) * litres) / (b.time - a.time);
+      assert.ok(Math.abs(poured - 0.5) <= row / (b.time - a.time) + 0.02, `${String(n)} particles: ${poured.toFixed(3)} L/s poured for 0.5`);
+      // Typed in while it runs: the new rate, the new line, no message.
+      await page.locator('#p-pourFlow').fill('2');
+      await page.locator('#p-pourFlow').press('Enter');
+      assert.match((await page.locator('#p-pourFlow-note').textContent()) ?? '', /^= [\d,.]+ particles\/s/);
+      const c = await simUntil(page, b.time + 0.1);
+      const d = await simUntil(page, c.time + 0.5);
+      const faster = ((d.count - c.count) * litres) / (d.time - c.time);
+      assert.ok(Math.abs(faster - 2) <= row / (d.time - c.time) + 0.08, `${String(n)} particles: ${faster.toFixed(3)} L/s poured for 2`);
+      assert.match(page.url(), /pourFlow=2(&|$)/);
+      assert.deepEqual(errors, []);
+      await page.close();
+    }
+  });
+
   void it('adds a burst where the canvas is clicked', LONG, async () => {
-    const { page } = await open('?pourRate=5&maxParticles=1000');
+    const { page } = await open('?pourFlow=0.12&maxParticles=1000');
     await pause(page);
     const before = await state(page);
     const target: [number, number] = [-0.08, 0.25]; // upper left: dry, away from the jet
@@ -337,7 +373,7 @@ void describe('Liquid Pour Simulator', () => {
     };
     // g = 2 from the URL; then 15 typed into the control (a live change that
     // Reset must keep).
-    const { page, errors } = await open('?gravity=2&pourRate=100&maxParticles=1000');
+    const { page, errors } = await open('?gravity=2&pourFlow=2.4&maxParticles=1000');
     await pause(page);
     const v0 = await page.evaluate(() => window.rill?.layout().nozzle.speed ?? 0);
     const slow = await drop(page);
@@ -362,7 +398,7 @@ void describe('Liquid Pour Simulator', () => {
   });
 
   void it('pushes the liquid along a drag', LONG, async () => {
-    const { page, errors } = await open('?fill=50&pourRate=5&maxParticles=1000');
+    const { page, errors } = await open('?fill=50&pourFlow=0.12&maxParticles=1000');
     await pause(page);
     const y = 0.1; // the middle of the pool
     const [ax, ay] = await toClient(page, -0.1, y);
@@ -404,7 +440,7 @@ void describe('Liquid Pour Simulator', () => {
   void it('shows liquid below the fill line and none above it', LONG, async () => {
     // A rendering check: WCSPH, whose surface is stiller at rest than
     // DFSPH's (README, Status), so a stray droplet cannot blur the line.
-    const { page } = await open('?fill=50&pourRate=5&maxParticles=1000&solver=wcsph');
+    const { page } = await open('?fill=50&pourFlow=0.12&maxParticles=1000&solver=wcsph');
     await simUntil(page, 0.3);
     await pause(page);
     await page.waitForTimeout(300);
@@ -476,7 +512,7 @@ void describe('Liquid Pour Simulator', () => {
   });
 
   void it('empties the container on Reset (R)', LONG, async () => {
-    const { page } = await open('?pourRate=300&maxParticles=1000');
+    const { page } = await open('?pourFlow=7.2&maxParticles=1000');
     await page.waitForFunction(() => (window.rill?.state().count ?? 0) > 50, null, { timeout: 120_000 });
     await pause(page);
     await page.keyboard.press('r');
@@ -689,7 +725,7 @@ void describe('Liquid Pour Simulator', () => {
   void it("loads the seed's worked example: its settings, 2,083 particles to pour, a 33 mm column to expect", LONG, async () => {
     // From settings far from the example's in everything it sets.
     const { page, errors } = await open(
-      '?container=cone&width=0.50&height=0.60&tilt=20&fill=30&drain=1&gravity=3.71&viscosity=0.03&pourRate=20&maxParticles=1000&solver=wcsph',
+      '?container=cone&width=0.50&height=0.60&tilt=20&fill=30&drain=1&gravity=3.71&viscosity=0.03&pourFlow=0.8&maxParticles=1000&solver=wcsph',
     );
     await page.locator('#preset-worked-example').click();
     await page.waitForFunction(() => window.rill?.state().capacity === 25000 && window.rill.layout().pourTotal !== null, null, {
@@ -709,7 +745,7 @@ void describe('Liquid Pour Simulator', () => {
       zeroG: false,
       viscosity: 0.001,
       pour: true,
-      pourRate: 150,
+      pourFlow: 0.144,
       pourVolume: 2,
       maxParticles: 25000,
       solver: 'dfsph',
@@ -724,7 +760,7 @@ void describe('Liquid Pour Simulator', () => {
       ['fill', '0'],
       ['gravity', '9.81'],
       ['viscosity', '0.001'],
-      ['pourRate', '150'],
+      ['pourFlow', '0.144'],
       ['pourVolume', '2.00'],
       ['maxParticles', '25000'],
     ];
@@ -735,10 +771,10 @@ void describe('Liquid Pour Simulator', () => {
     assert.equal(await page.locator('#p-zeroG').isChecked(), false);
     // The URL: what differs from the defaults, and nothing of the old settings.
     const q = new URL(page.url()).searchParams;
-    assert.deepEqual([...q.keys()].sort(), ['maxParticles', 'pourRate', 'pourVolume', 'solver']);
+    assert.deepEqual([...q.keys()].sort(), ['maxParticles', 'pourFlow', 'pourVolume', 'solver']);
     assert.deepEqual(
-      [q.get('maxParticles'), q.get('pourRate'), q.get('pourVolume'), q.get('solver')],
-      ['25000', '150', '2.00', 'dfsph'],
+      [q.get('maxParticles'), q.get('pourFlow'), q.get('pourVolume'), q.get('solver')],
+      ['25000', '0.144', '2.00', 'dfsph'],
     );
     // The world: dx = √(0.12 m² / 25,000), 2 L = 0.01 m² = 2,083 particles to pour.
     const l = await page.evaluate(() => window.rill?.layout());
@@ -780,10 +816,36 @@ void describe('Liquid Pour Simulator', () => {
     await page.close();
   });
 
+  // Issue 18, item 4: the default scene pours a set volume and stops, so
+  // the liquid comes to rest at the level that volume makes.
+  void it('pours 10 L at 1 L/s by default, stops, and comes to rest at V/(W·D)', LONG, async () => {
+    const { page, errors } = await open('');
+    const s0 = await state(page);
+    assert.equal(s0.params.pourFlow, 1);
+    assert.equal(s0.params.pourVolume, 10);
+    const litres = 0.2 * s0.spacing * s0.spacing * 1000; // one particle, L
+    const total = Math.round(10 / litres);
+    assert.equal(await page.evaluate(() => window.rill?.layout().pourTotal), total);
+    const mid = await simUntil(page, 5);
+    assert.ok(Math.abs((mid.count * litres) / mid.time - 1) < 0.05, `${(mid.count * litres).toFixed(2)} L in ${mid.time.toFixed(2)} s`);
+    const end = await simUntil(page, 14);
+    assert.equal(end.count, total, 'the nozzle did not stop at 10 L');
+    assert.equal(end.flow?.inflow, 0);
+    // 10 L in a tank 0.3 m wide and 0.2 m deep: 167 mm. PBF holds its
+    // liquid about 2 % compressed (validation_hydrostatic.rs); within that
+    // and half a spacing.
+    const h = end.fill?.height ?? 0;
+    const want = 0.01 / (0.3 * 0.2);
+    assert.ok(Math.abs(h - want) <= 0.03 * want + 0.5 * s0.spacing, `level ${(h * 1000).toFixed(1)} mm for ${(want * 1000).toFixed(1)}`);
+    assert.match(await readout(page, 'poured'), /; the nozzle stops at 417 \(10\.00 L\)$/);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
   void it('stops the nozzle once the pour volume is in', LONG, async () => {
     // 0.5 L at dx = √(0.12/1000) m: 0.0025 m² / dx² = 21 particles, at
     // 200/s poured in about 0.1 s.
-    const { page, errors } = await open('?pourVolume=0.50&pourRate=200&maxParticles=1000');
+    const { page, errors } = await open('?pourVolume=0.50&pourFlow=4.8&maxParticles=1000');
     await pause(page);
     const total = await page.evaluate(() => window.rill?.layout().pourTotal);
     const dx = (await state(page)).spacing;
@@ -800,7 +862,7 @@ void describe('Liquid Pour Simulator', () => {
   });
 
   void it('shares its link and exports the series (CSV), the canvas (PNG) and a recording (WebM)', LONG, async () => {
-    const { page, errors } = await open('?pourRate=200&maxParticles=1000');
+    const { page, errors } = await open('?pourFlow=4.8&maxParticles=1000');
     await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: served.url });
     await simUntil(page, 1.0);
     // Share: the page's own address, which holds every setting.
@@ -809,7 +871,7 @@ void describe('Liquid Pour Simulator', () => {
       timeout: 10_000,
     });
     assert.equal(await page.evaluate(() => navigator.clipboard.readText()), page.url());
-    assert.match(page.url(), /pourRate=200/);
+    assert.match(page.url(), /pourFlow=4.8/);
     // CSV: a header with units, then a row per readout, time increasing,
     // the particle count rising while it pours.
     const csvDownload = page.waitForEvent('download');
@@ -904,7 +966,7 @@ void describe('Liquid Pour Simulator', () => {
   });
 
   void it('reads out the fill level, liquid volume, inflow and outflow', LONG, async () => {
-    const { page, errors } = await open('?fill=30&pourRate=200&maxParticles=1000');
+    const { page, errors } = await open('?fill=30&pourFlow=4.8&maxParticles=1000');
     await simUntil(page, 0.2);
     await pause(page);
     // 0.6 s more, frame by frame: the inflow window (0.5 s) is all pouring.

@@ -6,8 +6,8 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { Engine, EngineError } from '../../src/worker/engine';
 import { defaults } from '../../src/params';
 import { contains } from '../../src/geometry/polygon';
-import { layout, sceneJson } from '../../src/scene';
-import { hydrostaticPressure, DRAIN_CD } from '../../src/physics/theory';
+import { layout, pourOf, sceneJson } from '../../src/scene';
+import { CONTAINER_DEPTH, hydrostaticPressure, DRAIN_CD } from '../../src/physics/theory';
 import { DrainRun } from '../../src/physics/torricelli';
 import { bodyDrop } from '../../src/bodies';
 import { BODY_FLOATS } from '../../src/protocol';
@@ -19,7 +19,8 @@ beforeAll(async () => {
   engine = await Engine.instantiate(await Engine.compile(bytes));
 });
 
-const small = { ...defaults(), maxParticles: 1000, pourRate: 200 };
+// 4.8 L/s: 200 particles/s at 1,000 particles (0.024 L each).
+const small = { ...defaults(), maxParticles: 1000, pourFlow: 4.8 };
 
 describe('bodies through the engine wrapper', () => {
   it('drops, drags, releases and clears bodies, and passes on the refusals', () => {
@@ -70,8 +71,33 @@ describe('engine (rill.wasm)', () => {
     w.free();
   });
 
+  // Issue 18, item 2: the pour rate is a volume flow, so a pour fills the
+  // same at any resolution. Q·t against what the engine poured, at three
+  // resolutions and after a live change of rate (which also changes the
+  // exit speed, as the worker sends it).
+  it('pours the litres per second set, at any resolution and after a live change', { timeout: 120_000 }, () => {
+    for (const maxParticles of [1000, 10000, 50000]) {
+      const p = { ...defaults(), maxParticles, pourFlow: 0.5 };
+      const l = layout(p);
+      const w = engine.createWorld(JSON.stringify(sceneJson(p)));
+      const litresPerParticle = CONTAINER_DEPTH * w.spacing * w.spacing * 1000;
+      // One nozzle row is the most the emitter can be ahead or behind.
+      const row = (Math.floor(l.nozzle.width / w.spacing) + 1) * litresPerParticle;
+      for (let k = 0; k < 60; k++) w.step(1 / 60);
+      expect(Math.abs(w.count * litresPerParticle - 0.5), `${String(maxParticles)}: 1 s at 0.5 L/s`).toBeLessThanOrEqual(row);
+      const faster = { ...p, pourFlow: 4 };
+      const pour = pourOf(l, faster);
+      expect(pour.speed).toBeGreaterThan(l.nozzle.speed);
+      w.setEmitter(0, { position: [l.nozzle.position[0], l.nozzle.position[1]], direction: [0, -1], width: l.nozzle.width, speed: pour.speed, rate: pour.rate });
+      const before = w.count;
+      for (let k = 0; k < 30; k++) w.step(1 / 60);
+      expect(Math.abs((w.count - before) * litresPerParticle - 2), `${String(maxParticles)}: 0.5 s at 4 L/s`).toBeLessThanOrEqual(row);
+      w.free();
+    }
+  });
+
   it('reads positions through views that follow memory growth', () => {
-    const w = engine.createWorld(JSON.stringify(sceneJson({ ...small, maxParticles: 20000, fill: 60 })));
+    const w = engine.createWorld(JSON.stringify(sceneJson({ ...small, maxParticles: 20000, fill: 60, pour: false })));
     const before = engine.memoryBytes;
     const n = w.count;
     expect(n).toBeGreaterThan(10000);
@@ -79,7 +105,7 @@ describe('engine (rill.wasm)', () => {
     const x = w.positionsView();
     expect(x.length).toBe(2 * n);
     expect(x.buffer).toBe(w.velocitiesView().buffer);
-    const l = layout({ ...small, maxParticles: 20000, fill: 60 });
+    const l = layout({ ...small, maxParticles: 20000, fill: 60, pour: false });
     for (let i = 0; i < x.length; i += 2) {
       expect(x[i]).toBeGreaterThanOrEqual(l.bounds.minX);
       expect(x[i]).toBeLessThanOrEqual(l.bounds.maxX);
@@ -133,7 +159,7 @@ describe('engine (rill.wasm)', () => {
     ['dfsph', 0.05],
   ] as const) {
     it(`reads ρgh at the bottom probe of liquid at rest (the pressure readout, ${solver})`, { timeout: 120_000 }, () => {
-      const p = { ...defaults(), fill: 50, maxParticles: 1000, pourRate: 5, solver };
+      const p = { ...defaults(), fill: 50, maxParticles: 1000, pourFlow: 0.12, solver };
       const l = layout(p);
       const w = engine.createWorld(JSON.stringify(sceneJson(p)));
       // Settle for 1.5 s, then average over 1 s as the app does (the probe
@@ -162,7 +188,7 @@ describe('engine (rill.wasm)', () => {
   }
 
   it('turns the walls while running and keeps the liquid inside', { timeout: 120_000 }, () => {
-    const p = { ...defaults(), fill: 40, pourRate: 100 };
+    const p = { ...defaults(), fill: 40, pourFlow: 2.4 };
     const w = engine.createWorld(JSON.stringify(sceneJson(p)));
     const v0 = w.wallsVersion;
     const before = w.walls();
@@ -268,21 +294,29 @@ describe('engine (rill.wasm)', () => {
     const windy = { ...calm, windSpeed: 20, windDrag: 0.3 };
     expect(sceneJson(calm)).not.toHaveProperty('wind');
     expect(sceneJson(windy).wind).toEqual({ velocity: [20, 0], drag_coefficient: 0.3 });
+    // The mean horizontal velocity of the liquid within BAND m of the fill
+    // level: about 90 particles at this resolution. (It was the top 2 cm
+    // under the highest particle, a ripple or a drop: 1 to 13 particles,
+    // whose mean changed sign when c₀ moved by 0.1 %.)
+    const BAND = 0.03;
     const topSpeed = (w: ReturnType<Engine['createWorld']>): number => {
       const x = w.positionsView();
       const v = w.velocitiesView();
-      let top = -Infinity;
-      for (let i = 0; i < w.count; i++) top = Math.max(top, x[2 * i + 1] ?? -Infinity);
+      const top = w.fillLevel(0) ?? 0;
       let sum = 0;
       let n = 0;
       for (let i = 0; i < w.count; i++) {
-        if ((x[2 * i + 1] ?? -Infinity) > top - 0.02) {
+        if ((x[2 * i + 1] ?? -Infinity) > top - BAND) {
           sum += v[2 * i] ?? 0;
           n++;
         }
       }
+      expect(n).toBeGreaterThan(50);
       return sum / n;
     };
+    // Momentum bound: the wind's stress τ = ρ_air·C_D·U² (1.2 kg/m³) for
+    // 0.5 s, all of it kept in the band, would move it at τt/(ρ·BAND).
+    const bound = (1.2 * 0.3 * 20 * 20 * 0.5) / (1000 * BAND);
     const run = (p: typeof calm, live: boolean): number => {
       const w = engine.createWorld(JSON.stringify(sceneJson(p)));
       if (live) w.setWind(20, 0, 0.3);
@@ -292,7 +326,9 @@ describe('engine (rill.wasm)', () => {
       return u;
     };
     expect(Math.abs(run(calm, false))).toBeLessThan(0.01);
-    expect(run(windy, false)).toBeGreaterThan(0.05);
-    expect(run(calm, true)).toBeGreaterThan(0.05);
+    for (const u of [run(windy, false), run(calm, true)]) {
+      expect(u).toBeGreaterThan(0.05);
+      expect(u).toBeLessThan(bound);
+    }
   });
 });

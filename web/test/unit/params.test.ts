@@ -6,7 +6,7 @@ import {
   checkNumber,
   defaults,
   effectiveGravity,
-  effectivePourRate,
+  effectivePourFlow,
   fromSlider,
   PARAM_IDS,
   PARAMS,
@@ -36,14 +36,16 @@ describe('parameter description', () => {
     }
     expect([PARAMS.gravity.min, PARAMS.gravity.max, PARAMS.gravity.default]).toEqual([0.5, 15, 9.81]);
     expect([PARAMS.viscosity.min, PARAMS.viscosity.max, PARAMS.viscosity.scale]).toEqual([0.001, 0.1, 'log']);
-    expect([PARAMS.pourRate.min, PARAMS.pourRate.max]).toEqual([5, 500]);
+    // L/s; the seed's 5–500 particles/s at its 25,000 particles (0.96 mL
+    // each) are 0.0048–0.48 L/s, and at 1,000 particles 0.12–12 L/s.
+    expect([PARAMS.pourFlow.min, PARAMS.pourFlow.max, PARAMS.pourFlow.unit]).toEqual([0.002, 12, 'L/s']);
     expect([PARAMS.maxParticles.min, PARAMS.maxParticles.max]).toEqual([1000, 50000]);
     expect(PARAMS.container.options.map((o) => o.value)).toEqual(['rect', 'cylinder', 'cone', 'ramp']);
   });
 
   it('makes tilt, size, the drain and the nozzle live, the geometry a rebuild', () => {
     const effect = (id: keyof typeof PARAMS): string => PARAMS[id].effect;
-    for (const id of ['tilt', 'size', 'drain', 'drainWidth', 'pour', 'pourRate', 'gravity', 'viscosity'] as const) {
+    for (const id of ['tilt', 'size', 'drain', 'drainWidth', 'pour', 'pourFlow', 'gravity', 'viscosity'] as const) {
       expect(effect(id), id).toBe('live');
     }
     for (const id of ['container', 'width', 'height', 'rampLength', 'rampAngle', 'fill', 'maxParticles', 'solver'] as const) {
@@ -67,8 +69,8 @@ describe('parameter description', () => {
   it('derives the capacity from the size and the pour rate from the nozzle toggle', () => {
     expect(capacity({ ...defaults(), maxParticles: 1000, size: 2 })).toBe(4000);
     expect(capacity({ ...defaults(), maxParticles: 1000, size: 0.5 })).toBe(250);
-    expect(effectivePourRate({ ...defaults(), pourRate: 42 })).toBe(42);
-    expect(effectivePourRate({ ...defaults(), pourRate: 42, pour: false })).toBe(0);
+    expect(effectivePourFlow({ ...defaults(), pourFlow: 0.42 })).toBe(0.42);
+    expect(effectivePourFlow({ ...defaults(), pourFlow: 0.42, pour: false })).toBe(0);
     expect(changed(defaults(), { ...defaults(), tilt: 20, drain: true })).toEqual(['tilt', 'drain']);
   });
 

@@ -4,8 +4,19 @@ import { describe, expect, it } from 'vitest';
 import { capacity, defaults, PARAMS } from '../../src/params';
 import type { ContainerKind } from '../../src/params';
 import { area, contains, distanceToEdges } from '../../src/geometry/polygon';
+import { CONTAINER_DEPTH } from '../../src/physics/theory';
 import { applyPose, worldOutline } from '../../src/geometry/presets';
-import { blockParticles, layout, NOZZLE_DEPTH, NOZZLE_SLOTS, PROBE_HEIGHT, sceneJson } from '../../src/scene';
+import {
+  blockParticles,
+  layout,
+  NOZZLE_DEPTH,
+  NOZZLE_MIN_SLOTS,
+  NOZZLE_WIDTH,
+  particleRate,
+  pourOf,
+  PROBE_HEIGHT,
+  sceneJson,
+} from '../../src/scene';
 import { POUR_SCENES, pourSceneText } from '../../scripts/pour-scenes';
 
 const KINDS: ContainerKind[] = ['rect', 'cylinder', 'cone', 'ramp'];
@@ -84,14 +95,42 @@ describe('scene JSON', () => {
     expect(l.probeLocal[1]).toBeCloseTo(-0.2 + PROBE_HEIGHT * l.spacing, 4);
   });
 
-  it('lets the nozzle deliver the top pour rate at every resolution', () => {
-    for (const maxParticles of [PARAMS.maxParticles.min, 5000, PARAMS.maxParticles.max]) {
-      const l = layout({ ...defaults(), maxParticles });
-      const dx = l.spacing;
-      // The engine's limit: rate ≤ ⌊width/dx⌋·speed/dx.
-      expect(Math.floor(l.nozzle.width / dx)).toBe(NOZZLE_SLOTS);
-      expect((NOZZLE_SLOTS * l.nozzle.speed) / dx).toBeGreaterThanOrEqual(PARAMS.pourRate.max);
+  it('pours the litres per second set at any resolution, from the same nozzle', () => {
+    const litresPerParticle = (dx: number): number => CONTAINER_DEPTH * dx * dx * 1000;
+    for (const pourFlow of [PARAMS.pourFlow.min, 0.144, 1, PARAMS.pourFlow.max]) {
+      const looks: { width: number; speed: number }[] = [];
+      for (const maxParticles of [PARAMS.maxParticles.min, 5000, 10000, PARAMS.maxParticles.max]) {
+        const p = { ...defaults(), maxParticles, pourFlow };
+        const l = layout(p);
+        const dx = l.spacing;
+        const pour = pourOf(l, p);
+        // Volume: particles/s times one particle's volume is the flow set.
+        expect(pour.rate * litresPerParticle(dx)).toBeCloseTo(pourFlow, 12);
+        expect(particleRate(p)).toBeCloseTo(pour.rate, 9);
+        // The engine's limit: rate ≤ ⌊width/dx⌋·speed/dx, with the exit
+        // speed of the world as built.
+        expect(l.nozzle.speed).toBe(pour.speed);
+        expect(Math.floor(l.nozzle.width / dx)).toBeGreaterThanOrEqual(NOZZLE_MIN_SLOTS);
+        expect((Math.floor(l.nozzle.width / dx) * pour.speed) / dx).toBeGreaterThanOrEqual(pour.rate);
+        looks.push({ width: l.nozzle.width, speed: pour.speed });
+      }
+      // The jet leaves a nozzle NOZZLE_WIDTH wide to within half a spacing
+      // (at 1,000 particles it is two spacings, 2.2 cm), at a speed that
+      // differs by no more than the width does.
+      const dxs = [PARAMS.maxParticles.min, 5000, 10000, PARAMS.maxParticles.max].map((n) => layout({ ...defaults(), maxParticles: n }).spacing);
+      looks.forEach((x, k) => {
+        const dx = dxs[k] ?? 0;
+        expect(Math.abs(x.width / 1.01 - NOZZLE_WIDTH)).toBeLessThanOrEqual(Math.max(0.5 * dx, NOZZLE_MIN_SLOTS * dx - NOZZLE_WIDTH) + 1e-9);
+        const ref = looks[3]?.speed ?? 0;
+        expect(Math.abs(x.speed / ref - 1)).toBeLessThanOrEqual(Math.abs((looks[3]?.width ?? 0) / x.width - 1) + 1e-6);
+      });
     }
+    // Faster than 2 L/s through 2 cm, the liquid leaves faster than the
+    // lowest exit speed: Q = width·depth·v.
+    const l = layout({ ...defaults(), maxParticles: 50000, pourFlow: 10 });
+    const slots = Math.floor(l.nozzle.width / l.spacing);
+    expect(pourOf(l, { ...defaults(), pourFlow: 10 }).speed).toBeCloseTo((1.05 * 10e-3) / (CONTAINER_DEPTH * slots * l.spacing), 5);
+    expect(slots * l.spacing).toBeCloseTo(NOZZLE_WIDTH, 3);
   });
 
   it('keeps the drain at least a spacing wide at the coarsest resolution', () => {
@@ -139,13 +178,15 @@ describe('scene JSON', () => {
   });
 
   it('writes the live settings where the engine reads them', () => {
-    const s = sceneJson({ ...defaults(), gravity: 3.71, viscosity: 0.03, pourRate: 42, solver: 'dfsph' });
+    const p = { ...defaults(), gravity: 3.71, viscosity: 0.03, pourFlow: 0.42, solver: 'dfsph' as const };
+    const s = sceneJson(p);
     expect(s.gravity).toEqual([0, -3.71]);
     expect(s.fluid.viscosity).toBe(0.03);
-    expect(s.emitters[0]?.rate).toBe(42);
+    // 0.42 L/s over 0.2 m × dx² per particle.
+    expect(s.emitters[0]?.rate).toBeCloseTo(0.42e-3 / (0.2 * s.fluid.spacing * s.fluid.spacing), 9);
     expect(s.solver.method).toBe('dfsph');
     expect(sceneJson({ ...defaults(), zeroG: true }).gravity).toEqual([0, -0.1]);
-    expect(sceneJson({ ...defaults(), pour: false, pourRate: 42 }).emitters[0]?.rate).toBe(0);
+    expect(sceneJson({ ...defaults(), pour: false, pourFlow: 0.42 }).emitters[0]?.rate).toBe(0);
   });
 
   it('matches the committed scenes/pour-*.json (npm run scenes)', () => {

@@ -24,7 +24,7 @@ describe('URL query string', () => {
       gravity: 3.71,
       zeroG: true,
       viscosity: 0.03,
-      pourRate: 250,
+      pourFlow: 2.5,
       maxParticles: 12000,
       view: 'particles',
       colour: 'speed',
@@ -39,12 +39,33 @@ describe('URL query string', () => {
   });
 
   it('reports bad and unknown keys and keeps the defaults for them', () => {
-    const r = fromQuery('?gravity=abc&pourRate=9999&colour=speed&bogus=1');
+    const r = fromQuery('?gravity=abc&pourFlow=99&colour=speed&bogus=1');
     expect(r.params).toEqual({ ...defaults(), colour: 'speed' });
     expect(r.errors).toHaveLength(3);
     expect(r.errors[0]).toContain('Gravity: "abc" is not a number');
-    expect(r.errors[1]).toContain('Pour rate: 9999 particles/s is out of range');
+    expect(r.errors[1]).toContain('Pour rate: 99 L/s is out of range');
     expect(r.errors[2]).toContain('unknown setting "bogus"');
+  });
+
+  it("reads an old link's pour rate in particles/s as the litres per second it poured", () => {
+    // The seed's 150 particles/s at 25,000 particles: 0.96 mL each.
+    expect(fromQuery('?pourRate=150&maxParticles=25000')).toEqual({
+      params: { ...defaults(), maxParticles: 25000, pourFlow: 0.144 },
+      errors: [],
+    });
+    // The key may come before the resolution it is read at.
+    expect(fromQuery('?maxParticles=1000&pourRate=100').params.pourFlow).toBe(2.4);
+    // The new key wins over the old one.
+    expect(fromQuery('?pourRate=100&pourFlow=0.5').params.pourFlow).toBe(0.5);
+    // 9,999 particles/s at 1,000 particles would be 240 L/s.
+    const big = fromQuery('?pourRate=9999');
+    expect(big.params).toEqual(defaults());
+    expect(big.errors).toEqual([expect.stringMatching(/^URL: pourRate 9999 particles\/s \(240 L\/s at this resolution\): Pour rate: 240 L\/s is out of range/)]);
+    for (const bad of ['abc', '0', '-5', '0x10', 'Infinity']) {
+      const r = fromQuery(`?pourRate=${bad}`);
+      expect(r.params, bad).toEqual(defaults());
+      expect(r.errors, bad).toEqual([`URL: pourRate "${bad}" is not a particle rate (particles/s); using pourFlow 1`]);
+    }
   });
 });
 
@@ -66,7 +87,7 @@ describe('URL query string, hostile', () => {
   });
 
   it('gives the page at most five messages', () => {
-    const bad = ['gravity', 'pourRate', 'viscosity', 'tilt', 'size', 'width', 'height'].map((k) => `${k}=abc`);
+    const bad = ['gravity', 'pourFlow', 'viscosity', 'tilt', 'size', 'width', 'height'].map((k) => `${k}=abc`);
     const r = fromQuery(`?${bad.join('&')}&zzz=1`);
     expect(r.errors).toHaveLength(5);
     expect(r.errors[4]).toBe('URL: 4 more settings refused');

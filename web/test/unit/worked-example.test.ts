@@ -24,7 +24,7 @@ const elsewhere: Params = {
   zeroG: true,
   viscosity: 0.03,
   pour: false,
-  pourRate: 20,
+  pourFlow: 0.2,
   pourVolume: 5,
   maxParticles: 4000,
   solver: 'wcsph',
@@ -44,9 +44,9 @@ describe('pour volume → particles to pour', () => {
     expect(pourTotal(1e-6, 0.01)).toBe(1);
   });
 
-  it('is a parameter like the others: 0–20 L, none by default, in the URL', () => {
+  it('is a parameter like the others: 0–20 L, 10 L by default, in the URL', () => {
     const s = PARAMS.pourVolume;
-    expect([s.min, s.max, s.default, s.unit, s.effect]).toEqual([0, 20, 0, 'L', 'rebuild']);
+    expect([s.min, s.max, s.default, s.unit, s.effect]).toEqual([0, 20, 10, 'L', 'rebuild']);
     expect(withText(defaults(), 'pourVolume', '25').ok).toBe(false);
     const r = withText(defaults(), 'pourVolume', '2');
     expect(r.ok && r.value.pourVolume).toBe(2);
@@ -55,7 +55,7 @@ describe('pour volume → particles to pour', () => {
   });
 
   it('sets the scene emitter total from the built spacing, and none without a limit', () => {
-    expect(sceneJson(defaults()).emitters[0]).not.toHaveProperty('total');
+    expect(sceneJson({ ...defaults(), pourVolume: 0 }).emitters[0]).not.toHaveProperty('total');
     const p = { ...defaults(), pourVolume: 2 };
     const l = layout(p);
     const total = sceneJson(p).emitters[0]?.total;
@@ -83,7 +83,7 @@ describe("the seed's worked example", () => {
       zeroG: false,
       viscosity: 0.001,
       pour: true,
-      pourRate: 150,
+      pourFlow: 0.144,
       pourVolume: 2,
       maxParticles: 25000,
       solver: 'dfsph',
@@ -107,7 +107,9 @@ describe("the seed's worked example", () => {
     expect(s.fluid.spacing).toBe(want.fluid.spacing);
     expect(s.fluid.viscosity).toBe(want.fluid.viscosity);
     expect(s.containers[0]?.shape).toEqual(want.containers[0]?.shape);
-    expect(s.emitters[0]?.rate).toBe(want.emitters[0]?.rate);
+    // The app sets the seed's 150 particles/s as 0.144 L/s (three
+    // significant digits): 149.985 particles/s at dx = 2.191 mm.
+    expect(s.emitters[0]?.rate).toBeCloseTo(want.emitters[0]?.rate ?? 0, 1);
     expect(s.emitters[0]?.total).toBe(want.emitters[0]?.total);
     expect(s.emitters[0]?.total).toBe(2083);
     expect(s.max_particles).toBe(want.max_particles);
