@@ -5,7 +5,7 @@
 import { capacity, changed, effectiveGravity, PARAMS, windVelocity } from './params';
 import type { ParamId, Params } from './params';
 import { fromQuery, toQuery } from './url';
-import { FRAME_DT, layout as makeLayout, particleRate, pourOf, sceneJson, viewBounds } from './scene';
+import { FRAME_DT, jetInterval, layout as makeLayout, particleRate, pourOf, sceneJson, viewBounds } from './scene';
 import type { Layout } from './scene';
 import type { BodyShape, Domain, FromWorker, LiveKey, LiveSettings, NozzleMount, PoseMsg } from './protocol';
 import { bodyAt, bodyDrop, bodyOutline, MATERIAL_COLOUR, readBodies, toBodyFrame } from './bodies';
@@ -30,7 +30,7 @@ import { CanvasRecorder, composite, copyText, download, SeriesLog, stamp } from 
 import { FillPlot } from './ui/plot';
 import { bodyRefusal } from './ui/refusal';
 import { TheoryPanel } from './ui/theory';
-import { attachKeyboard } from './ui/keyboard';
+import { attachKeyboard, buildHelp } from './ui/keyboard';
 import { attachPointer } from './ui/pointer';
 import * as fmt from './ui/format';
 import { isWorkedExample, workedExample } from './worked-example';
@@ -339,13 +339,44 @@ export class App {
       this.reset();
     });
     this.attachExport();
+    const help = byId('help', HTMLDialogElement);
+    buildHelp(help);
+    const openHelp = (): void => {
+      if (!help.open) help.showModal();
+    };
+    byId('help-open', HTMLButtonElement).addEventListener('click', openHelp);
+    const guarded = (f: () => void) => () => {
+      // Under the help dialog the keys are the dialog's (Escape closes it).
+      if (!help.open) f();
+    };
     attachKeyboard(window, {
-      togglePlay: () => {
+      togglePlay: guarded(() => {
         this.togglePlay();
-      },
-      reset: () => {
+      }),
+      step: guarded(() => {
+        this.client.send({ type: 'step' });
+      }),
+      reset: guarded(() => {
         this.reset();
-      },
+      }),
+      toggleNozzle: guarded(() => {
+        this.setParam({ ...this.params, pour: !this.params.pour }, 'pour');
+      }),
+      toggleDrain: guarded(() => {
+        this.setParam({ ...this.params, drain: !this.params.drain }, 'drain');
+      }),
+      toggleView: guarded(() => {
+        this.setParam({ ...this.params, view: this.params.view === 'surface' ? 'particles' : 'surface' }, 'view');
+      }),
+      nextTool: guarded(() => {
+        const tools = PARAMS.tool.options.map((o) => o.value);
+        const next = tools[(tools.indexOf(this.params.tool) + 1) % tools.length] ?? 'burst';
+        this.setParam({ ...this.params, tool: next }, 'tool');
+      }),
+      share: guarded(() => {
+        byId('share', HTMLButtonElement).click();
+      }),
+      help: openHelp,
     });
     attachPointer(this.wrap, (x, y) => this.clientToWorld(x, y), {
       grab: (p) => this.grabBody(p),
@@ -734,6 +765,13 @@ export class App {
     this.message(m.fatal ? `${m.message}. Press Reset to start again.` : m.message, 'error');
   }
 
+  /** A change made by a shortcut: shown in the controls, then applied as
+   * if made there. */
+  private setParam(next: Params, id: ParamId): void {
+    this.controls.set(next);
+    this.onParams(next, id);
+  }
+
   private togglePlay(): void {
     this.playButton.classList.remove('ready');
     this.client.send({ type: this.playing ? 'pause' : 'play' });
@@ -830,13 +868,15 @@ export class App {
         this.needsUpload = false;
       }
       const g = effectiveGravity(this.params);
+      const pour = pourOf(this.layout, this.params);
       r.draw(this.view, {
         view: this.params.view,
         colour: this.params.colour,
         spacing: world?.spacing ?? this.layout.spacing,
         level: fill?.level ?? b.minY,
         depthRef: b.maxY - b.minY,
-        speedRef: freeFallSpeed(pourOf(this.layout, this.params).speed, g, b.maxY - b.minY),
+        speedRef: freeFallSpeed(pour.speed, g, b.maxY - b.minY),
+        stretchTime: jetInterval(pour, this.layout.spacing),
       });
     }
     this.overlay.resize(w, h, dpr);

@@ -219,6 +219,15 @@ export function nozzlePour(litresPerS: number, spacing: number, width: number): 
   return { rate, speed: tidy(Math.max(NOZZLE_MIN_SPEED, (RATE_HEADROOM * rate * spacing) / slots)) };
 }
 
+/** Time between consecutive particles of one lane of the jet, s: a row
+ * leaves every dx/speed, and below one particle a row, one particle every
+ * 1/rate (the renderer stretches splats by it). With the nozzle off, the
+ * row period, for the splashes. */
+export function jetInterval(pour: NozzlePour, spacing: number): number {
+  const row = spacing / pour.speed;
+  return pour.rate > 0 ? Math.max(row, 1 / pour.rate) : row;
+}
+
 /** The pour the nozzle of layout `l` gets for the settings `p`. */
 export function pourOf(l: Layout, p: Params): NozzlePour {
   return nozzlePour(effectivePourFlow(p), l.spacing, l.nozzle.width);

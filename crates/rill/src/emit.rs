@@ -23,6 +23,8 @@ pub struct Emitter {
     carry: Real,
     /// Particles emitted so far.
     pub emitted: u64,
+    /// Rows emitted so far (the side a partial row leans to alternates).
+    rows: u64,
 }
 
 impl Emitter {
@@ -32,6 +34,7 @@ impl Emitter {
             since_row: Real::INFINITY,
             carry: 0.0,
             emitted: 0,
+            rows: 0,
         }
     }
 
@@ -68,6 +71,7 @@ impl Emitter {
         let rows = due.min((dt / row_period).ceil() + 1.0) as u32;
         self.since_row -= due * row_period;
         let slots = (e.width / dx).floor().max(1.0) as u32;
+        let pitch = e.width / slots as Real;
         let dir = Vec2::new(e.direction[0], e.direction[1]).normalized_or_zero();
         let across = dir.perp();
         let centre = Vec2::new(e.position[0], e.position[1]);
@@ -84,14 +88,20 @@ impl Emitter {
             // How far this row has come since it was due (rows dx apart).
             let along = dir * ((row as Real * row_period + self.since_row) * e.speed);
             let mut row_added = 0;
-            for k in 0..n {
-                // n particles spread evenly over the width, symmetric about
-                // the centre, the same every row: a partial row makes
-                // straight streaks, not the staircase that rotating slots
-                // would draw. Their spacing width/n is at least dx since
-                // n ≤ slots.
-                let offset = ((k as Real + 0.5) / n as Real - 0.5) * e.width;
-                let p = centre + across * offset + along;
+            // The n middle slots, side by side at the slots' pitch (≥ dx):
+            // a partial row is a narrower jet, as a low flow from a real
+            // nozzle is, not n streaks spread over the width. Where the
+            // middle is between two slots, rows alternate sides. Every
+            // other slot is half a row further along the jet, so the jet is
+            // a staggered (hexagonal) lattice without gaps across it
+            // between rows; neighbouring slots' particles are then
+            // √(pitch² + dx²/4) ≥ 1.1 dx apart.
+            let first = (slots - n + (self.rows % 2) as u32) / 2;
+            self.rows += 1;
+            for slot in first..first + n {
+                let lane = slot as Real + 0.5 - 0.5 * slots as Real;
+                let stagger = dir * (0.5 * dx * (slot % 2) as Real);
+                let p = centre + across * (lane * pitch) + along + stagger;
                 if place_ok(sim, p) && sim.fluid.push(p, v, sim.params.rest_density) {
                     row_added += 1;
                 }

@@ -13,6 +13,11 @@ fn hash_after(frames: usize, threads: usize) -> u64 {
 fn hash_of(scene: &str, method: SolverMethod, spacing: f32, frames: usize, threads: usize) -> u64 {
     let mut def = common::scene(scene);
     def.fluid.spacing = spacing;
+    // A coarser spacing than the scene's: its nozzle must still be at
+    // least three spacings wide for its rate to fit (EmitterDef::max_rate).
+    for e in &mut def.emitters {
+        e.width = e.width.max(3.0 * spacing);
+    }
     def.solver.method = method;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)

@@ -28,6 +28,12 @@ import type { View } from './view';
 
 /** Kernel radius of a splat, in particle spacings. */
 export const SPLAT_RADIUS = 2;
+/** A splat reaches this fraction of (speed × the jet's particle interval)
+ * along its velocity: two kernels (1 − r²)³ sum to THRESHOLD (0.6) midway
+ * between them when each reaches 0.87 of the distance between them. */
+export const STRETCH = 1.4;
+/** Longest splat, in kernel radii (a fast drop is a streak, not a line). */
+export const MAX_STRETCH = 4;
 /** Surface threshold of the summed field (a lone particle peaks at 1, the
  * interior of the liquid sums to about π with a radius of 2 spacings). */
 export const THRESHOLD = 0.6;
@@ -96,6 +102,10 @@ export interface Style {
   depthRef: number;
   /** Speed shown as "fast", m/s. */
   speedRef: number;
+  /** Time between consecutive particles of the jet leaving the nozzle, s:
+   * a splat reaches its speed times this along its velocity (see
+   * splat.vert.glsl); 0 draws round splats. */
+  stretchTime: number;
 }
 
 export class LiquidRenderer {
@@ -268,6 +278,8 @@ export class LiquidRenderer {
     gl.uniform2f(s.uniform('u_offset'), t.offset[0], t.offset[1]);
     gl.uniform1f(s.uniform('u_radius'), SPLAT_RADIUS * style.spacing);
     gl.uniform1f(s.uniform('u_speedRef'), style.speedRef);
+    gl.uniform1f(s.uniform('u_stretchTime'), STRETCH * style.stretchTime);
+    gl.uniform1f(s.uniform('u_maxStretch'), MAX_STRETCH);
     gl.uniform1f(s.uniform('u_gain'), this.format.gain);
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.ONE, gl.ONE);

@@ -93,7 +93,7 @@ function recordedTable(): HTMLTableElement {
     ' (native engine, docs/worked-example.md): not live values.',
   );
   const head = table.createTHead().insertRow();
-  for (const h of ['', 'seed page', 'rill, μ = 0.001', 'rill, μ = 0.05']) cell(head, h, 'th');
+  for (const h of ['quantity', 'seed page', 'rill, μ = 0.001', 'rill, μ = 0.05']) cell(head, h, 'th');
   const body = table.createTBody();
   const rows: [string, string, (r: (typeof RECORDED)[number]) => string][] = [
     ['fill time', `${String(SEED.fillTimeS)} s`, (r) => `${r.fillTimeS.toFixed(1)} s`],
@@ -160,14 +160,15 @@ export class TheoryPanel {
     this.note.dataset.theory = 'drain-note';
     root.append(this.note);
 
-    const h = document.createElement('h3');
+    // h2: the page's h1 is the only heading above it (axe-core's heading-order).
+    const h = document.createElement('h2');
     h.textContent = "The seed's worked example";
     const about = document.createElement('p');
     about.className = 'note';
     about.textContent =
       `${String(SEED.volumeL)} L of water into a ${String(SEED.width * 1000)} × ${String(SEED.depth * 1000)} × ` +
       `${String(SEED.height * 1000)} mm container (simulated as its section ${String(SEED.width * 1000)} mm wide, ` +
-      `${String(SEED.height * 1000)} mm high) at ${String(SEED.rate)} particles/s, at most ` +
+      `${String(SEED.height * 1000)} mm high) at ${String(SEED.rate)} particles/s (${String(SEED.flowL)} L/s), at most ` +
       `${count(SEED.maxParticles)} particles; then again at ${String(SEED.viscosities[1])} Pa·s.`;
     this.worked = document.createElement('p');
     this.worked.dataset.theory = 'worked-status';

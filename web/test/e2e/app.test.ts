@@ -4,6 +4,7 @@
 
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
+import { createRequire } from 'node:module';
 import { after, afterEach, before, describe, it } from 'node:test';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
@@ -15,6 +16,23 @@ import type { RillDebug } from '../../src/app';
 import { freeFallSpeed } from '../../src/physics/theory';
 
 type State = ReturnType<RillDebug['state']>;
+
+/** axe-core's script, injected into the page for the accessibility check. */
+const AXE = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
+
+interface AxeViolation {
+  id: string;
+  help: string;
+  nodes: string[];
+}
+
+/** axe-core's violations on the page as it is now (WCAG 2.x A and AA and
+ * best practices), each with the first few elements it names. */
+async function axeViolations(page: Page): Promise<AxeViolation[]> {
+  await page.addScriptTag({ path: AXE });
+  return page.evaluate(`window.axe.run(document, { resultTypes: ['violations'] }).then((r) =>
+    r.violations.map((v) => ({ id: v.id, help: v.help, nodes: v.nodes.slice(0, 4).map((n) => n.target.join(' ')) })))`);
+}
 
 const LONG = { timeout: 180_000 };
 let served: Served;
@@ -218,6 +236,45 @@ void describe('Liquid Pour Simulator', () => {
     assert.ok(t.count > 0, 'nothing poured after Play');
     assert.equal(await page.locator('#play').textContent(), 'Pause');
     assert.equal(await page.locator('#play.ready').count(), 0);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  // Issue 18, item 7: every control and the canvas named, checked with
+  // axe-core; a shortcut for every main action, listed under ?.
+  void it('passes axe-core, and has a shortcut for every main action listed under ?', LONG, async () => {
+    const { page, errors } = await open('?maxParticles=1000');
+    assert.deepEqual(await axeViolations(page), []);
+    assert.match((await page.locator('#gl').getAttribute('aria-label')) ?? '', /liquid/);
+    // ? opens the list; it names every shortcut; Escape closes it.
+    await page.locator('#canvas-wrap').hover({ position: { x: 5, y: 5 } });
+    await page.keyboard.press('?');
+    assert.ok(await page.locator('#help').isVisible(), '? did not open the help');
+    const keys = await page.locator('#help kbd').allTextContents();
+    assert.deepEqual(keys, ['Space', 'S', 'R', 'N', 'D', 'V', 'T', 'L', '?']);
+    assert.match((await page.locator('#help').textContent()) ?? '', /Two fingers/);
+    assert.deepEqual(await axeViolations(page), []);
+    // Keys under the dialog are its own: Space does not pause.
+    await page.keyboard.press('Space');
+    assert.equal((await state(page)).playing, true);
+    await page.keyboard.press('Escape');
+    assert.equal(await page.locator('#help').isVisible(), false);
+    // The shortcuts change what the controls show.
+    await page.keyboard.press('n');
+    assert.equal(await page.locator('#p-pour').isChecked(), false);
+    await page.keyboard.press('d');
+    assert.equal(await page.locator('#p-drain').isChecked(), true);
+    await page.keyboard.press('v');
+    assert.equal(await page.locator('#p-view').inputValue(), 'particles');
+    await page.keyboard.press('t');
+    assert.equal(await page.locator('#p-tool').inputValue(), 'explode');
+    assert.match(page.url(), /pour=0/);
+    assert.match(page.url(), /drain=1/);
+    await page.keyboard.press('Space');
+    await page.waitForFunction(() => window.rill?.state().playing === false, null, { timeout: 10_000 });
+    const t = (await state(page)).time;
+    await page.keyboard.press('s');
+    await page.waitForFunction((t0) => (window.rill?.state().time ?? 0) > t0, t, { timeout: 10_000 });
     assert.deepEqual(errors, []);
     await page.close();
   });
@@ -435,6 +492,49 @@ void describe('Liquid Pour Simulator', () => {
     assert.ok(elsewhere / m < 0.5 * (sum / n), 'the push is local');
     assert.deepEqual(errors, []);
     await page.close();
+  });
+
+  // Issue 18, item 3: the falling jet is one surface, not beads or dashes,
+  // at any resolution: down the jet's axis from the nozzle to the pool,
+  // every pixel row has liquid colour within a few pixels of the axis. At
+  // the default 1 L/s; a jet thinner than a particle (0.3 L/s at 10,000
+  // particles, 0.75 mm thick where it meets the pool) still beads.
+  void it('draws the falling jet as one continuous stream at 10,000 and 50,000 particles', LONG, async () => {
+    for (const n of [10000, 50000]) {
+      const { page, errors } = await open(`?fill=30&maxParticles=${String(n)}`);
+      await simUntil(page, 0.8);
+      await pause(page);
+      await page.waitForTimeout(300);
+      const s = await state(page);
+      const level = s.fill?.level ?? 0;
+      const nozzle = await page.evaluate(() => window.rill?.layout().nozzle.position ?? [0, 0]);
+      const png = PNG.sync.read(await page.screenshot());
+      const liquid = (x: number, y: number): boolean => {
+        const i = 4 * (y * png.width + x);
+        const r = png.data[i] ?? 0;
+        const b = png.data[i + 2] ?? 0;
+        return b > 100 && b - r > 50;
+      };
+      // From 5 spacings under the exit (where the jet has left the nozzle
+      // drawing) to 15 mm over the pool (its splash and the level line).
+      const [cx, top] = await toClient(page, nozzle[0], nozzle[1] - 5 * s.spacing);
+      const bottom = (await toClient(page, nozzle[0], level + 0.015))[1];
+      let dry = 0;
+      let gap = 0;
+      let longest = 0;
+      for (let y = Math.ceil(top); y <= Math.floor(bottom); y++) {
+        let wet = false;
+        for (let x = Math.round(cx) - 4; x <= Math.round(cx) + 4 && !wet; x++) wet = liquid(x, y);
+        gap = wet ? 0 : gap + 1;
+        if (!wet) dry++;
+        longest = Math.max(longest, gap);
+      }
+      const rows = Math.floor(bottom) - Math.ceil(top) + 1;
+      assert.ok(rows > 50, `${String(rows)} pixel rows`);
+      assert.ok(longest <= 2 && dry <= 0.02 * rows, `${String(n)} particles: ${String(dry)} of ${String(rows)} rows dry, longest gap ${String(longest)} px`);
+      assert.deepEqual(errors, []);
+      await page.close();
+    }
   });
 
   void it('shows liquid below the fill line and none above it', LONG, async () => {
