@@ -28,7 +28,7 @@ import { Controls } from './ui/controls';
 import { Readouts } from './ui/readouts';
 import { CanvasRecorder, composite, copyText, download, SeriesLog, stamp } from './ui/export';
 import { FillPlot } from './ui/plot';
-import { bodyRefusal } from './ui/refusal';
+import { actionRefusal, bodyRefusal } from './ui/refusal';
 import { TheoryPanel } from './ui/theory';
 import { attachKeyboard, buildHelp } from './ui/keyboard';
 import { attachPointer } from './ui/pointer';
@@ -749,6 +749,9 @@ export class App {
       this.message(`Not applied: ${m.message}`, 'error');
       return;
     }
+    // What to do, in plain words, where a rule knows the engine's reason
+    // (a size the liquid would not fit, an explosion too strong, ...).
+    const plain = actionRefusal(m.message);
     if (m.context === 'setParams' && m.key !== undefined) {
       const id = KEY_PARAM[m.key];
       // The world keeps what it had: show that.
@@ -759,8 +762,12 @@ export class App {
       if (id === 'drainWidth' && this.stats?.outlet) inForce.drainWidth = Number(this.stats.outlet.width.toFixed(3));
       this.params = { ...this.params, ...inForce };
       this.controls.set(this.params);
-      this.controls.showError(id, `Refused by the engine: ${m.message}`);
+      this.controls.showError(id, plain?.text ?? `Refused by the engine: ${m.message}`);
       this.syncUrl();
+    }
+    if (plain !== null && !m.fatal) {
+      this.message(plain.text, 'error', plain.details);
+      return;
     }
     this.message(m.fatal ? `${m.message}. Press Reset to start again.` : m.message, 'error');
   }

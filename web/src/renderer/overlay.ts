@@ -9,6 +9,23 @@ import type { Point } from '../geometry/polygon';
 import { fitCanvas, worldToCss } from './view';
 import type { View } from './view';
 
+export const DOMAIN_LABEL = 'domain edge: outflow is removed here';
+/** Height the label needs, CSS px (11 px text and a gap). */
+const LABEL_HEIGHT = 14;
+
+/**
+ * Where the domain edge's label goes, CSS px: just outside the domain's
+ * rectangle (top `top`, bottom `bottom`), above it where the canvas
+ * (`height` high) has room, else below it, and inside its top edge only if
+ * neither has. Inside, at fine resolutions the domain's margin over the lid
+ * is a few pixels and the label would sit on the lid.
+ */
+export function domainLabelAt(top: number, bottom: number, height: number): { y: number; baseline: 'top' | 'bottom' } {
+  if (top >= LABEL_HEIGHT) return { y: top - 3, baseline: 'bottom' };
+  if (bottom + LABEL_HEIGHT <= height) return { y: bottom + 3, baseline: 'top' };
+  return { y: top + 3, baseline: 'top' };
+}
+
 export interface OverlayScene {
   /** (ax, ay, bx, by) per segment, m. */
   walls: Float32Array;
@@ -61,8 +78,9 @@ export class Overlay {
       c.strokeRect(ax, ay, bx - ax, by - ay);
       c.fillStyle = 'rgba(139, 148, 158, 0.8)';
       c.font = '11px system-ui, sans-serif';
-      c.textBaseline = 'top';
-      c.fillText('domain edge: outflow is removed here', ax + 4, ay + 3);
+      const at = domainLabelAt(ay, by, view.height);
+      c.textBaseline = at.baseline;
+      c.fillText(DOMAIN_LABEL, ax + 4, at.y);
     }
 
     // Fill level: dashed, across the container's inside at that height.

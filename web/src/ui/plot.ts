@@ -24,11 +24,17 @@ export interface PlotSample {
 
 type Column = (number | null)[];
 
+/** uPlot series indices of Torricelli's level and outflow (0 is time). */
+const LAW_LEVEL = 2;
+const LAW_OUTFLOW = 5;
+
 export class FillPlot {
   private readonly plot: uPlot;
   private readonly t: number[] = [];
   private readonly cols: Column[] = [[], [], [], [], []];
   private last = -Infinity;
+  /** Are Torricelli's series in the legend (null: not yet decided)? */
+  private lawShown: boolean | null = null;
 
   constructor(root: HTMLElement) {
     const opts: uPlot.Options = {
@@ -61,6 +67,7 @@ export class FillPlot {
       ],
     };
     this.plot = new uPlot(opts, [[], [], [], [], [], []], root);
+    this.showLaw();
     new ResizeObserver(() => {
       this.plot.setSize({ width: Math.max(200, root.clientWidth), height: 160 });
     }).observe(root);
@@ -80,6 +87,21 @@ export class FillPlot {
       for (const c of this.cols) c.shift();
     }
     this.plot.setData([this.t, ...this.cols]);
+    this.showLaw();
+  }
+
+  /** Torricelli's series are in the legend only while the plot has values
+   * of them (a drain open on an upright rectangular tank). */
+  private showLaw(): void {
+    const has = (this.cols[LAW_LEVEL - 1] ?? []).some((v) => v !== null) || (this.cols[LAW_OUTFLOW - 1] ?? []).some((v) => v !== null);
+    if (has === this.lawShown) return;
+    this.lawShown = has;
+    // The legend's rows by label: whether uPlot lists the x series there
+    // depends on its legend mode.
+    const labels = new Set([LAW_LEVEL, LAW_OUTFLOW].map((k) => this.plot.series[k]?.label));
+    for (const row of this.plot.root.querySelectorAll<HTMLElement>('.u-legend .u-series')) {
+      if (labels.has(row.textContent.trim())) row.style.display = has ? '' : 'none';
+    }
   }
 
   clear(): void {
@@ -87,5 +109,6 @@ export class FillPlot {
     for (const c of this.cols) c.length = 0;
     this.last = -Infinity;
     this.plot.setData([[], [], [], [], [], []]);
+    this.showLaw();
   }
 }

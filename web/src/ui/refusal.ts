@@ -28,3 +28,25 @@ export function bodyRefusal(message: string): Refusal {
   }
   return { text: 'Body not dropped: the engine refused it (details below).', details: message };
 }
+
+const ACTION_RULES: [RegExp, (m: RegExpExecArray) => string][] = [
+  [/\.scale: the [\d.]+ m² of liquid inside would not fit/,
+    () => 'Size not changed: the liquid in the tank would not fit in a container that small. Open the drain to let some out first, or choose a larger size'],
+  [/^max_particles: \d+ is out of range .*\(there are (\d+) particles\)/,
+    (m) => `Size not changed: a container that small holds fewer particles than the ${m[1] ?? ''} in it now. Open the drain to let some out first, or choose a larger size`],
+  [/^explosion\.impulse: .* up to ([\d.]+) m\/s, more than (\d+) m\/s/,
+    (m) => `No explosion: it would throw the liquid here at ${m[1] ?? '?'} m/s, faster than the engine allows (${m[2] ?? '50'} m/s). Lower the explosion impulse, or click where there is more liquid`],
+  [/tilt_deg: bodies\[\d+\] follows a prescribed motion/,
+    () => 'Tilt not changed: a body that moves on its own schedule is inside the container, and its walls would run into it'],
+];
+
+/** A refused setting or canvas action (`message`, the engine's) in plain
+ * words, or null where no rule knows it (the caller shows the engine's
+ * text as it is). */
+export function actionRefusal(message: string): Refusal | null {
+  for (const [re, say] of ACTION_RULES) {
+    const m = re.exec(message);
+    if (m !== null) return { text: `${say(m)}.`, details: message };
+  }
+  return null;
+}

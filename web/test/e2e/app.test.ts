@@ -279,6 +279,42 @@ void describe('Liquid Pour Simulator', () => {
     await page.close();
   });
 
+  // Issue 18, item 7: on a phone-sized screen the canvas comes first, in
+  // view and as wide as the screen, and a tap makes a burst.
+  void it('keeps the canvas in view on a narrow screen, and a tap adds liquid', LONG, async () => {
+    const { page, errors } = await open('?maxParticles=1000&pour=0');
+    await page.setViewportSize({ width: 390, height: 844 });
+    await page.waitForTimeout(500);
+    const box = await page.locator('#gl').boundingBox();
+    assert.ok(box !== null);
+    assert.ok(box.x >= 0 && box.x + box.width <= 390 + 1, `canvas ${JSON.stringify(box)}`);
+    assert.ok(box.y >= 0 && box.y + box.height <= 844, `canvas ${JSON.stringify(box)}`);
+    assert.ok(box.width >= 300 && box.height >= 300, `canvas ${JSON.stringify(box)}`);
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    assert.ok(overflow <= 0, `the page is ${String(overflow)} px wider than the screen`);
+    // A tap (pointer type touch) in the dry upper part of the tank.
+    await pause(page);
+    const n0 = (await state(page)).count;
+    const [x, y] = await toClient(page, -0.08, 0.3);
+    // A real touch through the DevTools protocol (the shared context has
+    // no touchscreen of its own): the page sees pointer events of type touch.
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 2 });
+    const kinds: string[] = [];
+    await page.exposeFunction('notePointer', (k: string) => kinds.push(k));
+    await page.evaluate(() => {
+      document.getElementById('canvas-wrap')?.addEventListener('pointerdown', (e) => {
+        void (window as unknown as { notePointer: (k: string) => Promise<void> }).notePointer(e.pointerType);
+      });
+    });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await page.waitForFunction((n) => (window.rill?.state().count ?? 0) > n, n0, { timeout: 30_000 });
+    assert.deepEqual(kinds, ['touch']);
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
   void it('pours at the set rate (within 10 %)', LONG, async () => {
     const { page, errors } = await open('?pourFlow=4.8&maxParticles=1000');
     const a = await simUntil(page, 0.2);
@@ -766,6 +802,15 @@ void describe('Liquid Pour Simulator', () => {
     assert.ok(before.fillLevel !== null && before.fillLevel > 0.2, `fill level ${String(before.fillLevel)}`);
     const wallsClosed = (await snapshot(page)).walls.length;
     const atRest = await state(page);
+    // Issue 18: with the drain closed, Torricelli's series are not in the
+    // plot's legend; once it drains, they are.
+    const legend = (): Promise<string[]> =>
+      page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>('#plot .u-legend .u-series')]
+          .filter((e) => e.style.display !== 'none' && e.offsetParent !== null)
+          .map((e) => e.textContent.trim()),
+      );
+    assert.deepEqual(await legend(), ['fill level (mm)', 'inflow (L/s)', 'outflow (L/s)']);
     await page.locator('#p-drain').check();
     await page.waitForFunction(() => window.rill?.state().outlet?.open === true, null, { timeout: 30_000 });
     // The floor is cut in two around the opening.
@@ -786,6 +831,13 @@ void describe('Liquid Pour Simulator', () => {
     assert.ok(Math.abs(s.law.t0 - atRest.time) < 1e-6, `law from t0 = ${s.law.t0} s, opened at ${atRest.time} s`);
     assert.ok(Math.abs((s.fillLevel ?? 0) - s.law.level) < 0.03, `measured ${String(s.fillLevel)} m, law ${s.law.level} m`);
     assert.match((await page.locator('[data-theory="drain-predicted"]').textContent()) ?? '', /^h = \d+ mm, Q = /);
+    assert.deepEqual(await legend(), [
+      'fill level (mm)',
+      'Torricelli level (mm)',
+      'inflow (L/s)',
+      'outflow (L/s)',
+      'Torricelli outflow (L/s)',
+    ]);
     // Liquid outside the box is only the jet under the drain, falling.
     const xs = await positions(page);
     const vs = await page.evaluate(() => window.rill?.velocities() ?? []);

@@ -1,5 +1,10 @@
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { bodyRefusal } from '../../src/ui/refusal';
+import { defaults } from '../../src/params';
+import { sceneJson } from '../../src/scene';
+import { actionRefusal, bodyRefusal } from '../../src/ui/refusal';
+import { Engine } from '../../src/worker/engine';
 
 describe('bodyRefusal', () => {
   it('says what to do for each refusal of a drop, and keeps the engine text', () => {
@@ -22,5 +27,37 @@ describe('bodyRefusal', () => {
     const r = bodyRefusal('bodies[0].density: 0 kg/m³ is out of range [1, 20000] kg/m³');
     expect(r.text).toBe('Body not dropped: the engine refused it (details below).');
     expect(r.details).toMatch(/density/);
+  });
+});
+
+// The engine's own words, from rill.wasm (npm test builds it), so that the
+// rules follow its messages.
+describe('actionRefusal', () => {
+  it('says what to do when a size, a capacity or an explosion is refused', async () => {
+    const bytes = readFileSync(join(import.meta.dirname, '../../public/rill.wasm'));
+    const engine = await Engine.instantiate(await Engine.compile(bytes));
+    const w = engine.createWorld(JSON.stringify(sceneJson({ ...defaults(), fill: 60, pour: false })));
+    const refused = (f: () => unknown): string => {
+      try {
+        f();
+      } catch (e) {
+        return e instanceof Error ? e.message : String(e);
+      }
+      throw new Error('not refused');
+    };
+    const cases: [string, RegExp][] = [
+      [refused(() => { w.setContainerPose(0, 0, 0.5); }), /^Size not changed: the liquid in the tank would not fit .*Open the drain/],
+      [refused(() => { w.setMaxParticles(100); }), /^Size not changed: a container that small holds fewer particles than the \d+ in it now/],
+      [refused(() => w.explode(0, 0.1, 10000, 0.05)), /^No explosion: it would throw the liquid here at [\d.]+ m\/s, faster than the engine allows \(50 m\/s\)\. Lower the explosion impulse/],
+    ];
+    for (const [engineText, plain] of cases) {
+      const r = actionRefusal(engineText);
+      expect(r, engineText).not.toBeNull();
+      expect(r?.text).toMatch(plain);
+      expect(r?.text).not.toMatch(/containers\[|max_particles|impulse:/);
+      expect(r?.details).toBe(engineText);
+    }
+    expect(actionRefusal('gravity[1]: -1000 m/s² is out of range')).toBeNull();
+    w.free();
   });
 });
