@@ -675,6 +675,7 @@ export class App {
       });
     }
     const nozzle = this.nozzleNow();
+    const pour = pourOf(this.layout, this.params);
     this.theory.update({
       rho: w.restDensity,
       g,
@@ -682,7 +683,7 @@ export class App {
       predictedPressure: predicted,
       height: m.fillLevel,
       measuredPressure: measured,
-      nozzleSpeed: pourOf(this.layout, this.params).speed,
+      nozzleSpeed: pour.speed,
       drop: Math.max(0, nozzle[1] - f.level),
       maxSpeed: m.maxSpeed,
       drainOpen: open,
@@ -698,7 +699,7 @@ export class App {
       particleArea: dx2,
       pourTotal: total,
       added: m.flow.added,
-      pourRate: pourOf(this.layout, this.params).rate,
+      pourRate: pour.rate,
       workedExample: isWorkedExample(this.params),
       viscosity: this.params.viscosity,
       nozzleBelowLid: this.layout.nozzle.depth,

@@ -189,7 +189,13 @@ export function spacingOf(p: Params): number {
 /** The pour rate as the engine takes it, particles/s, for the settings `p`
  * (what a pour of p.pourFlow L/s is at their resolution). */
 export function particleRate(p: Params): number {
-  return nozzlePour(effectivePourFlow(p), spacingOf(p), Infinity).rate;
+  return particlesPerS(effectivePourFlow(p), spacingOf(p));
+}
+
+/** Particles per second for a volume flow of `litresPerS` at spacing
+ * `spacing`: the flow over one particle's volume (CONTAINER_DEPTH·dx²). */
+export function particlesPerS(litresPerS: number, spacing: number): number {
+  return sectionArea(litresPerS) / (spacing * spacing);
 }
 
 /** The nozzle's width, m, at particle spacing `spacing` in a container
@@ -214,7 +220,7 @@ export interface NozzlePour {
 }
 
 export function nozzlePour(litresPerS: number, spacing: number, width: number): NozzlePour {
-  const rate = sectionArea(litresPerS) / (spacing * spacing);
+  const rate = particlesPerS(litresPerS, spacing);
   const slots = Math.max(1, Math.floor(width / spacing));
   return { rate, speed: tidy(Math.max(NOZZLE_MIN_SPEED, (RATE_HEADROOM * rate * spacing) / slots)) };
 }
@@ -343,8 +349,8 @@ export function sceneJson(p: Params): SceneJson {
     name: `Liquid Pour Simulator: ${p.container} ${String(p.width)} m × ${String(p.height)} m, tilt ${String(p.tilt)}°, size ${String(p.size)}`,
     fluid: { spacing: l.spacing, viscosity: p.viscosity },
     // PBF has no equation of state: its sound_speed is only the signal
-    // speed of its artificial viscosity (pbfSignalSpeed). It runs with the coarse projection, which holds the app's deep tanks
-    // at rest at 3 substeps per frame where the depth limit takes 14–20
+    // speed of its artificial viscosity (pbfSignalSpeed). It runs with the
+    // coarse projection, which holds the app's deep tanks at rest at 3 substeps per frame where the depth limit takes 14–20
     // (README, "PBF's coarse projection"); with a rigid body in the tank the
     // engine falls back to the depth limit.
     solver:

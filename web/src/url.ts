@@ -5,7 +5,7 @@
 
 import { DECIMAL, defaults, formatNumber, PARAM_IDS, PARAMS, valueText, withText } from './params';
 import type { ParamId, Params } from './params';
-import { CONTAINER_DEPTH } from './physics/theory';
+import { litres } from './physics/theory';
 import { spacingOf } from './scene';
 
 /** Links made before the pour rate was a volume flow carry `pourRate` in
@@ -52,8 +52,10 @@ export function fromQuery(search: string): FromQuery {
   const unknown: string[] = [];
   let unknownCount = 0;
   let legacyRate: string | null = null;
+  let flowGiven = false;
   for (const [key, value] of new URLSearchParams(search)) {
     const id = key === LEGACY_POUR_RATE ? 'pourFlow' : key;
+    if (key === 'pourFlow') flowGiven = true;
     if (!isParamId(id)) {
       unknownCount += 1;
       if (unknown.length < NAMED_UNKNOWN) unknown.push(`"${shown(key)}"`);
@@ -77,14 +79,15 @@ export function fromQuery(search: string): FromQuery {
       errors.push(`URL: ${r.message}; using ${valueText(params, id)}`);
     }
   }
-  if (legacyRate !== null && !new URLSearchParams(search).has('pourFlow')) {
+  if (legacyRate !== null && !flowGiven) {
     const rate = Number(legacyRate);
     if (!DECIMAL.test(legacyRate) || !Number.isFinite(rate) || rate <= 0) {
       errors.push(`URL: pourRate "${legacyRate}" is not a particle rate (particles/s); using pourFlow ${valueText(params, 'pourFlow')}`);
     } else {
-      // Particles/s times one particle's volume at this resolution, L.
+      // Particles/s times one particle's volume (dx² of section) at this
+      // resolution, L.
       const dx = spacingOf(params);
-      const flow = rate * CONTAINER_DEPTH * dx * dx * 1000;
+      const flow = litres(rate * dx * dx);
       const r = withText(params, 'pourFlow', formatNumber(PARAMS.pourFlow, flow));
       if (r.ok) params = r.value;
       else {

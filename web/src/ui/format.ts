@@ -33,6 +33,6 @@ export function flow(particlesPerS: number, particleVolume: number, depth: numbe
 /** Three significant digits, grouped: 0.0421, 4.21, 421, 4,210. */
 export function sig3(v: number): string {
   if (!Number.isFinite(v)) return '–';
-  return Number(v.toPrecision(3)).toLocaleString('en-US', { maximumSignificantDigits: 3 });
+  return v.toLocaleString('en-US', { maximumSignificantDigits: 3 });
 }
 
