@@ -21,6 +21,8 @@ step "the engine's layers"
 python3 .ci/layers.py crates/rill/src
 step "lints (clippy, optimised build: the longest compile)"
 cargo clippy --workspace --all-targets --release -- -D warnings
+# The threaded WebAssembly module's pool code (feature `threads`), natively.
+cargo clippy -p rill-wasm --features threads --all-targets --release -- -D warnings
 # The library crates' API documentation builds without a warning (broken or
 # private links). The CLI is left out: its binary is also called `rill`, and
 # cargo writes both into target/doc/rill (cargo issue 6313).

@@ -1,7 +1,16 @@
 import { defineConfig } from 'vitest/config';
 
-// public/rill.wasm is built by scripts/build-wasm.sh (never committed) and
-// served as a static file; the worker fetches it.
+// public/rill.wasm and public/rill-mt.wasm are built by scripts/build-wasm.sh
+// (never committed) and served as static files; the worker fetches them.
+//
+// The threaded module shares its memory with its pool's workers, which a
+// browser allows only on a cross-origin isolated page: these two headers
+// (any host of the built site must send them too; README, "Threads").
+const ISOLATED = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+};
+
 export default defineConfig({
   base: './',
   build: {
@@ -10,8 +19,8 @@ export default defineConfig({
     assetsInlineLimit: 0,
   },
   worker: { format: 'es' },
-  preview: { host: '127.0.0.1' },
-  server: { host: '127.0.0.1' },
+  preview: { host: '127.0.0.1', headers: ISOLATED },
+  server: { host: '127.0.0.1', headers: ISOLATED },
   test: {
     include: ['test/unit/**/*.test.ts'],
     environment: 'node',

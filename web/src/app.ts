@@ -2,7 +2,7 @@
 // The main thread only sends commands and draws the latest frame it has;
 // it never waits on the simulation.
 
-import { capacity, changed, effectiveGravity, PARAMS, windVelocity } from './params';
+import { capacity, changed, effectiveGravity, engineThreads, PARAMS, windVelocity } from './params';
 import type { ParamId, Params } from './params';
 import { fromQuery, toQuery } from './url';
 import { FRAME_DT, jetInterval, layout as makeLayout, particleRate, pourOf, sceneJson, viewBounds } from './scene';
@@ -87,6 +87,10 @@ export interface RillDebug {
     law: DrainPrediction | null;
     params: Params;
     renderFormat: string;
+    /** Threads the engine runs on, and why fewer than asked (null: as
+     * asked). */
+    threads: number;
+    threadNote: string | null;
   };
   positions(): number[];
   velocities(): number[];
@@ -134,6 +138,14 @@ function nozzleMount(l: Layout, p: Params): NozzleMount {
 
 /** The line under the pour rate: the particle rate it takes at the
  * resolution set, and where the seed's 5–500 particles/s lie in litres. */
+/** The line under the Threads control: what the engine runs on, and why
+ * on one thread where more were asked for. */
+export function threadNote(w: { threads: number; threadNote: string | null } | null): string {
+  if (w === null) return '';
+  const on = `Engine on ${String(w.threads)} thread${w.threads === 1 ? '' : 's'}`;
+  return w.threadNote === null ? on : `${on}: ${w.threadNote}`;
+}
+
 export function pourNote(p: Params): string {
   const rate = particleRate({ ...p, pour: true });
   const perParticle = p.pourFlow / rate;
@@ -289,7 +301,7 @@ export class App {
       (next) => {
         this.applyPreset(next);
       },
-      { pourFlow: pourNote },
+      { pourFlow: pourNote, threads: () => threadNote(this.world) },
     );
     this.readouts = new Readouts(byId('readouts', HTMLElement));
     this.plot = new FillPlot(byId('plot', HTMLElement));
@@ -440,8 +452,8 @@ export class App {
     });
   }
 
-  private wasmUrl(): string {
-    return new URL('rill.wasm', document.baseURI).href;
+  private wasmUrl(file: string): string {
+    return new URL(file, document.baseURI).href;
   }
 
   /** A new world from `next` (also Reset: a world starts at its scene's
@@ -454,7 +466,9 @@ export class App {
       requestId,
       scene: JSON.stringify(sceneJson(next)),
       nozzle: nozzleMount(makeLayout(next), next),
-      wasmUrl: this.wasmUrl(),
+      wasmUrl: this.wasmUrl('rill.wasm'),
+      wasmThreadsUrl: this.wasmUrl('rill-mt.wasm'),
+      threads: engineThreads(next, navigator.hardwareConcurrency),
     });
   }
 
@@ -998,6 +1012,8 @@ export class App {
         law: this.law,
         params: { ...this.params },
         renderFormat: this.renderer?.format.name ?? 'none',
+        threads: this.world?.threads ?? 0,
+        threadNote: this.world?.threadNote ?? null,
       }),
       positions: () => Array.from(this.frame?.positions ?? []),
       velocities: () => Array.from(this.frame?.velocities ?? []),

@@ -4,6 +4,11 @@
 
 export type ContainerKind = 'rect' | 'cylinder' | 'cone' | 'ramp';
 export type SolverKind = 'wcsph' | 'dfsph' | 'pbf';
+/** CPU threads for the engine: 'auto' takes the cores the browser reports
+ * (see `engineThreads`). */
+export type ThreadsKind = 'auto' | (typeof THREAD_COUNTS)[number];
+/** The Threads setting's counts. */
+const THREAD_COUNTS = ['1', '2', '3', '4', '6', '8', '12', '16'] as const;
 export type ViewKind = 'surface' | 'particles';
 export type ColourKind = 'depth' | 'speed';
 /** What a click on the canvas (away from a body) does. */
@@ -33,6 +38,7 @@ export interface Params {
   pourVolume: number;
   maxParticles: number;
   solver: SolverKind;
+  threads: ThreadsKind;
   view: ViewKind;
   colour: ColourKind;
   tool: ToolKind;
@@ -443,6 +449,15 @@ export const PARAMS: ParamSpecs = {
     // (README, Benchmarks: bench/web-pour.csv).
     default: 'pbf',
   },
+  threads: {
+    id: 'threads',
+    kind: 'choice',
+    label: 'Threads',
+    effect: 'rebuild',
+    help: 'CPU threads the engine runs on (auto: the cores the browser reports, at most 8). More than one needs the threaded engine, which needs a cross-origin isolated page; the page says when it runs on one thread instead',
+    options: [{ value: 'auto', label: 'auto (all cores)' }, ...THREAD_COUNTS.map((v) => ({ value: v, label: v }))],
+    default: 'auto',
+  },
   view: {
     id: 'view',
     kind: 'choice',
@@ -578,6 +593,7 @@ export const PARAM_IDS: readonly ParamId[] = [
   'drainWidth',
   'maxParticles',
   'solver',
+  'threads',
   'gravity',
   'zeroG',
   'viscosity',
@@ -620,6 +636,7 @@ export function defaults(): Params {
     pourVolume: PARAMS.pourVolume.default,
     maxParticles: PARAMS.maxParticles.default,
     solver: PARAMS.solver.default,
+    threads: PARAMS.threads.default,
     view: PARAMS.view.default,
     colour: PARAMS.colour.default,
     tool: PARAMS.tool.default,
@@ -629,6 +646,19 @@ export function defaults(): Params {
     bodyMaterial: PARAMS.bodyMaterial.default,
     bodyDensity: PARAMS.bodyDensity.default,
   };
+}
+
+/** Most threads 'auto' takes: past that, the 2D loops at the app's sizes
+ * gain little and the page's own thread (drawing) needs a core. */
+export const AUTO_THREADS_MAX = 8;
+
+/** Threads the engine is asked for: the setting, or for 'auto' the cores
+ * reported (`hardwareConcurrency`, 1 when unknown), at most
+ * AUTO_THREADS_MAX. */
+export function engineThreads(p: Params, hardwareConcurrency: number | undefined): number {
+  if (p.threads !== 'auto') return Number(p.threads);
+  const cores = hardwareConcurrency !== undefined && Number.isFinite(hardwareConcurrency) ? Math.floor(hardwareConcurrency) : 1;
+  return Math.min(AUTO_THREADS_MAX, Math.max(1, cores));
 }
 
 /** Density of the next body dropped, kg/m³. */

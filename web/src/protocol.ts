@@ -102,8 +102,19 @@ export type ToWorker =
    * Reset is a new init). On success the worker answers `ready`, on
    * failure `error` and the previous world keeps running. `wasmUrl` is
    * absolute: the worker's own URL says nothing about where the page's
-   * static files are. */
-  | { type: 'init'; requestId: number; scene: string; nozzle: NozzleMount; wasmUrl: string }
+   * static files are; `wasmThreadsUrl` is the threaded module's, used when
+   * `threads` > 1 and the worker can share memory (else the worker runs on
+   * one thread and its `ready` says why). */
+  | {
+      type: 'init';
+      requestId: number;
+      scene: string;
+      nozzle: NozzleMount;
+      wasmUrl: string;
+      wasmThreadsUrl: string;
+      /** Threads asked for, 1–64. */
+      threads: number;
+    }
   | ({ type: 'setParams' } & LiveSettings)
   | { type: 'play' }
   | { type: 'pause' }
@@ -157,6 +168,10 @@ export type FromWorker =
       restDensity: number;
       pose: PoseMsg;
       domain: Domain;
+      /** Threads the engine runs on. */
+      threads: number;
+      /** Why it runs on fewer threads than asked for, or null. */
+      threadNote: string | null;
     }
   | {
       type: 'frame';
@@ -353,7 +368,15 @@ export function isToWorker(x: unknown): x is ToWorker {
   switch (x.type) {
     case 'init':
       return (
-        isNum(x.requestId) && typeof x.scene === 'string' && isNozzle(x.nozzle) && typeof x.wasmUrl === 'string'
+        isNum(x.requestId) &&
+        typeof x.scene === 'string' &&
+        isNozzle(x.nozzle) &&
+        typeof x.wasmUrl === 'string' &&
+        typeof x.wasmThreadsUrl === 'string' &&
+        isNum(x.threads) &&
+        Number.isInteger(x.threads) &&
+        x.threads >= 1 &&
+        x.threads <= 64
       );
     case 'setParams':
       return (
@@ -419,7 +442,9 @@ export function isFromWorker(x: unknown): x is FromWorker {
         isNum(x.particleVolume) &&
         isNum(x.restDensity) &&
         isPose(x.pose) &&
-        isDomain(x.domain)
+        isDomain(x.domain) &&
+        isNum(x.threads) &&
+        (x.threadNote === null || typeof x.threadNote === 'string')
       );
     case 'frame':
       return (

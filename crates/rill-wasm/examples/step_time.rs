@@ -6,7 +6,9 @@
 //! ```
 //!
 //! Prints one line: `frames,seconds_per_frame_median,particles_end`. One
-//! thread (the `parallel` feature is off here, as in the browser).
+//! thread (the `parallel` feature is off here, as in the single-thread
+//! module); with `--features threads`, rayon on `RAYON_NUM_THREADS` threads,
+//! as the threaded module's pool (`web/scripts/bench-threads.ts`).
 
 use rill_wasm::*;
 use std::time::Instant;

@@ -41,6 +41,8 @@
 //! them exactly as JavaScript does.
 
 pub mod bodies;
+#[cfg(feature = "threads")]
+pub mod threads;
 
 use rill::container::Pose;
 use rill::{measure, DefError, Vec2, World};
@@ -414,6 +416,12 @@ pub extern "C" fn rill_world_new(ptr: *const u8, len: usize) -> WorldId {
         set_error("(scene): is not UTF-8 text");
         return 0;
     };
+    // Natively rayon starts its own pool; in WebAssembly it cannot.
+    #[cfg(all(feature = "threads", target_arch = "wasm32"))]
+    if let Err(e) = threads::ready() {
+        set_error(e);
+        return 0;
+    }
     // The budget before anything of the size of the world is allocated.
     let built = rill_scene::from_json(text).and_then(|def| {
         let capacity = def

@@ -13,13 +13,17 @@ export interface Served {
   close(): Promise<void>;
 }
 
-export async function serveDist(): Promise<Served> {
-  for (const f of ['dist/index.html', 'dist/rill.wasm']) {
+/** `isolated` false serves without vite.config.ts's cross-origin isolation
+ * headers: a host that does not send them, where the app falls back to its
+ * single-thread engine. */
+export async function serveDist({ isolated = true }: { isolated?: boolean } = {}): Promise<Served> {
+  for (const f of ['dist/index.html', 'dist/rill.wasm', 'dist/rill-mt.wasm']) {
     if (!existsSync(join(WEB_ROOT, f))) throw new Error(`${f} is missing: run npm run build first`);
   }
   const server = await preview({
     root: WEB_ROOT,
     logLevel: 'warn',
+    ...(isolated ? {} : { configFile: false as const, base: './' }),
     preview: { port: 0, host: '127.0.0.1', strictPort: false, open: false },
   });
   const url = server.resolvedUrls?.local[0];

@@ -69,7 +69,7 @@ const GROUPS: readonly { title: string; ids: readonly ParamId[] }[] = [
   { title: 'Drain', ids: ['drain', 'drainWidth'] },
   { title: 'Liquid', ids: ['gravity', 'zeroG', 'viscosity', 'pour', 'pourFlow', 'pourVolume'] },
   { title: 'Wind', ids: ['windSpeed', 'windDirection', 'windDrag'] },
-  { title: 'Simulation', ids: ['maxParticles', 'solver'] },
+  { title: 'Simulation', ids: ['maxParticles', 'solver', 'threads'] },
   { title: 'Display', ids: ['view', 'colour'] },
   { title: 'Clicks and bodies', ids: ['tool', 'blast', 'bodyShape', 'bodySize', 'bodyMaterial', 'bodyDensity'] },
 ];

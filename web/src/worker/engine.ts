@@ -7,6 +7,8 @@
 
 import { BODY_FLOATS } from '../protocol';
 import type { PoseMsg } from '../protocol';
+import { isThreaded, sharedMemory, startPool } from './threads';
+import type { PoolWorker, ThreadExports, ThreadStart } from './threads';
 
 /** The module's exports, as crates/rill-wasm/src/lib.rs declares them
  * (pointers are byte offsets into `memory`). */
@@ -201,15 +203,54 @@ export class Engine {
   private readonly x: RillExports;
   /** Set once the module has trapped. */
   private broken: string | null = null;
+  /** The threaded module's pool workers (none for the single-thread one). */
+  private pool: PoolWorker[] = [];
 
-  private constructor(instance: WebAssembly.Instance) {
-    this.x = checkExports(instance.exports);
+  private constructor(exports: WebAssembly.Exports) {
+    this.x = checkExports(exports);
     this.x.rill_init();
   }
 
+  /** The single-thread module (public/rill.wasm). */
   static async instantiate(module: WebAssembly.Module): Promise<Engine> {
+    if (isThreaded(module)) throw new EngineError('this is the threaded module: use Engine.threaded', true);
     const instance = await WebAssembly.instantiate(module, {});
-    return new Engine(instance);
+    return new Engine(instance.exports);
+  }
+
+  /**
+   * The threaded module (public/rill-mt.wasm) over a fresh shared memory,
+   * its loops on a pool of `threads` workers that `spawn` starts (see
+   * threads.ts). Only where the calling thread may wait (a worker, or Node).
+   */
+  static async threaded(
+    module: WebAssembly.Module,
+    threads: number,
+    spawn: (start: ThreadStart) => { worker: PoolWorker; running: Promise<void> },
+  ): Promise<Engine> {
+    if (!isThreaded(module)) throw new EngineError('this is the single-thread module: use Engine.instantiate', true);
+    const memory = sharedMemory();
+    const instance = await WebAssembly.instantiate(module, { env: { memory } });
+    const engine = new Engine({ ...instance.exports, memory });
+    const x = instance.exports as unknown as ThreadExports;
+    try {
+      engine.pool = await startPool(x, module, memory, threads, spawn, () => engine.lastError());
+    } catch (e) {
+      throw new EngineError(e instanceof Error ? e.message : String(e), true);
+    }
+    return engine;
+  }
+
+  /** Threads the engine's loops run on (1 for the single-thread module). */
+  get threads(): number {
+    return Math.max(1, this.pool.length);
+  }
+
+  /** Stops the pool's workers: the engine must not be used again. */
+  dispose(): void {
+    for (const w of this.pool) w.terminate();
+    this.pool = [];
+    this.broken ??= 'the engine was disposed';
   }
 
   static async compile(bytes: BufferSource): Promise<WebAssembly.Module> {
@@ -225,7 +266,9 @@ export class Engine {
     const len = this.x.rill_last_error_len();
     if (len === 0) return 'unknown engine error';
     const ptr = this.x.rill_last_error_ptr() >>> 0;
-    return decoder.decode(new Uint8Array(this.x.memory.buffer, ptr, len));
+    // A copy: browsers' TextDecoder refuses a view of shared memory (the
+    // threaded module's).
+    return decoder.decode(new Uint8Array(this.x.memory.buffer, ptr, len).slice());
   }
 
   /**

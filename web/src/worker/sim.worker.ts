@@ -9,6 +9,8 @@ import { applyPose } from '../geometry/presets';
 import { Engine, EngineError } from './engine';
 import type { World } from './engine';
 import { Pacer, runTick, TICK_MS } from './pacer';
+import { threadSupport } from './threads';
+import type { PoolWorker, ThreadReply, ThreadStart } from './threads';
 
 /** What this file uses of the worker global (the DOM lib types `self` as a
  * Window; the app is compiled with the DOM lib, not WebWorker). */
@@ -22,9 +24,13 @@ const scope = self as unknown as WorkerScope;
 const STATS_MS = 250;
 
 const state = {
-  module: null as Promise<WebAssembly.Module> | null,
-  moduleUrl: '',
+  /** Compiled modules by URL. */
+  modules: new Map<string, Promise<WebAssembly.Module>>(),
   engine: null as Engine | null,
+  /** Which module and pool size `engine` is ('1' or 'mt:N'). */
+  engineKey: '',
+  /** Why the engine runs on fewer threads than asked, or null. */
+  threadNote: null as string | null,
   world: null as World | null,
   /** How the nozzle rides with the container (its rate is the one in force). */
   nozzle: null as NozzleMount | null,
@@ -62,10 +68,12 @@ function report(
 ): void {
   const fatal = e instanceof EngineError && e.fatal;
   if (fatal) {
-    // The instance trapped: drop it whole; the next init or reset makes a
-    // fresh one from the compiled module.
+    // The instance trapped: drop it whole (with its pool); the next init or
+    // reset makes a fresh one from the compiled module.
     state.world = null;
+    state.engine?.dispose();
     state.engine = null;
+    state.engineKey = '';
     stop();
   }
   post({
@@ -78,16 +86,59 @@ function report(
   });
 }
 
-async function engine(wasmUrl: string): Promise<Engine> {
-  if (state.module === null || state.moduleUrl !== wasmUrl) {
-    state.moduleUrl = wasmUrl;
-    state.module = fetch(wasmUrl).then(async (r) => {
-      if (!r.ok) throw new Error(`cannot load ${wasmUrl}: HTTP ${String(r.status)}`);
+function compiled(url: string): Promise<WebAssembly.Module> {
+  let m = state.modules.get(url);
+  if (m === undefined) {
+    m = fetch(url).then(async (r) => {
+      if (!r.ok) throw new Error(`cannot load ${url}: HTTP ${String(r.status)}`);
       return Engine.compile(await r.arrayBuffer());
     });
+    // A failed fetch is tried again at the next init.
+    m.catch(() => state.modules.delete(url));
+    state.modules.set(url, m);
   }
-  state.engine ??= await Engine.instantiate(await state.module);
-  return state.engine;
+  return m;
+}
+
+/** Starts a pool thread: a worker running thread.worker.ts. */
+function spawnThread(start: ThreadStart): { worker: PoolWorker; running: Promise<void> } {
+  const w = new Worker(new URL('./thread.worker.ts', import.meta.url), { type: 'module', name: 'rill-thread' });
+  const running = new Promise<void>((resolve, reject) => {
+    w.onmessage = (e: MessageEvent<ThreadReply>) => {
+      if (e.data.type === 'running') resolve();
+      else reject(new Error(`a pool thread failed: ${e.data.message}`));
+    };
+    w.onerror = (e) => {
+      reject(new Error(`a pool thread failed: ${e.message}`));
+    };
+  });
+  w.postMessage(start);
+  return { worker: w, running };
+}
+
+/** The engine for `threads` threads: the threaded module on a pool where
+ * memory can be shared and more than one thread is asked for, else the
+ * single-thread module, with the reason in `threadNote` when threads were
+ * asked for. An engine of the same kind is reused; otherwise the new one is
+ * returned beside the current one, which the caller disposes once the new
+ * world is made (so a refused scene leaves the running world as it was). */
+async function engineFor(m: Extract<ToWorker, { type: 'init' }>): Promise<{ engine: Engine; note: string | null }> {
+  const support = threadSupport();
+  let note: string | null = null;
+  if (m.threads > 1 && support.ok) {
+    const key = `mt:${String(m.threads)}`;
+    if (state.engine !== null && state.engineKey === key) return { engine: state.engine, note: null };
+    try {
+      const e = await Engine.threaded(await compiled(m.wasmThreadsUrl), m.threads, spawnThread);
+      return { engine: e, note: null };
+    } catch (e) {
+      note = `the threaded engine did not start (${message(e)})`;
+    }
+  } else if (m.threads > 1 && !support.ok) {
+    note = support.why;
+  }
+  if (state.engine !== null && state.engineKey === '1') return { engine: state.engine, note };
+  return { engine: await Engine.instantiate(await compiled(m.wasmUrl)), note };
 }
 
 function poseOf(w: World): PoseMsg {
@@ -349,6 +400,8 @@ function ready(w: World, requestId: number): void {
     restDensity: w.restDensity,
     pose: poseOf(w),
     domain: w.domain(),
+    threads: state.engine?.threads ?? 1,
+    threadNote: state.threadNote,
   });
   state.sentWalls = -1;
   state.sentDomain = '';
@@ -358,9 +411,24 @@ async function handle(m: ToWorker): Promise<void> {
   switch (m.type) {
     case 'init': {
       try {
-        const e = await engine(m.wasmUrl);
-        const w = e.createWorld(m.scene);
-        state.world?.free();
+        const { engine: e, note } = await engineFor(m);
+        let w: World;
+        try {
+          w = e.createWorld(m.scene);
+        } catch (err) {
+          if (e !== state.engine) e.dispose();
+          throw err;
+        }
+        if (e !== state.engine) {
+          // A new engine: the old world lives in the old one's memory.
+          state.world = null;
+          state.engine?.dispose();
+          state.engine = e;
+          state.engineKey = e.threads > 1 ? `mt:${String(e.threads)}` : '1';
+        } else {
+          state.world?.free();
+        }
+        state.threadNote = note;
         state.world = w;
         state.bodies = [];
         state.nozzle = m.nozzle;

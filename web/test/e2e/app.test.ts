@@ -57,7 +57,18 @@ interface Opened {
   errors: string[];
 }
 
-async function open(query: string): Promise<Opened> {
+/** RILL_E2E_THREADS=1 runs the suite on the single-thread engine (test.sh
+ * runs it both ways); unset, the page takes its default ('auto': the
+ * threaded engine on every core). */
+const E2E_THREADS = process.env.RILL_E2E_THREADS;
+
+/** `query` with the suite's thread setting added, unless it sets its own. */
+function withThreads(query: string): string {
+  if (E2E_THREADS === undefined || /[?&]threads=/.test(query)) return query;
+  return `${query}${query.includes('?') ? '&' : '?'}threads=${E2E_THREADS}`;
+}
+
+async function open(query: string, at = served): Promise<Opened> {
   const page = await browser.context.newPage();
   openPages.add(page);
   const errors: string[] = [];
@@ -65,7 +76,7 @@ async function open(query: string): Promise<Opened> {
     if (m.type() === 'error') errors.push(m.text());
   });
   page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(`${served.url}${query}`);
+  await page.goto(`${at.url}${withThreads(query)}`);
   await page.waitForFunction(() => window.rill?.state().ready === true && window.rill.state().frames > 0, null, {
     timeout: 60_000,
   });
@@ -212,12 +223,56 @@ void describe('Liquid Pour Simulator', () => {
     await page.close();
   });
 
+  // Issue 19: the threaded engine where the page is cross-origin isolated
+  // (vite.config.ts's headers), the single-thread one where asked or
+  // where it is not, each saying which.
+  void it('runs the engine on every core, or on the threads set, and says how many', LONG, async () => {
+    const { page, errors } = await open('?threads=auto');
+    const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+    const want = Math.min(8, Math.max(1, cores));
+    const s = await simUntil(page, 0.3);
+    assert.equal(s.threads, want, `auto on ${String(cores)} cores`);
+    assert.equal(s.threadNote, null);
+    assert.ok(s.count > 0, 'nothing poured');
+    assert.equal(await page.locator('#p-threads-note').textContent(), `Engine on ${String(want)} thread${want === 1 ? '' : 's'}`);
+    assert.equal(await page.evaluate(() => crossOriginIsolated), true);
+    // Another count makes a new engine with a pool of that size.
+    await page.locator('#p-threads').selectOption('3');
+    await page.waitForFunction(() => window.rill?.state().threads === 3, null, { timeout: 60_000 });
+    if (!(await state(page)).playing) await page.locator('#play').click();
+    const t0 = (await state(page)).time;
+    const t = await simUntil(page, t0 + 0.2);
+    assert.ok(t.count > 0, 'nothing poured on 3 threads');
+    await page.locator('#p-threads').selectOption('1');
+    await page.waitForFunction(() => window.rill?.state().threads === 1, null, { timeout: 60_000 });
+    assert.equal(await page.locator('#p-threads-note').textContent(), 'Engine on 1 thread');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
+  void it('falls back to one thread, and says why, where the page is not cross-origin isolated', LONG, async () => {
+    const plain = await serveDist({ isolated: false });
+    try {
+      const { page, errors } = await open('?threads=2', plain);
+      assert.equal(await page.evaluate(() => crossOriginIsolated), false);
+      const s = await simUntil(page, 0.3);
+      assert.equal(s.threads, 1);
+      assert.match(s.threadNote ?? '', /cross-origin isolated/);
+      assert.ok(s.count > 0, 'nothing poured on the fallback');
+      assert.match((await page.locator('#p-threads-note').textContent()) ?? '', /^Engine on 1 thread: .*cross-origin isolated/);
+      assert.deepEqual(errors, []);
+      await page.close();
+    } finally {
+      await plain.close();
+    }
+  });
+
   void it('opens paused on a ready scene, and Play (or space) starts the pour', LONG, async () => {
     const page = await browser.context.newPage();
     openPages.add(page);
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(`${served.url}?maxParticles=1000`);
+    await page.goto(`${served.url}${withThreads('?maxParticles=1000')}`);
     await page.waitForFunction(() => window.rill?.state().ready === true && window.rill.state().frames > 0, null, {
       timeout: 60_000,
     });
@@ -921,9 +976,11 @@ void describe('Liquid Pour Simulator', () => {
     assert.equal(await page.locator('#p-solver').inputValue(), 'dfsph');
     assert.equal(await page.locator('#p-drain').isChecked(), false);
     assert.equal(await page.locator('#p-zeroG').isChecked(), false);
-    // The URL: what differs from the defaults, and nothing of the old settings.
+    // The URL: what differs from the defaults, and nothing of the old settings
+    // (the suite's own thread setting, which the example keeps, aside).
     const q = new URL(page.url()).searchParams;
-    assert.deepEqual([...q.keys()].sort(), ['maxParticles', 'pourFlow', 'pourVolume', 'solver']);
+    const keys = [...q.keys()].filter((k) => E2E_THREADS === undefined || k !== 'threads');
+    assert.deepEqual(keys.sort(), ['maxParticles', 'pourFlow', 'pourVolume', 'solver']);
     assert.deepEqual(
       [q.get('maxParticles'), q.get('pourFlow'), q.get('pourVolume'), q.get('solver')],
       ['25000', '0.144', '2.00', 'dfsph'],

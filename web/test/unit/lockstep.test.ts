@@ -4,13 +4,17 @@
 // viscosity changed) runs through public/rill.wasm here and through the
 // same exports natively (crates/rill-wasm/examples/lockstep.rs, built with
 // the workspace's features: rayon on every core), and the state hashes
-// after the listed frames must agree.
+// after the listed frames must agree. The threaded module
+// (public/rill-mt.wasm) runs the same script on pools of 1, 2 and 3 threads
+// (worker_threads here, as Web Workers in the browser) and must agree too:
+// its loops cut their work into the same fixed chunks for any thread count.
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { Engine } from '../../src/worker/engine';
 import type { World } from '../../src/worker/engine';
+import { nodeSpawn } from '../../scripts/lib/node-pool';
 
 const ROOT = join(import.meta.dirname, '..', '..', '..');
 const SCRIPT = join(ROOT, 'crates/rill-wasm/tests/lockstep.json');
@@ -23,12 +27,19 @@ interface Case {
 }
 const script = JSON.parse(readFileSync(SCRIPT, 'utf8')) as { dt: number; cases: Case[] };
 
-let engine: Engine;
+/** The builds compared with native: the single-thread module, and the
+ * threaded one on 1, 2 and 3 threads. */
+const THREADS = [1, 2, 3];
+const engines = new Map<string, Engine>();
 let native: Record<string, Record<string, string>>;
 
 beforeAll(async () => {
-  const bytes = readFileSync(join(import.meta.dirname, '../../public/rill.wasm'));
-  engine = await Engine.instantiate(await Engine.compile(bytes));
+  const publicDir = join(import.meta.dirname, '../../public');
+  engines.set('rill.wasm', await Engine.instantiate(await Engine.compile(readFileSync(join(publicDir, 'rill.wasm')))));
+  // Required: `npm run wasm` builds it (RILL_WASM_THREADS=0 is for a
+  // machine without the nightly, not for the tests).
+  const threaded = await Engine.compile(readFileSync(join(publicDir, 'rill-mt.wasm')));
+  for (const n of THREADS) engines.set(`rill-mt.wasm on ${String(n)} threads`, await Engine.threaded(threaded, n, nodeSpawn));
   // `./test.sh` has built the workspace's examples already (cargo test
   // builds them): this is then a check that they are fresh.
   execFileSync('cargo', ['build', '--release', '--workspace', '--examples', '--quiet'], {
@@ -38,6 +49,10 @@ beforeAll(async () => {
   const out = execFileSync(join(ROOT, 'target/release/examples/lockstep'), [SCRIPT], { cwd: ROOT, encoding: 'utf8' });
   native = JSON.parse(out) as typeof native;
 }, 600_000);
+
+afterAll(() => {
+  for (const e of engines.values()) e.dispose();
+});
 
 const num = (v: unknown, k: number): number => (Array.isArray(v) ? Number(v[k] ?? 0) : 0);
 
@@ -85,8 +100,15 @@ describe('native and WebAssembly in lockstep', () => {
     expect(script.cases.length).toBeGreaterThanOrEqual(3);
     for (const c of script.cases) expect(Object.keys(native[c.name] ?? {}).sort()).toEqual(c.hashes.map(String).sort());
   });
-  for (const c of script.cases) {
-    it(c.name, () => {
+  it('the threaded engines run on the threads asked for', () => {
+    expect([...engines.values()].map((e) => e.threads)).toEqual([1, ...THREADS]);
+  });
+  for (const [build, c] of ['rill.wasm', ...THREADS.map((n) => `rill-mt.wasm on ${String(n)} threads`)].flatMap((b) =>
+    script.cases.map((c) => [b, c] as const),
+  )) {
+    it(`${c.name} (${build})`, () => {
+      const engine = engines.get(build);
+      if (engine === undefined) throw new Error(`no engine ${build}`);
       const w = engine.createWorld(JSON.stringify(c.scene));
       const got: Record<string, string> = {};
       const last = Math.max(...c.hashes);

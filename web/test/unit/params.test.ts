@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
+  AUTO_THREADS_MAX,
+  engineThreads,
   applies,
   capacity,
   changed,
@@ -164,5 +166,20 @@ describe('sliders', () => {
         prev = v;
       }
     }
+  });
+});
+
+describe('engine threads', () => {
+  it('takes the setting, or for auto the cores reported, 1 to AUTO_THREADS_MAX', () => {
+    const p = defaults();
+    expect(p.threads).toBe('auto');
+    expect(engineThreads(p, 2)).toBe(2);
+    expect(engineThreads(p, 1)).toBe(1);
+    expect(engineThreads(p, 64)).toBe(AUTO_THREADS_MAX);
+    expect(engineThreads(p, undefined)).toBe(1);
+    expect(engineThreads(p, Number.NaN)).toBe(1);
+    expect(engineThreads(p, 0)).toBe(1);
+    expect(engineThreads({ ...p, threads: '12' }, 2)).toBe(12);
+    expect(engineThreads({ ...p, threads: '1' }, 16)).toBe(1);
   });
 });

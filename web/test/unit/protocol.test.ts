@@ -13,7 +13,8 @@ const nozzle = { x: 0, top: 0.2, depth: 0.04, width: 0.066, speed: 1.1, rate: 10
 
 describe('messages to the worker', () => {
   const good: ToWorker[] = [
-    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'http://x/rill.wasm' },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'http://x/rill.wasm', wasmThreadsUrl: 'http://x/rill-mt.wasm', threads: 1 },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'http://x/rill.wasm', wasmThreadsUrl: 'http://x/rill-mt.wasm', threads: 16 },
     { type: 'setParams', gravity: 3 },
     { type: 'setParams' },
     { type: 'setParams', tilt: 30, size: 1.5, capacity: 2250 },
@@ -44,6 +45,10 @@ describe('messages to the worker', () => {
     { type: 'init', requestId: 1, scene: 5, nozzle, wasmUrl: '' },
     { type: 'init', requestId: 1, scene: '{}', wasmUrl: '' },
     { type: 'init', requestId: 1, scene: '{}', nozzle: { ...nozzle, depth: Number.NaN }, wasmUrl: '' },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', threads: 2 },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 0 },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 2.5 },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 65 },
     { type: 'setParams', gravity: 'high' },
     { type: 'setParams', viscosity: Number.NaN },
     { type: 'setParams', tilt: Number.POSITIVE_INFINITY },
@@ -174,9 +179,14 @@ describe('messages from the worker', () => {
       restDensity: 1000,
       pose,
       domain: [-0.3, -0.1, 0.3, 0.5],
+      threads: 2,
+      threadNote: null,
     };
     expect(isFromWorker(r)).toBe(true);
+    expect(isFromWorker({ ...r, threadNote: 'no shared memory' })).toBe(true);
     expect(isFromWorker({ ...r, walls: [] })).toBe(false);
     expect(isFromWorker({ ...r, domain: null })).toBe(false);
+    expect(isFromWorker({ ...r, threads: undefined })).toBe(false);
+    expect(isFromWorker({ ...r, threadNote: 3 })).toBe(false);
   });
 });
