@@ -132,12 +132,13 @@ async function timeChromium(json: string, nozzle: NozzleMount, threads: number):
             w.terminate();
             reject(new Error(m.message));
           } else if (m.type === 'ready') {
+            // The init's own stats, right after, asks for the first step.
             got = m.threads ?? 0;
-            w.postMessage({ type: 'step' });
           } else if (m.type === 'frame' && k > 0) {
             count = m.count ?? 0;
           } else if (m.type === 'stats' && got > 0) {
-            if (k > 0 && k > a.warm) times.push(m.stepMs ?? Number.NaN);
+            // Stats k (k ≥ 1) follows step k: one step in flight at a time.
+            if (k > a.warm) times.push(m.stepMs ?? Number.NaN);
             if (k++ < a.warm + a.frames) w.postMessage({ type: 'step' });
             else {
               w.terminate();

@@ -136,8 +136,6 @@ function nozzleMount(l: Layout, p: Params): NozzleMount {
   };
 }
 
-/** The line under the pour rate: the particle rate it takes at the
- * resolution set, and where the seed's 5–500 particles/s lie in litres. */
 /** The line under the Threads control: what the engine runs on, and why
  * on one thread where more were asked for. */
 export function threadNote(w: { threads: number; threadNote: string | null } | null): string {
@@ -146,6 +144,8 @@ export function threadNote(w: { threads: number; threadNote: string | null } | n
   return w.threadNote === null ? on : `${on}: ${w.threadNote}`;
 }
 
+/** The line under the pour rate: the particle rate it takes at the
+ * resolution set, and where the seed's 5–500 particles/s lie in litres. */
 export function pourNote(p: Params): string {
   const rate = particleRate({ ...p, pour: true });
   const perParticle = p.pourFlow / rate;

@@ -4,6 +4,7 @@
 // below, since a structured-clone message is untyped at run time.
 
 import type { MaterialKind } from './params';
+import { MAX_THREADS } from './worker/threads';
 
 /** f32 per body in a frame's `bodies` (crates/rill-wasm/src/bodies.rs,
  * BODY_FLOATS): centre of mass x, y (m), angle (rad), velocity x, y (m/s),
@@ -112,7 +113,7 @@ export type ToWorker =
       nozzle: NozzleMount;
       wasmUrl: string;
       wasmThreadsUrl: string;
-      /** Threads asked for, 1–64. */
+      /** Threads asked for, 1 to MAX_THREADS. */
       threads: number;
     }
   | ({ type: 'setParams' } & LiveSettings)
@@ -376,7 +377,7 @@ export function isToWorker(x: unknown): x is ToWorker {
         isNum(x.threads) &&
         Number.isInteger(x.threads) &&
         x.threads >= 1 &&
-        x.threads <= 64
+        x.threads <= MAX_THREADS
       );
     case 'setParams':
       return (

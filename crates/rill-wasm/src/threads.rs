@@ -17,7 +17,7 @@
 //!
 //! The loops cut their work into the same fixed chunks for any thread count
 //! (`rill::par`), so a world's state is bit-identical to the single-threaded
-//! module's and to the native build's (`web/test/unit/threads.test.ts`).
+//! module's and to the native build's (`web/test/unit/lockstep.test.ts`).
 //!
 //! The thread that calls into the module (the app's simulation worker) waits
 //! for the pool with `memory.atomic.wait32`, which browsers allow in workers
@@ -40,6 +40,8 @@ pub const STACK_BYTES: usize = 1 << 20;
 static QUEUE: Mutex<VecDeque<rayon::ThreadBuilder>> = Mutex::new(VecDeque::new());
 /// Signalled when a builder is queued.
 static QUEUED: Condvar = Condvar::new();
+/// Threads of the built pool (0: not built).
+static BUILT: AtomicU32 = AtomicU32::new(0);
 
 /// Builds the pool with `n` threads (1 to [`MAX_THREADS`]). Its `n` workers
 /// must already wait in [`rill_thread_enter`]: rayon returns only once every
@@ -132,15 +134,6 @@ pub extern "C" fn rill_thread_alloc(tls_size: usize, tls_align: usize) -> usize 
     }
     o as usize
 }
-
-/// Threads of the pool, or 0 before [`rill_threads_start`] has built it.
-#[no_mangle]
-pub extern "C" fn rill_threads() -> u32 {
-    BUILT.load(Ordering::Relaxed)
-}
-
-/// Threads of the built pool (0: not built).
-static BUILT: AtomicU32 = AtomicU32::new(0);
 
 /// Whether the pool is built: the threaded module refuses worlds before
 /// that, since rayon would otherwise try to start a pool of its own with

@@ -1,9 +1,9 @@
 // Starts pool threads of the threaded engine module in Node (worker_threads
 // running thread-node.ts through tsx): the `spawn` of Engine.threaded.
 import { Worker } from 'node:worker_threads';
-import type { PoolWorker, ThreadReply, ThreadStart } from '../../src/worker/threads';
+import type { SpawnThread, ThreadReply } from '../../src/worker/threads';
 
-export function nodeSpawn(start: ThreadStart): { worker: PoolWorker; running: Promise<void> } {
+export const nodeSpawn: SpawnThread = (start) => {
   // The worker loads thread-node.ts through tsx's loader, registered in
   // the worker itself (workers do not inherit the parent's loaders).
   const entry = JSON.stringify(new URL('./thread-node.ts', import.meta.url).href);

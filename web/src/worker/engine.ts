@@ -8,7 +8,7 @@
 import { BODY_FLOATS } from '../protocol';
 import type { PoseMsg } from '../protocol';
 import { isThreaded, sharedMemory, startPool } from './threads';
-import type { PoolWorker, ThreadExports, ThreadStart } from './threads';
+import type { PoolWorker, SpawnThread, ThreadExports } from './threads';
 
 /** The module's exports, as crates/rill-wasm/src/lib.rs declares them
  * (pointers are byte offsets into `memory`). */
@@ -226,7 +226,7 @@ export class Engine {
   static async threaded(
     module: WebAssembly.Module,
     threads: number,
-    spawn: (start: ThreadStart) => { worker: PoolWorker; running: Promise<void> },
+    spawn: SpawnThread,
   ): Promise<Engine> {
     if (!isThreaded(module)) throw new EngineError('this is the single-thread module: use Engine.instantiate', true);
     const memory = sharedMemory();

@@ -10,7 +10,7 @@ import { Engine, EngineError } from './engine';
 import type { World } from './engine';
 import { Pacer, runTick, TICK_MS } from './pacer';
 import { threadSupport } from './threads';
-import type { PoolWorker, ThreadReply, ThreadStart } from './threads';
+import type { SpawnThread, ThreadReply } from './threads';
 
 /** What this file uses of the worker global (the DOM lib types `self` as a
  * Window; the app is compiled with the DOM lib, not WebWorker). */
@@ -26,9 +26,9 @@ const STATS_MS = 250;
 const state = {
   /** Compiled modules by URL. */
   modules: new Map<string, Promise<WebAssembly.Module>>(),
+  /** The single-thread module's (`threads` 1) or the threaded one's on a
+   * pool of `threads` > 1. */
   engine: null as Engine | null,
-  /** Which module and pool size `engine` is ('1' or 'mt:N'). */
-  engineKey: '',
   /** Why the engine runs on fewer threads than asked, or null. */
   threadNote: null as string | null,
   world: null as World | null,
@@ -73,7 +73,6 @@ function report(
     state.world = null;
     state.engine?.dispose();
     state.engine = null;
-    state.engineKey = '';
     stop();
   }
   post({
@@ -101,7 +100,7 @@ function compiled(url: string): Promise<WebAssembly.Module> {
 }
 
 /** Starts a pool thread: a worker running thread.worker.ts. */
-function spawnThread(start: ThreadStart): { worker: PoolWorker; running: Promise<void> } {
+const spawnThread: SpawnThread = (start) => {
   const w = new Worker(new URL('./thread.worker.ts', import.meta.url), { type: 'module', name: 'rill-thread' });
   const running = new Promise<void>((resolve, reject) => {
     w.onmessage = (e: MessageEvent<ThreadReply>) => {
@@ -114,7 +113,7 @@ function spawnThread(start: ThreadStart): { worker: PoolWorker; running: Promise
   });
   w.postMessage(start);
   return { worker: w, running };
-}
+};
 
 /** The engine for `threads` threads: the threaded module on a pool where
  * memory can be shared and more than one thread is asked for, else the
@@ -126,8 +125,7 @@ async function engineFor(m: Extract<ToWorker, { type: 'init' }>): Promise<{ engi
   const support = threadSupport();
   let note: string | null = null;
   if (m.threads > 1 && support.ok) {
-    const key = `mt:${String(m.threads)}`;
-    if (state.engine !== null && state.engineKey === key) return { engine: state.engine, note: null };
+    if (state.engine?.threads === m.threads) return { engine: state.engine, note: null };
     try {
       const e = await Engine.threaded(await compiled(m.wasmThreadsUrl), m.threads, spawnThread);
       return { engine: e, note: null };
@@ -137,7 +135,7 @@ async function engineFor(m: Extract<ToWorker, { type: 'init' }>): Promise<{ engi
   } else if (m.threads > 1 && !support.ok) {
     note = support.why;
   }
-  if (state.engine !== null && state.engineKey === '1') return { engine: state.engine, note };
+  if (state.engine?.threads === 1) return { engine: state.engine, note };
   return { engine: await Engine.instantiate(await compiled(m.wasmUrl)), note };
 }
 
@@ -424,7 +422,6 @@ async function handle(m: ToWorker): Promise<void> {
           state.world = null;
           state.engine?.dispose();
           state.engine = e;
-          state.engineKey = e.threads > 1 ? `mt:${String(e.threads)}` : '1';
         } else {
           state.world?.free();
         }

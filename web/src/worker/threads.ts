@@ -9,9 +9,10 @@
 // `__stack_pointer` and `__wasm_init_tls` to them, and enters the pool
 // (`rill_thread_enter`: it waits for its rayon thread, then runs it, never
 // to return). Once all n wait, the driving thread builds the rayon pool
-// (`rill_threads_start`), which hands each waiting worker its thread. Works in the app's simulation
-// worker and in Node (worker_threads), never on a page's main thread: the
-// driving thread waits for the pool with `memory.atomic.wait32`.
+// (`rill_threads_start`), which hands each waiting worker its thread.
+// Works in the app's simulation worker and in Node (worker_threads), never
+// on a page's main thread: the driving thread waits for the pool with
+// `memory.atomic.wait32`.
 
 /** The module's memory: 32 MiB to start (the linker's `--initial-memory`),
  * up to 4 GiB (`--max-memory`), in 64 KiB pages. */
@@ -43,7 +44,6 @@ export interface ThreadExports {
   rill_threads_start(n: number): number;
   rill_thread_alloc(tlsSize: number, tlsAlign: number): number;
   rill_thread_enter(): void;
-  rill_threads(): number;
 }
 
 /** Is this module the threaded build (it imports its memory)? */
@@ -93,19 +93,23 @@ export interface PoolWorker {
   terminate(): void;
 }
 
+/** Starts a pool thread's worker with its ThreadStart; `running` resolves
+ * when the worker says it is about to wait for its thread (or rejects with
+ * its reason). */
+export type SpawnThread = (start: ThreadStart) => { worker: PoolWorker; running: Promise<void> };
+
 /**
- * Builds the module's pool of `n` threads: `spawn` starts a worker with its
- * ThreadStart and resolves when the worker says it is about to wait for its
- * thread (or rejects with its reason). Resolves with the workers once every thread runs; the
- * driving thread must not call into the engine before that. On failure
- * the workers started so far are terminated.
+ * Builds the module's pool of `n` threads, each started by `spawn`.
+ * Resolves with the workers once every thread runs; the driving thread must
+ * not call into the engine before that. On failure the workers started so
+ * far are terminated.
  */
 export async function startPool(
   x: ThreadExports,
   module: WebAssembly.Module,
   memory: WebAssembly.Memory,
   n: number,
-  spawn: (start: ThreadStart) => { worker: PoolWorker; running: Promise<void> },
+  spawn: SpawnThread,
   lastError: () => string,
 ): Promise<PoolWorker[]> {
   if (!Number.isInteger(n) || n < 1 || n > MAX_THREADS) {
