@@ -40,8 +40,16 @@
 //!    liquid cell beside them left out), and the pressure
 //!    at each particle, interpolated from the cell centres, for the
 //!    readout.
+//!
+//! Every pass but the conjugate gradients runs on all threads (`par`), in
+//! bands of rows: the particles are binned by cell first (a stable counting
+//! sort), so a band finds the particles that reach its rows as one run, and
+//! each band writes only its own rows. A node's sum over particles adds
+//! them in bin order whatever the bands, so the result is the same for any
+//! number of threads.
 
 use crate::math::{Real, Vec2};
+use crate::par;
 
 /// Cell side of the projection's grid, in particle spacings: about four
 /// particles per cell.
@@ -140,14 +148,19 @@ impl Lattice {
             .then(|| j as usize * self.w + i as usize)
     }
     /// Adds `val` with bilinear weights at lattice coordinates (gx, gy)
-    /// into `a`, and the weights into `w`.
-    fn splat(&self, w: &mut [f64], a: &mut [f64], gx: Real, gy: Real, val: Real) {
+    /// into `a`, and the weights into `w`, where `a` and `w` are the rows
+    /// from `first` on (a band, see [`row_bands`]): nodes in other rows are
+    /// left out.
+    fn splat(&self, w: &mut [f64], a: &mut [f64], first: usize, gx: Real, gy: Real, val: Real) {
         let (fx, fy) = (floor(gx), floor(gy));
         let (i, j) = (fx as isize, fy as isize);
+        let start = first * self.w;
         for (di, dj, wt) in bilinear((gx - fx) as f64, (gy - fy) as f64) {
             if let Some(k) = self.at(i + di, j + dj) {
-                w[k] += wt;
-                a[k] += wt * val as f64;
+                if let Some(k) = k.checked_sub(start).filter(|&k| k < a.len()) {
+                    w[k] += wt;
+                    a[k] += wt * val as f64;
+                }
             }
         }
     }
@@ -173,6 +186,114 @@ impl Lattice {
     }
 }
 
+/// Bands of rows per thread in the banded passes (see [`row_bands`]):
+/// enough for the threads to even out uneven bands.
+const BANDS_PER_THREAD: usize = 4;
+
+/// Particles per task of the bounding box.
+const BOX_CHUNK: usize = 4096;
+
+/// `a`, a lattice `w` nodes wide, cut into bands of `rows` rows, each with
+/// its first row: the pieces of work of the banded passes. Each band
+/// writes only its own rows, and every node gets its terms in the order of
+/// [`Bins`] whatever the bands, so the result does not depend on the
+/// number of threads.
+fn row_bands<T>(a: &mut [T], w: usize, rows: usize) -> impl Iterator<Item = (usize, &mut [T])> {
+    a.chunks_mut((w * rows).max(1))
+        .enumerate()
+        .map(move |(k, band)| (k * rows, band))
+}
+
+/// `a` at length `len`, its contents left as they are: for arrays that the
+/// banded passes fill, each band its own rows, so that the filling runs on
+/// every thread rather than before the bands on one.
+fn sized<T: Clone + Default>(a: &mut Vec<T>, len: usize) {
+    a.resize(len, T::default());
+}
+
+/// Points binned by the projection's cells, over the grid and one cell
+/// around it (a counting sort, stable: each cell's points in index order),
+/// so that a band of rows finds the points that reach it as one run.
+#[derive(Default)]
+struct Bins {
+    /// Bins per row (the grid's columns and one each side).
+    w: usize,
+    /// Each point's bin (`u32::MAX`: off the binned cells, or NaN).
+    bin: Vec<u32>,
+    /// Offsets into `order` of each bin's points (one more at the end),
+    /// and the next free slot of each bin while filling.
+    start: Vec<u32>,
+    next: Vec<u32>,
+    /// The points' indices, bin by bin.
+    order: Vec<u32>,
+}
+
+impl Bins {
+    /// Bins the points `pts`, at `local` in cell units, on `nx` × `ny`
+    /// cells and one around them.
+    fn fill(
+        &mut self,
+        pts: &[Vec2],
+        nx: usize,
+        ny: usize,
+        local: impl Fn(Vec2) -> (Real, Real) + Sync,
+    ) {
+        let (w, h) = (nx + 2, ny + 2);
+        self.w = w;
+        self.bin.clear();
+        self.bin.resize(pts.len(), u32::MAX);
+        par::map(&mut self.bin, |k| {
+            let (gx, gy) = local(pts[k]);
+            if !(gx.is_finite() && gy.is_finite()) {
+                return u32::MAX;
+            }
+            let (i, j) = (floor(gx) as i64 + 1, floor(gy) as i64 + 1);
+            if i >= 0 && j >= 0 && (i as usize) < w && (j as usize) < h {
+                (j as usize * w + i as usize) as u32
+            } else {
+                u32::MAX
+            }
+        });
+        self.start.clear();
+        self.start.resize(w * h + 1, 0);
+        for &b in &self.bin {
+            if b != u32::MAX {
+                self.start[b as usize + 1] += 1;
+            }
+        }
+        for k in 1..self.start.len() {
+            self.start[k] += self.start[k - 1];
+        }
+        self.next.clear();
+        self.next.extend_from_slice(&self.start[..w * h]);
+        self.order.clear();
+        self.order.resize(self.start[w * h] as usize, 0);
+        for (k, &b) in self.bin.iter().enumerate() {
+            if b != u32::MAX {
+                let slot = &mut self.next[b as usize];
+                self.order[*slot as usize] = k as u32;
+                *slot += 1;
+            }
+        }
+    }
+
+    /// The points in the grid's cell rows `j0..j1` (−1 to ny, clamped), in
+    /// bin order.
+    fn rows(&self, j0: isize, j1: isize) -> &[u32] {
+        let rows = self.start.len().saturating_sub(1) / self.w.max(1);
+        let at =
+            |j: isize| self.start[((j + 1).clamp(0, rows as isize) as usize) * self.w] as usize;
+        &self.order[at(j0)..at(j1).max(at(j0))]
+    }
+
+    fn bytes(&self) -> usize {
+        4 * (self.bin.capacity()
+            + self.start.capacity()
+            + self.next.capacity()
+            + self.order.capacity())
+    }
+}
+
 /// The projection's grid and scratch, kept between substeps.
 #[derive(Default)]
 pub struct CoarseProjection {
@@ -186,6 +307,12 @@ pub struct CoarseProjection {
     /// nx·(ny+1) horizontal ones.
     u: [Vec<f64>; 4],
     v: [Vec<f64>; 4],
+    /// The liquid particles and the wall and body particles, binned by
+    /// cell for the banded passes.
+    liquid_bins: Bins,
+    wall_bins: Bins,
+    /// Each chunk's part of the liquid's box (see `project`).
+    boxes: Vec<((i64, i64), (i64, i64))>,
     /// Cells with a wall or body particle in them.
     walled: Vec<bool>,
     /// Liquid cells whose eight neighbours are liquid cells without a wall
@@ -276,15 +403,26 @@ impl CoarseProjection {
         pressure.resize(x.len(), 0.0);
         let inv = 1.0 / cell;
         let origin = domain.0;
-        // The liquid's box, in the domain's cell lattice, two cells wider.
-        let (mut lo, mut hi) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
-        for p in x {
-            let (gx, gy) = (floor((p.x - origin.x) * inv), floor((p.y - origin.y) * inv));
-            if gx.is_finite() && gy.is_finite() {
-                lo = (lo.0.min(gx as i64), lo.1.min(gy as i64));
-                hi = (hi.0.max(gx as i64), hi.1.max(gy as i64));
+        // The liquid's box, in the domain's cell lattice, two cells wider
+        // (in chunks, then their union: integers, so in any order).
+        let empty = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
+        self.boxes.clear();
+        self.boxes.resize(x.len().div_ceil(BOX_CHUNK), empty);
+        par::for_each_item(&mut self.boxes, |k, (lo, hi)| {
+            for p in &x[k * BOX_CHUNK..((k + 1) * BOX_CHUNK).min(x.len())] {
+                let (gx, gy) = (floor((p.x - origin.x) * inv), floor((p.y - origin.y) * inv));
+                if gx.is_finite() && gy.is_finite() {
+                    *lo = (lo.0.min(gx as i64), lo.1.min(gy as i64));
+                    *hi = (hi.0.max(gx as i64), hi.1.max(gy as i64));
+                }
             }
-        }
+        });
+        let (lo, hi) = self.boxes.iter().fold(empty, |(lo, hi), &(l, h)| {
+            (
+                (lo.0.min(l.0), lo.1.min(l.1)),
+                (hi.0.max(h.0), hi.1.max(h.1)),
+            )
+        });
         if lo.0 > hi.0 || dt <= 0.0 {
             return 0;
         }
@@ -306,76 +444,118 @@ impl CoarseProjection {
                 None
             }
         };
-        self.kind.clear();
-        self.kind.resize(nx * ny, AIR);
+        // The passes over particles run in bands of rows, each over the
+        // particles binned in and beside its rows (see [`row_bands`]).
+        self.liquid_bins.fill(x, nx, ny, local);
+        self.wall_bins.fill(bx, nx, ny, local);
+        let (liquid_bins, wall_bins) = (&self.liquid_bins, &self.wall_bins);
+        // One band on one thread (the bands' overlap is then work for
+        // nothing); several per thread otherwise.
+        let band_count = match par::threads() {
+            1 => 1,
+            t => BANDS_PER_THREAD * t,
+        };
+        let rows = ny.div_ceil(band_count).max(1);
         // Each liquid cell's particle extent, in cell units from the cell's
         // centre: (−min x, max x, −min y, max y), for the free surface.
-        self.extent.clear();
-        self.extent.resize(nx * ny, [Real::NEG_INFINITY; 4]);
-        self.density.clear();
-        self.density.resize(nx * ny, (0.0, 0));
-        for (i, &p) in x.iter().enumerate() {
-            let (gx, gy) = local(p);
-            if let Some((c, ci, cj)) = cell_at((gx, gy)) {
-                // A particle without a density marks its cell all the same.
-                if let Some(&r) = rho.get(i) {
-                    self.density[c].0 += r as f64;
-                    self.density[c].1 += 1;
+        sized(&mut self.kind, nx * ny);
+        sized(&mut self.extent, nx * ny);
+        sized(&mut self.density, nx * ny);
+        sized(&mut self.walled, nx * ny);
+        let mut bands: Vec<_> = row_bands(&mut self.kind, nx, rows)
+            .zip(row_bands(&mut self.extent, nx, rows))
+            .zip(row_bands(&mut self.density, nx, rows))
+            .zip(row_bands(&mut self.walled, nx, rows))
+            .collect();
+        par::for_each_item(
+            &mut bands,
+            |_, ((((j0, kind), (_, extent)), (_, density)), (_, walled))| {
+                let (j1, first) = (*j0 + kind.len() / nx, *j0 * nx);
+                kind.fill(AIR);
+                extent.fill([Real::NEG_INFINITY; 4]);
+                density.fill((0.0, 0));
+                walled.fill(false);
+                for &i in liquid_bins.rows(*j0 as isize, j1 as isize) {
+                    let (gx, gy) = local(x[i as usize]);
+                    if let Some((c, ci, cj)) = cell_at((gx, gy)) {
+                        let c = c - first;
+                        // A particle without a density marks its cell all the same.
+                        if let Some(&r) = rho.get(i as usize) {
+                            density[c].0 += r as f64;
+                            density[c].1 += 1;
+                        }
+                        kind[c] = LIQUID;
+                        let (ox, oy) = (gx - (ci as Real + 0.5), gy - (cj as Real + 0.5));
+                        let e = &mut extent[c];
+                        *e = [e[0].max(-ox), e[1].max(ox), e[2].max(-oy), e[3].max(oy)];
+                    }
                 }
-                self.kind[c] = LIQUID;
-                let (ox, oy) = (gx - (ci as Real + 0.5), gy - (cj as Real + 0.5));
-                let e = &mut self.extent[c];
-                *e = [e[0].max(-ox), e[1].max(ox), e[2].max(-oy), e[3].max(oy)];
-            }
-        }
-        self.walled.clear();
-        self.walled.resize(nx * ny, false);
-        for &p in bx {
-            if let Some((c, _, _)) = cell_at(local(p)) {
-                self.walled[c] = true;
-                if self.kind[c] == AIR {
-                    self.kind[c] = SOLID;
+                for &i in wall_bins.rows(*j0 as isize, j1 as isize) {
+                    if let Some((c, _, _)) = cell_at(local(bx[i as usize])) {
+                        walled[c - first] = true;
+                        if kind[c - first] == AIR {
+                            kind[c - first] = SOLID;
+                        }
+                    }
                 }
-            }
-        }
+            },
+        );
         let (uf, vf) = (Lattice { w: nx + 1, h: ny }, Lattice { w: nx, h: ny + 1 });
         for a in &mut self.u {
-            a.clear();
-            a.resize(uf.w * uf.h, 0.0);
+            sized(a, uf.w * uf.h);
         }
         for a in &mut self.v {
-            a.clear();
-            a.resize(vf.w * vf.h, 0.0);
+            sized(a, vf.w * vf.h);
         }
-        // u faces sit at (i, j + ½) in cell units, v faces at (i + ½, j).
+        // u faces sit at (i, j + ½) in cell units, v faces at (i + ½, j);
+        // a face row j gets the particles of cell rows j − 1 to j + 1.
         let [u, uw, su, suw] = &mut self.u;
         let [vv, vw, sv, svw] = &mut self.v;
-        for (&p, &vel) in x.iter().zip(v.iter()) {
-            let (gx, gy) = local(p);
-            if gx.is_finite() && gy.is_finite() {
-                uf.splat(uw, u, gx, gy - 0.5, vel.x);
-                vf.splat(vw, vv, gx - 0.5, gy, vel.y);
+        let vel = &*v;
+        // Each lattice with its weights, whether it is the walls' and
+        // whether it is the u faces'.
+        let mut bands: Vec<_> = [
+            (&mut *u, &mut *uw, &uf, false, true),
+            (&mut *vv, &mut *vw, &vf, false, false),
+            (&mut *su, &mut *suw, &uf, true, true),
+            (&mut *sv, &mut *svw, &vf, true, false),
+        ]
+        .into_iter()
+        .flat_map(|(a, w, lattice, wall, is_u)| {
+            row_bands(a, lattice.w, rows)
+                .zip(row_bands(w, lattice.w, rows))
+                .map(move |((j0, a), (_, w))| (j0, a, w, lattice, wall, is_u))
+        })
+        .collect();
+        par::for_each_item(&mut bands, |_, (j0, a, w, lattice, wall, is_u)| {
+            let j0 = *j0;
+            let j1 = j0 + a.len() / lattice.w;
+            a.fill(0.0);
+            w.fill(0.0);
+            let (bins, pts, vels) = if *wall {
+                (wall_bins, bx, bv)
+            } else {
+                (liquid_bins, x, vel)
+            };
+            for &i in bins.rows(j0 as isize - 1, j1 as isize + 1) {
+                let (gx, gy) = local(pts[i as usize]);
+                if !(gx.is_finite() && gy.is_finite()) || (*wall && !(gx > -1.0 && gy > -1.0)) {
+                    continue;
+                }
+                let q = vels[i as usize];
+                if *is_u {
+                    lattice.splat(w, a, j0, gx, gy - 0.5, q.x);
+                } else {
+                    lattice.splat(w, a, j0, gx - 0.5, gy, q.y);
+                }
             }
-        }
-        for (&p, &vel) in bx.iter().zip(bv) {
-            let (gx, gy) = local(p);
-            if gx.is_finite() && gy.is_finite() && gx > -1.0 && gy > -1.0 {
-                uf.splat(suw, su, gx, gy - 0.5, vel.x);
-                vf.splat(svw, sv, gx - 0.5, gy, vel.y);
-            }
-        }
-        for (a, w) in [
-            (&mut *u, &*uw),
-            (&mut *su, &*suw),
-            (&mut *vv, &*vw),
-            (&mut *sv, &*svw),
-        ] {
-            for (a, &w) in a.iter_mut().zip(w) {
+            for (a, &w) in a.iter_mut().zip(w.iter()) {
                 if w > 0.0 {
                     *a /= w;
                 }
             }
-        }
+        });
+        let (u, su, vv, sv) = (&*u, &*su, &*vv, &*sv);
         // The solid mask on sub-cells: solid where the nearest particle
         // within reach is a wall or body particle.
         let (mw, mh) = (FINE * nx, FINE * ny);
@@ -383,34 +563,50 @@ impl CoarseProjection {
         let radius = SOLID_RADIUS * spacing * inv * sub;
         // The squared distance, in sub-cells, of each sub-cell's centre to
         // its nearest wall particle and to its nearest liquid particle.
-        let nearest = |d2: &mut Vec<Real>, pts: &mut dyn Iterator<Item = Vec2>, radius: Real| {
-            d2.clear();
-            d2.resize(mw * mh, Real::INFINITY);
-            for p in pts {
-                let (gx, gy) = local(p);
-                let (fx, fy) = (gx * sub, gy * sub);
-                if !(fx.is_finite() && fy.is_finite()) {
-                    continue;
-                }
-                let (a0, a1) = (floor(fx - radius).max(0.0), floor(fx + radius));
-                let (b0, b1) = (floor(fy - radius).max(0.0), floor(fy + radius));
-                if a1 < 0.0 || b1 < 0.0 {
-                    continue;
-                }
-                let (a1, b1) = ((a1 as usize).min(mw - 1), (b1 as usize).min(mh - 1));
-                for b in b0 as usize..=b1 {
-                    for a in a0 as usize..=a1 {
-                        let (dx, dy) = (a as Real + 0.5 - fx, b as Real + 0.5 - fy);
-                        let r2 = dx * dx + dy * dy;
-                        let m = &mut d2[b * mw + a];
-                        if r2 <= radius * radius && r2 < *m {
-                            *m = r2;
+        // In bands of sub-cell rows, each over the particles of its cell
+        // rows and the row each side (the reach is under a cell); a minimum,
+        // so the same in any order.
+        const { assert!(SOLID_RADIUS < COARSE_CELL && LIQUID_REACH < COARSE_CELL) };
+        let nearest = |d2: &mut Vec<Real>,
+                       bins: &Bins,
+                       pts: &[Vec2],
+                       keep: &(dyn Fn(Vec2) -> bool + Sync),
+                       radius: Real| {
+            sized(d2, mw * mh);
+            let mut bands: Vec<_> = row_bands(d2, mw, FINE * rows).collect();
+            par::for_each_item(&mut bands, |_, (lo, d2)| {
+                d2.fill(Real::INFINITY);
+                let (lo, hi) = (*lo, *lo + d2.len() / mw);
+                for &i in bins.rows((lo / FINE) as isize - 1, hi.div_ceil(FINE) as isize + 1) {
+                    let p = pts[i as usize];
+                    if !keep(p) {
+                        continue;
+                    }
+                    let (gx, gy) = local(p);
+                    let (fx, fy) = (gx * sub, gy * sub);
+                    if !(fx.is_finite() && fy.is_finite()) {
+                        continue;
+                    }
+                    let (a0, a1) = (floor(fx - radius).max(0.0), floor(fx + radius));
+                    let (b0, b1) = (floor(fy - radius).max(0.0), floor(fy + radius));
+                    if a1 < 0.0 || b1 < 0.0 {
+                        continue;
+                    }
+                    let (a1, b1) = ((a1 as usize).min(mw - 1), (b1 as usize).min(hi - 1));
+                    for b in (b0 as usize).max(lo)..=b1 {
+                        for a in a0 as usize..=a1 {
+                            let (dx, dy) = (a as Real + 0.5 - fx, b as Real + 0.5 - fy);
+                            let r2 = dx * dx + dy * dy;
+                            let m = &mut d2[(b - lo) * mw + a];
+                            if r2 <= radius * radius && r2 < *m {
+                                *m = r2;
+                            }
                         }
                     }
                 }
-            }
+            });
         };
-        nearest(&mut self.wall_d2, &mut bx.iter().copied(), radius);
+        nearest(&mut self.wall_d2, wall_bins, bx, &|_| true, radius);
         // Only the liquid near walls or next to cells that are not liquid
         // matters (the distances are read where a wall particle is within
         // reach, in cells of wall particles and no liquid, and in cells with
@@ -418,22 +614,31 @@ impl CoarseProjection {
         // Whether each cell and the eight around it are liquid with no wall
         // particle, decided once per cell rather than once per particle.
         let (kind, walled) = (&self.kind, &self.walled);
-        self.interior.clear();
-        self.interior.resize(nx * ny, false);
-        for cj in 1..ny - 1 {
-            for ci in 1..nx - 1 {
-                let c = cj * nx + ci;
-                self.interior[c] = kind[c] == LIQUID
-                    && (cj - 1..=cj + 1).all(|j| {
-                        (ci - 1..=ci + 1).all(|i| kind[j * nx + i] == LIQUID && !walled[j * nx + i])
-                    });
+        sized(&mut self.interior, nx * ny);
+        let mut bands: Vec<_> = row_bands(&mut self.interior, nx, rows).collect();
+        par::for_each_item(&mut bands, |_, (j0, interior)| {
+            interior.fill(false);
+            for (r, row) in interior.chunks_mut(nx).enumerate() {
+                let cj = *j0 + r;
+                if cj == 0 || cj == ny - 1 {
+                    continue;
+                }
+                for ci in 1..nx - 1 {
+                    row[ci] = kind[cj * nx + ci] == LIQUID
+                        && (cj - 1..=cj + 1).all(|j| {
+                            (ci - 1..=ci + 1)
+                                .all(|i| kind[j * nx + i] == LIQUID && !walled[j * nx + i])
+                        });
+                }
             }
-        }
+        });
         let interior = &self.interior;
         let inside = |p: Vec2| cell_at(local(p)).is_some_and(|(c, _, _)| interior[c]);
         nearest(
             &mut self.liquid_d2,
-            &mut x.iter().copied().filter(|&p| !inside(p)),
+            liquid_bins,
+            x,
+            &|p| !inside(p),
             LIQUID_REACH * spacing * inv * sub,
         );
         // A cell with no liquid particle inside the liquid (its four
@@ -517,32 +722,45 @@ impl CoarseProjection {
         // matrix of the liquid cells, and `change`, which gives the others
         // no change before it looks at the face): the rest stay closed.
         let wet_face = |lo: usize, hi: usize| kind[lo] == LIQUID || kind[hi] == LIQUID;
-        self.open_u.clear();
-        self.open_u.resize(uf.w * uf.h, 0.0);
-        for j in 0..ny {
-            for i in 1..nx {
-                let (lo, hi) = (j * nx + i - 1, j * nx + i);
-                if wet_face(lo, hi) {
-                    self.open_u[j * uf.w + i] = open_fraction(lo, hi, (1, 0), &|s| {
-                        let b = FINE * j + s;
-                        ((FINE * i - 1, b), (FINE * i, b))
-                    });
+        sized(&mut self.open_u, uf.w * uf.h);
+        sized(&mut self.open_v, vf.w * vf.h);
+        let mut bands: Vec<_> = row_bands(&mut self.open_u, uf.w, rows)
+            .map(|(j0, open)| (j0, open, true))
+            .chain(row_bands(&mut self.open_v, vf.w, rows).map(|(j0, open)| (j0, open, false)))
+            .collect();
+        par::for_each_item(&mut bands, |_, (j0, open, is_u)| {
+            open.fill(0.0);
+            if *is_u {
+                for (r, row) in open.chunks_mut(uf.w).enumerate() {
+                    let j = *j0 + r;
+                    for (i, face) in row.iter_mut().enumerate().take(nx).skip(1) {
+                        let (lo, hi) = (j * nx + i - 1, j * nx + i);
+                        if wet_face(lo, hi) {
+                            *face = open_fraction(lo, hi, (1, 0), &|s| {
+                                let b = FINE * j + s;
+                                ((FINE * i - 1, b), (FINE * i, b))
+                            });
+                        }
+                    }
+                }
+            } else {
+                for (r, row) in open.chunks_mut(vf.w).enumerate() {
+                    let j = *j0 + r;
+                    if j == 0 || j == ny {
+                        continue;
+                    }
+                    for (i, face) in row.iter_mut().enumerate() {
+                        let (lo, hi) = ((j - 1) * nx + i, j * nx + i);
+                        if wet_face(lo, hi) {
+                            *face = open_fraction(lo, hi, (0, 1), &|s| {
+                                let a = FINE * i + s;
+                                ((a, FINE * j - 1), (a, FINE * j))
+                            });
+                        }
+                    }
                 }
             }
-        }
-        self.open_v.clear();
-        self.open_v.resize(vf.w * vf.h, 0.0);
-        for j in 1..ny {
-            for i in 0..nx {
-                let (lo, hi) = ((j - 1) * nx + i, j * nx + i);
-                if wet_face(lo, hi) {
-                    self.open_v[j * vf.w + i] = open_fraction(lo, hi, (0, 1), &|s| {
-                        let a = FINE * i + s;
-                        ((a, FINE * j - 1), (a, FINE * j))
-                    });
-                }
-            }
-        }
+        });
         let (open_u, open_v) = (&self.open_u, &self.open_v);
         let kind = &self.kind;
         let k_at = |i: isize, j: isize| cells.at(i, j).map_or(SOLID, |c| kind[c]);
@@ -606,50 +824,67 @@ impl CoarseProjection {
         let theta = |c: usize, side: usize| -> f64 {
             ((extent[c][side] + half) as f64).clamp(MIN_THETA, 1.0)
         };
-        self.theta.clear();
-        self.coupling.clear();
-        for (k, (&c, &[i, j])) in self.cells.iter().zip(&self.cell_ij).enumerate() {
-            let (i, j) = (i as isize, j as isize);
-            let mut flux = face_u(i + 1, j) - face_u(i, j) + face_v(i, j + 1) - face_v(i, j);
-            // The volume correction: an interior cell whose particles are
-            // below rest density asks for a convergent flow, ∇·u =
-            // −β (1 − ρ̄/ρ₀ − tolerance)/dt (see [`VOLUME_RELAXATION`]).
-            let (sum, count) = self.density[c as usize];
-            if count > 0 {
-                let deficit = 1.0 - sum / (count as f64 * rho0 as f64) - VOLUME_TOLERANCE;
-                let interior = || (-1..=1).all(|dj| (-1..=1).all(|di| k_at(i + di, j + dj) != AIR));
-                if deficit > 0.0 && interior() {
-                    flux += VOLUME_RELAXATION * deficit * cell as f64 / dt as f64;
-                }
-            }
-            self.b[k] = scale * flux;
-            let sides = [(i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)];
-            let mut th = [1.0; 4];
-            let mut w = [0.0; 4];
-            let mut nb = [none; 4];
-            let mut dg = 0.0;
-            for (side, &(a, b)) in sides.iter().enumerate() {
-                let f = open_at(i, j, side);
-                if f == 0.0 {
-                    continue;
-                }
-                if k_at(a, b) == LIQUID {
-                    dg += f;
-                    w[side] = f;
-                    nb[side] = unknown_at(a, b);
-                } else {
-                    th[side] = theta(c as usize, side);
-                    dg += f / th[side];
-                }
-            }
-            self.diag[k] = dg;
-            if dg == 0.0 {
-                self.b[k] = 0.0;
-            }
-            self.theta.push(th);
-            self.coupling.push(w);
-            self.neighbours.push(nb);
+        let density = &self.density;
+        for (a, fill) in [(&mut self.theta, [1.0; 4]), (&mut self.coupling, [0.0; 4])] {
+            a.clear();
+            a.resize(n, fill);
         }
+        self.neighbours.clear();
+        self.neighbours.resize(n, [none; 4]);
+        // Each unknown's equation, in chunks of unknowns.
+        let per = n.div_ceil(band_count).max(1);
+        let mut chunks: Vec<_> = self
+            .b
+            .chunks_mut(per)
+            .zip(self.diag.chunks_mut(per))
+            .zip(self.theta.chunks_mut(per))
+            .zip(self.coupling.chunks_mut(per))
+            .zip(self.neighbours.chunks_mut(per))
+            .collect();
+        let (cell_of, cell_ij) = (&self.cells, &self.cell_ij);
+        par::for_each_item(
+            &mut chunks,
+            |m, ((((b, diag), theta_out), coupling), neighbours)| {
+                for r in 0..b.len() {
+                    let k = m * per + r;
+                    let (c, [i, j]) = (cell_of[k], cell_ij[k]);
+                    let (i, j) = (i as isize, j as isize);
+                    let mut flux =
+                        face_u(i + 1, j) - face_u(i, j) + face_v(i, j + 1) - face_v(i, j);
+                    // The volume correction: an interior cell whose particles are
+                    // below rest density asks for a convergent flow, ∇·u =
+                    // −β (1 − ρ̄/ρ₀ − tolerance)/dt (see [`VOLUME_RELAXATION`]).
+                    let (sum, count) = density[c as usize];
+                    if count > 0 {
+                        let deficit = 1.0 - sum / (count as f64 * rho0 as f64) - VOLUME_TOLERANCE;
+                        let interior =
+                            || (-1..=1).all(|dj| (-1..=1).all(|di| k_at(i + di, j + dj) != AIR));
+                        if deficit > 0.0 && interior() {
+                            flux += VOLUME_RELAXATION * deficit * cell as f64 / dt as f64;
+                        }
+                    }
+                    let sides = [(i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)];
+                    let (th, w, nb) = (&mut theta_out[r], &mut coupling[r], &mut neighbours[r]);
+                    let mut dg = 0.0;
+                    for (side, &(a, b)) in sides.iter().enumerate() {
+                        let f = open_at(i, j, side);
+                        if f == 0.0 {
+                            continue;
+                        }
+                        if k_at(a, b) == LIQUID {
+                            dg += f;
+                            w[side] = f;
+                            nb[side] = unknown_at(a, b);
+                        } else {
+                            th[side] = theta(c as usize, side);
+                            dg += f / th[side];
+                        }
+                    }
+                    diag[r] = dg;
+                    b[r] = if dg == 0.0 { 0.0 } else { scale * flux };
+                }
+            },
+        );
         // Start from the last projection's pressure, cell by cell.
         let (lnx, lny, lox, loy) = self.last_grid;
         for (k, &[i, j]) in self.cell_ij.iter().enumerate() {
@@ -716,75 +951,81 @@ impl CoarseProjection {
             };
             (du, a == LIQUID || b == LIQUID)
         };
-        self.du.clear();
-        self.du.resize(uf.w * uf.h, 0.0);
-        self.du_valid.clear();
-        self.du_valid.resize(uf.w * uf.h, false);
-        for j in 0..ny as isize {
-            for i in 0..=nx as isize {
-                let f = j as usize * uf.w + i as usize;
-                (self.du[f], self.du_valid[f]) =
-                    change((i - 1, j), (i, j), (1, 0), open_u[f], su[f], u[f]);
-            }
+        for (d, valid, len) in [
+            (&mut self.du, &mut self.du_valid, uf.w * uf.h),
+            (&mut self.dv, &mut self.dv_valid, vf.w * vf.h),
+        ] {
+            // Every face is written below.
+            sized(d, len);
+            sized(valid, len);
         }
-        self.dv.clear();
-        self.dv.resize(vf.w * vf.h, 0.0);
-        self.dv_valid.clear();
-        self.dv_valid.resize(vf.w * vf.h, false);
-        for j in 0..=ny as isize {
-            for i in 0..nx as isize {
-                let f = j as usize * vf.w + i as usize;
-                (self.dv[f], self.dv_valid[f]) =
-                    change((i, j - 1), (i, j), (3, 2), open_v[f], sv[f], vv[f]);
+        let mut bands: Vec<_> = row_bands(&mut self.du, uf.w, rows)
+            .zip(row_bands(&mut self.du_valid, uf.w, rows))
+            .map(|((j0, d), (_, valid))| (j0, d, valid, true))
+            .chain(
+                row_bands(&mut self.dv, vf.w, rows)
+                    .zip(row_bands(&mut self.dv_valid, vf.w, rows))
+                    .map(|((j0, d), (_, valid))| (j0, d, valid, false)),
+            )
+            .collect();
+        par::for_each_item(&mut bands, |_, (j0, d, valid, is_u)| {
+            let w = if *is_u { uf.w } else { vf.w };
+            for r in 0..d.len() / w {
+                let j = (*j0 + r) as isize;
+                for i in 0..w as isize {
+                    let (f, at) = (j as usize * w + i as usize, r * w + i as usize);
+                    (d[at], valid[at]) = if *is_u {
+                        change((i - 1, j), (i, j), (1, 0), open_u[f], su[f], u[f])
+                    } else {
+                        change((i, j - 1), (i, j), (3, 2), open_v[f], sv[f], vv[f])
+                    };
+                }
             }
-        }
+        });
         // Each unknown's pressure slope towards each side, as (a, d): the
         // change over a whole cell is a/d, so that a particle o cells
         // from the centre reads (a·|o|)/d: to the neighbour's value
         // (liquid: p_n − p, 1), to 0 at the surface θ cells away (air
         // beyond an open face: −p, θ), flat (a closed face: 0, 1).
         self.slopes.clear();
-        self.slopes
-            .extend(
-                self.cells
-                    .iter()
-                    .zip(&self.cell_ij)
-                    .enumerate()
-                    .map(|(k, (&c, &[i, j]))| {
-                        let (i, j, c) = (i as isize, j as isize, c as usize);
-                        let p0 = pc[c];
-                        let side = |s: usize, (a, b): (isize, isize)| {
-                            if open_at(i, j, s) == 0.0 {
-                                (0.0, 1.0)
-                            } else if k_at(a, b) == LIQUID {
-                                (p_at(a, b) - p0, 1.0)
-                            } else {
-                                (-p0, thetas[k][s])
-                            }
-                        };
-                        [
-                            side(0, (i - 1, j)),
-                            side(1, (i + 1, j)),
-                            side(2, (i, j - 1)),
-                            side(3, (i, j + 1)),
-                        ]
-                    }),
-            );
-        let slopes = &self.slopes;
-        for ((&p, vel), out) in x.iter().zip(v.iter_mut()).zip(pressure.iter_mut()) {
-            let (gx, gy) = local(p);
-            let Some((own, ci, cj)) = cell_at((gx, gy)) else {
-                continue;
+        self.slopes.resize(n, [(0.0, 0.0); 4]);
+        let (cell_of, cell_ij) = (&self.cells, &self.cell_ij);
+        par::map(&mut self.slopes, |k| {
+            let (c, [i, j]) = (cell_of[k], cell_ij[k]);
+            let (i, j, c) = (i as isize, j as isize, c as usize);
+            let p0 = pc[c];
+            let side = |s: usize, (a, b): (isize, isize)| {
+                if open_at(i, j, s) == 0.0 {
+                    (0.0, 1.0)
+                } else if k_at(a, b) == LIQUID {
+                    (p_at(a, b) - p0, 1.0)
+                } else {
+                    (-p0, thetas[k][s])
+                }
             };
-            vel.x += uf.sample(&self.du, &self.du_valid, gx, gy - 0.5) as Real;
-            vel.y += vf.sample(&self.dv, &self.dv_valid, gx - 0.5, gy) as Real;
+            [
+                side(0, (i - 1, j)),
+                side(1, (i + 1, j)),
+                side(2, (i, j - 1)),
+                side(3, (i, j + 1)),
+            ]
+        });
+        let (slopes, du, dv) = (&self.slopes, &self.du, &self.dv);
+        let (du_valid, dv_valid) = (&self.du_valid, &self.dv_valid);
+        par::update2(v, pressure, |i, vel, out| {
+            let (gx, gy) = local(x[i]);
+            let Some((own, ci, cj)) = cell_at((gx, gy)) else {
+                return;
+            };
+            vel.x += uf.sample(du, du_valid, gx, gy - 0.5) as Real;
+            vel.y += vf.sample(dv, dv_valid, gx - 0.5, gy) as Real;
             // The pressure: the own cell's, linear towards the neighbour on
             // the particle's side along each axis: to the neighbour's value
             // (liquid), to 0 at the surface θ cells away (air beyond an
             // open face), flat (a closed face, ∂p/∂n = 0). Exact for a
             // linear field such as ρ₀g(H − y).
             if kind[own] != LIQUID {
-                continue;
+                return;
             }
             let k = unknown[own] as usize;
             let p0 = pc[own];
@@ -813,7 +1054,7 @@ impl CoarseProjection {
             };
             let s = p0 + sx + sy;
             *out = s.max(0.0) as Real;
-        }
+        });
         iterations
     }
 
@@ -858,6 +1099,9 @@ impl CoarseProjection {
             + self.interior.capacity()
             + 4 * (self.wall_d2.capacity() + self.liquid_d2.capacity())
             + 16 * self.density.capacity()
+            + self.liquid_bins.bytes()
+            + self.wall_bins.bytes()
+            + 32 * self.boxes.capacity()
     }
 }
 
