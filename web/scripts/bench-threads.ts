@@ -155,6 +155,7 @@ async function timeChromium(json: string, nozzle: NozzleMount, threads: number):
           wasmUrl: `${a.base}rill.wasm`,
           wasmThreadsUrl: `${a.base}rill-mt.wasm`,
           threads: a.threads,
+          failureChannel: 'rill-bench-pool',
         });
       }),
     arg,

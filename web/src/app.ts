@@ -105,6 +105,9 @@ export interface RillDebug {
   bodies(): BodyView[];
   /** The body whose readouts are shown (selected, or the last dropped). */
   selectedBody(): number | null;
+  /** Makes a thread of the engine's pool panic (the test of how the page
+   * recovers; an error message on one thread). */
+  poolPanic(): void;
 }
 
 declare global {
@@ -469,6 +472,7 @@ export class App {
       wasmUrl: this.wasmUrl('rill.wasm'),
       wasmThreadsUrl: this.wasmUrl('rill-mt.wasm'),
       threads: engineThreads(next, navigator.hardwareConcurrency),
+      failureChannel: this.client.failureChannel,
     });
   }
 
@@ -742,6 +746,12 @@ export class App {
   }
 
   private onError(m: Extract<FromWorker, { type: 'error' }>): void {
+    if (m.fatal) {
+      // The worker stopped its clock with the engine: Play starts it again
+      // once Reset has made a new world.
+      this.playing = false;
+      this.playButton.textContent = 'Play';
+    }
     if (m.context === 'dropBody') {
       // What to do, in plain words, with the engine's reason (over the
       // liquid, over another body, outside the container, too small, ...)
@@ -1027,6 +1037,9 @@ export class App {
       layout: () => this.layout,
       bodies: () => this.bodies.map((b) => ({ ...b })),
       selectedBody: () => this.selected,
+      poolPanic: () => {
+        this.client.send({ type: 'debugPoolPanic' });
+      },
     };
   }
 }

@@ -115,6 +115,11 @@ export type ToWorker =
       wasmThreadsUrl: string;
       /** Threads asked for, 1 to MAX_THREADS. */
       threads: number;
+      /** The BroadcastChannel on which a pool thread of the threaded engine
+       * says it failed (a PoolFailure, threads.ts): the worker then waits on
+       * the pool for good and can answer nothing, so the page listens there
+       * and replaces the worker (sim-client.ts). */
+      failureChannel: string;
     }
   | ({ type: 'setParams' } & LiveSettings)
   | { type: 'play' }
@@ -137,7 +142,10 @@ export type ToWorker =
   /** Let go of body `index` (it keeps its velocity). */
   | { type: 'releaseBody'; index: number }
   /** Remove every body. */
-  | { type: 'clearBodies' };
+  | { type: 'clearBodies' }
+  /** Make a pool thread of the threaded engine panic (the browser test of
+   * a pool failure; an `error` if the engine runs on one thread). */
+  | { type: 'debugPoolPanic' };
 
 /** Container 0 where it is now and where it is going. */
 export interface PoseMsg {
@@ -374,6 +382,7 @@ export function isToWorker(x: unknown): x is ToWorker {
         isNozzle(x.nozzle) &&
         typeof x.wasmUrl === 'string' &&
         typeof x.wasmThreadsUrl === 'string' &&
+        typeof x.failureChannel === 'string' &&
         isNum(x.threads) &&
         Number.isInteger(x.threads) &&
         x.threads >= 1 &&
@@ -411,6 +420,7 @@ export function isToWorker(x: unknown): x is ToWorker {
     case 'releaseBody':
       return isIndex(x.index);
     case 'clearBodies':
+    case 'debugPoolPanic':
       return true;
     default:
       return false;

@@ -100,6 +100,26 @@ pub extern "C" fn rill_thread_enter() {
     builder.run();
 }
 
+/// Panics on the pool's first thread while the caller waits for it: what
+/// an engine bug inside a parallel loop does. Only for the browser test of
+/// how the page learns of it (`web/test/e2e`, "a pool thread that fails"):
+/// the pool thread's worker reports the panic to the page, since the caller
+/// waits for good. Returns only where the pool does not exist yet (0, with
+/// the error set).
+#[no_mangle]
+pub extern "C" fn rill_debug_pool_panic() -> i32 {
+    if BUILT.load(Ordering::Relaxed) == 0 {
+        set_error("threads: the pool has not started");
+        return 0;
+    }
+    rayon::broadcast(|c| {
+        if c.index() == 0 {
+            panic!("a test panic on pool thread 0 (rill_debug_pool_panic)");
+        }
+    });
+    1
+}
+
 /// A new thread's memory: a shadow stack of [`STACK_BYTES`] and a
 /// thread-local block of `tls_size` bytes aligned to `tls_align` (the
 /// module's `__tls_size` and `__tls_align`). Returns the address of two

@@ -205,6 +205,8 @@ export class Engine {
   private broken: string | null = null;
   /** The threaded module's pool workers (none for the single-thread one). */
   private pool: PoolWorker[] = [];
+  /** The threaded module's own exports (null for the single-thread one). */
+  private threadExports: ThreadExports | null = null;
 
   private constructor(exports: WebAssembly.Exports) {
     this.x = checkExports(exports);
@@ -227,6 +229,7 @@ export class Engine {
     module: WebAssembly.Module,
     threads: number,
     spawn: SpawnThread,
+    failures?: string,
   ): Promise<Engine> {
     if (!isThreaded(module)) throw new EngineError('this is the single-thread module: use Engine.instantiate', true);
     const memory = sharedMemory();
@@ -234,11 +237,23 @@ export class Engine {
     const engine = new Engine({ ...instance.exports, memory });
     const x = instance.exports as unknown as ThreadExports;
     try {
-      engine.pool = await startPool(x, module, memory, threads, spawn, () => engine.lastError());
+      engine.pool = await startPool(x, module, memory, threads, spawn, () => engine.lastError(), failures);
+      engine.threadExports = x;
     } catch (e) {
       throw new EngineError(e instanceof Error ? e.message : String(e), true);
     }
     return engine;
+  }
+
+  /** Panics on a pool thread, which never returns: for the browser test of
+   * a pool thread's failure (threads.rs `rill_debug_pool_panic`). Throws
+   * for the single-thread module. */
+  debugPoolPanic(): void {
+    const x = this.threadExports;
+    if (x === null) throw new EngineError('the engine runs on one thread: it has no pool', false);
+    this.call(() => {
+      if (x.rill_debug_pool_panic() !== 1) throw new EngineError(this.lastError(), false);
+    });
   }
 
   /** Threads the engine's loops run on (1 for the single-thread module). */

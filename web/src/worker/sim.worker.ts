@@ -127,7 +127,7 @@ async function engineFor(m: Extract<ToWorker, { type: 'init' }>): Promise<{ engi
   if (m.threads > 1 && support.ok) {
     if (state.engine?.threads === m.threads) return { engine: state.engine, note: null };
     try {
-      const e = await Engine.threaded(await compiled(m.wasmThreadsUrl), m.threads, spawnThread);
+      const e = await Engine.threaded(await compiled(m.wasmThreadsUrl), m.threads, spawnThread, m.failureChannel);
       return { engine: e, note: null };
     } catch (e) {
       note = `the threaded engine did not start (${message(e)})`;
@@ -560,6 +560,17 @@ async function handle(m: ToWorker): Promise<void> {
         if (!state.playing) postFrame();
       } catch (e) {
         report('clearBodies', e);
+      }
+      return;
+    }
+    case 'debugPoolPanic': {
+      try {
+        // With a pool this does not return: the page hears of it from the
+        // failed thread (init's failureChannel).
+        if (state.engine === null) throw new Error('no engine yet');
+        state.engine.debugPoolPanic();
+      } catch (e) {
+        report('message', e);
       }
       return;
     }

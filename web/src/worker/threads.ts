@@ -29,6 +29,23 @@ export interface ThreadStart {
   stackTop: number;
   /** The thread's thread-local block. */
   tls: number;
+  /** The BroadcastChannel on which the thread says it failed (a
+   * PoolFailure), if any: the driving thread then waits on the pool for
+   * good and cannot hear its worker, so whoever owns that thread (the page)
+   * listens here instead. */
+  failures?: string;
+}
+
+/** What a failed pool thread broadcasts on its ThreadStart's `failures`. */
+export interface PoolFailure {
+  type: 'poolFailed';
+  message: string;
+}
+
+export function isPoolFailure(x: unknown): x is PoolFailure {
+  if (typeof x !== 'object' || x === null) return false;
+  const m = x as Record<string, unknown>;
+  return m.type === 'poolFailed' && typeof m.message === 'string';
 }
 
 /** What a pool thread's worker answers once it is about to enter the loop,
@@ -44,6 +61,10 @@ export interface ThreadExports {
   rill_threads_start(n: number): number;
   rill_thread_alloc(tlsSize: number, tlsAlign: number): number;
   rill_thread_enter(): void;
+  /** Panics on pool thread 0 (threads.rs; for the browser test only). */
+  rill_debug_pool_panic(): number;
+  rill_last_error_ptr(): number;
+  rill_last_error_len(): number;
 }
 
 /** Is this module the threaded build (it imports its memory)? */
@@ -85,7 +106,16 @@ export function runThread(m: ThreadStart, running: () => void): void {
   x.__stack_pointer.value = m.stackTop;
   x.__wasm_init_tls(m.tls);
   running();
-  x.rill_thread_enter();
+  try {
+    x.rill_thread_enter();
+  } catch (e) {
+    // A panic (→ `unreachable`): its message is this thread's last error.
+    const len = x.rill_last_error_len();
+    if (!(e instanceof WebAssembly.RuntimeError) || len === 0) throw e;
+    const ptr = x.rill_last_error_ptr() >>> 0;
+    // A copy: TextDecoder refuses a view of shared memory.
+    throw new Error(new TextDecoder().decode(new Uint8Array(m.memory.buffer, ptr, len).slice()));
+  }
 }
 
 /** A started worker of the pool, as the driving thread holds it. */
@@ -111,6 +141,7 @@ export async function startPool(
   n: number,
   spawn: SpawnThread,
   lastError: () => string,
+  failures?: string,
 ): Promise<PoolWorker[]> {
   if (!Number.isInteger(n) || n < 1 || n > MAX_THREADS) {
     throw new Error(`threads: ${String(n)} is out of range [1, ${String(MAX_THREADS)}]`);
@@ -124,7 +155,8 @@ export async function startPool(
       const block = x.rill_thread_alloc(tlsSize, tlsAlign) >>> 0;
       if (block === 0) throw new Error(lastError());
       const words = new Uint32Array(memory.buffer, block, 2);
-      const started = spawn({ module, memory, stackTop: words[0] ?? 0, tls: words[1] ?? 0 });
+      const start: ThreadStart = { module, memory, stackTop: words[0] ?? 0, tls: words[1] ?? 0 };
+      const started = spawn(failures === undefined ? start : { ...start, failures });
       workers.push(started.worker);
       running.push(started.running);
     }

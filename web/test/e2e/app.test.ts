@@ -250,6 +250,33 @@ void describe('Liquid Pour Simulator', () => {
     await page.close();
   });
 
+  void it('says so and starts again when a thread of the engine fails', LONG, async () => {
+    const { page, errors } = await open('?threads=2&maxParticles=1000');
+    const s = await simUntil(page, 0.2);
+    assert.equal(s.threads, 2);
+    // A panic on pool thread 0: the simulation worker then waits on the
+    // pool for good, so only the failed thread can tell the page.
+    await page.evaluate(() => {
+      window.rill?.poolPanic();
+    });
+    const lastError = page.locator('#status li.error').last();
+    await lastError.waitFor({ state: 'visible', timeout: 30_000 });
+    assert.match(
+      (await lastError.textContent()) ?? '',
+      /^the engine stopped: a thread of its pool failed \(engine panic: .*a test panic on pool thread 0.*\); it was restarted\. Press Reset to start again\./s,
+    );
+    assert.equal(await page.locator('#play').textContent(), 'Play');
+    // Reset makes a world in the new worker, on a new pool, and it runs.
+    await page.getByRole('button', { name: 'Reset' }).click();
+    await page.waitForFunction(() => window.rill?.state().time === 0, null, { timeout: 60_000 });
+    await page.locator('#play').click();
+    const t = await simUntil(page, 0.2);
+    assert.equal(t.threads, 2);
+    assert.ok(t.count > 0, 'nothing poured after the restart');
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+
   void it('falls back to one thread, and says why, where the page is not cross-origin isolated', LONG, async () => {
     const plain = await serveDist({ isolated: false });
     try {

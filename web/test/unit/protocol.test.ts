@@ -13,8 +13,8 @@ const nozzle = { x: 0, top: 0.2, depth: 0.04, width: 0.066, speed: 1.1, rate: 10
 
 describe('messages to the worker', () => {
   const good: ToWorker[] = [
-    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'http://x/rill.wasm', wasmThreadsUrl: 'http://x/rill-mt.wasm', threads: 1 },
-    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'http://x/rill.wasm', wasmThreadsUrl: 'http://x/rill-mt.wasm', threads: 16 },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'http://x/rill.wasm', wasmThreadsUrl: 'http://x/rill-mt.wasm', threads: 1, failureChannel: 'c' },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'http://x/rill.wasm', wasmThreadsUrl: 'http://x/rill-mt.wasm', threads: 16, failureChannel: 'c' },
     { type: 'setParams', gravity: 3 },
     { type: 'setParams' },
     { type: 'setParams', tilt: 30, size: 1.5, capacity: 2250 },
@@ -31,6 +31,7 @@ describe('messages to the worker', () => {
     { type: 'dragBody', index: 0, gx: 0.01, gy: -0.02, x: 0.1, y: 0.3 },
     { type: 'releaseBody', index: 2 },
     { type: 'clearBodies' },
+    { type: 'debugPoolPanic' },
   ];
 
   it.each(good)('accepts $type', (m) => {
@@ -46,9 +47,10 @@ describe('messages to the worker', () => {
     { type: 'init', requestId: 1, scene: '{}', wasmUrl: '' },
     { type: 'init', requestId: 1, scene: '{}', nozzle: { ...nozzle, depth: Number.NaN }, wasmUrl: '' },
     { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', threads: 2 },
-    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 0 },
-    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 2.5 },
-    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 65 },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 0, failureChannel: 'c' },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 2 },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 2.5, failureChannel: 'c' },
+    { type: 'init', requestId: 1, scene: '{}', nozzle, wasmUrl: 'a', wasmThreadsUrl: 'b', threads: 65, failureChannel: 'c' },
     { type: 'setParams', gravity: 'high' },
     { type: 'setParams', viscosity: Number.NaN },
     { type: 'setParams', tilt: Number.POSITIVE_INFINITY },
