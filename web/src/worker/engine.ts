@@ -7,7 +7,7 @@
 
 import { BODY_FLOATS } from '../protocol';
 import type { PoseMsg } from '../protocol';
-import { isThreaded, sharedMemory, startPool } from './threads';
+import { isThreaded, readLastError, sharedMemory, startPool } from './threads';
 import type { PoolWorker, SpawnThread, ThreadExports } from './threads';
 
 /** The module's exports, as crates/rill-wasm/src/lib.rs declares them
@@ -195,7 +195,6 @@ function checkExports(e: WebAssembly.Exports): RillExports {
   return e as unknown as RillExports;
 }
 
-const decoder = new TextDecoder();
 const encoder = new TextEncoder();
 
 /** One instance of the module. */
@@ -278,12 +277,7 @@ export class Engine {
   }
 
   lastError(): string {
-    const len = this.x.rill_last_error_len();
-    if (len === 0) return 'unknown engine error';
-    const ptr = this.x.rill_last_error_ptr() >>> 0;
-    // A copy: browsers' TextDecoder refuses a view of shared memory (the
-    // threaded module's).
-    return decoder.decode(new Uint8Array(this.x.memory.buffer, ptr, len).slice());
+    return readLastError(this.x, this.x.memory) ?? 'unknown engine error';
   }
 
   /**
@@ -296,8 +290,7 @@ export class Engine {
       return f(this.x);
     } catch (e) {
       if (e instanceof WebAssembly.RuntimeError) {
-        const len = this.x.rill_last_error_len();
-        const why = len > 0 ? this.lastError() : e.message;
+        const why = readLastError(this.x, this.x.memory) ?? e.message;
         this.broken = `the engine stopped: ${why}`;
         throw new EngineError(this.broken, true);
       }

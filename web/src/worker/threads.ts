@@ -52,8 +52,27 @@ export function isPoolFailure(x: unknown): x is PoolFailure {
  * or when it could not. */
 export type ThreadReply = { type: 'running' } | { type: 'failed'; message: string };
 
+/** The engine's last error, as the module keeps it for the calling thread
+ * (thread-local: a pool thread reads its own), or null for none. */
+export interface LastErrorExports {
+  rill_last_error_ptr(): number;
+  rill_last_error_len(): number;
+}
+
+const decoder = new TextDecoder();
+
+/** The last error's text in `memory`, or null if there is none. */
+export function readLastError(x: LastErrorExports, memory: WebAssembly.Memory): string | null {
+  const len = x.rill_last_error_len();
+  if (len === 0) return null;
+  const ptr = x.rill_last_error_ptr() >>> 0;
+  // A copy: browsers' TextDecoder refuses a view of shared memory (the
+  // threaded module's).
+  return decoder.decode(new Uint8Array(memory.buffer, ptr, len).slice());
+}
+
 /** The threaded module's exports besides the engine's own. */
-export interface ThreadExports {
+export interface ThreadExports extends LastErrorExports {
   __stack_pointer: WebAssembly.Global;
   __tls_size: WebAssembly.Global;
   __tls_align: WebAssembly.Global;
@@ -63,8 +82,6 @@ export interface ThreadExports {
   rill_thread_enter(): void;
   /** Panics on pool thread 0 (threads.rs; for the browser test only). */
   rill_debug_pool_panic(): number;
-  rill_last_error_ptr(): number;
-  rill_last_error_len(): number;
 }
 
 /** Is this module the threaded build (it imports its memory)? */
@@ -96,25 +113,32 @@ export function sharedMemory(): WebAssembly.Memory {
   return new WebAssembly.Memory({ ...MEMORY_PAGES, shared: true });
 }
 
-/** In a pool thread's worker: instantiate, set this thread's stack and
- * thread-local block, and enter the pool's loop. Returns only by throwing
- * (a failed instantiation or a trap); `running` is called just before the
- * loop is entered. */
-export function runThread(m: ThreadStart, running: () => void): void {
-  const instance = new WebAssembly.Instance(m.module, { env: { memory: m.memory } });
-  const x = instance.exports as unknown as ThreadExports;
-  x.__stack_pointer.value = m.stackTop;
-  x.__wasm_init_tls(m.tls);
-  running();
+/** In a pool thread's worker (the browser's or Node's): instantiate, set
+ * this thread's stack and thread-local block, and enter the pool's loop.
+ * `reply` hears `running` just before the loop is entered, and `failed` if
+ * the thread fails (a failed instantiation, or a trap: a Rust panic, whose
+ * message is this thread's last error); a failure is also posted on
+ * `m.failures`, since the thread that started this one then waits on the
+ * pool and will not read the reply. Returns only once it failed. */
+export function runThread(m: ThreadStart, reply: (r: ThreadReply) => void): void {
+  let x: ThreadExports | null = null;
   try {
+    const instance = new WebAssembly.Instance(m.module, { env: { memory: m.memory } });
+    x = instance.exports as unknown as ThreadExports;
+    x.__stack_pointer.value = m.stackTop;
+    x.__wasm_init_tls(m.tls);
+    reply({ type: 'running' });
     x.rill_thread_enter();
   } catch (e) {
-    // A panic (→ `unreachable`): its message is this thread's last error.
-    const len = x.rill_last_error_len();
-    if (!(e instanceof WebAssembly.RuntimeError) || len === 0) throw e;
-    const ptr = x.rill_last_error_ptr() >>> 0;
-    // A copy: TextDecoder refuses a view of shared memory.
-    throw new Error(new TextDecoder().decode(new Uint8Array(m.memory.buffer, ptr, len).slice()));
+    const panic = e instanceof WebAssembly.RuntimeError && x !== null ? readLastError(x, m.memory) : null;
+    const message = panic ?? (e instanceof Error ? e.message : String(e));
+    reply({ type: 'failed', message });
+    if (m.failures !== undefined) {
+      const channel = new BroadcastChannel(m.failures);
+      const failure: PoolFailure = { type: 'poolFailed', message };
+      channel.postMessage(failure);
+      channel.close();
+    }
   }
 }
 

@@ -798,10 +798,6 @@ impl CoarseProjection {
             }
         }
         let n = self.cells.len();
-        for a in [&mut self.b, &mut self.diag] {
-            a.clear();
-            a.resize(n, 0.0);
-        }
         // One more: the zero slot of a missing neighbour (`conjugate_gradients`).
         self.p.clear();
         self.p.resize(n + 1, 0.0);
@@ -811,7 +807,6 @@ impl CoarseProjection {
         // fraction, and b_c = −(ρ₀ Δ/dt) Σ_faces u·n, so that
         // (dt/(ρ₀Δ²)) A p = −∇·u and p is in pascals (Batty et al. 2007).
         let scale = -(rho0 as f64) * cell as f64 / dt as f64;
-        self.neighbours.clear();
         let unknown = &self.unknown;
         let unknown_at = |i: isize, j: isize| cells.at(i, j).map_or(u32::MAX, |c| unknown[c]);
         let none = n as u32;
@@ -825,13 +820,14 @@ impl CoarseProjection {
             ((extent[c][side] + half) as f64).clamp(MIN_THETA, 1.0)
         };
         let density = &self.density;
-        for (a, fill) in [(&mut self.theta, [1.0; 4]), (&mut self.coupling, [0.0; 4])] {
-            a.clear();
-            a.resize(n, fill);
+        // Each unknown's equation, in chunks of unknowns; every entry is
+        // written below.
+        for a in [&mut self.b, &mut self.diag] {
+            sized(a, n);
         }
-        self.neighbours.clear();
-        self.neighbours.resize(n, [none; 4]);
-        // Each unknown's equation, in chunks of unknowns.
+        sized(&mut self.theta, n);
+        sized(&mut self.coupling, n);
+        sized(&mut self.neighbours, n);
         let per = n.div_ceil(band_count).max(1);
         let mut chunks: Vec<_> = self
             .b
@@ -864,7 +860,9 @@ impl CoarseProjection {
                         }
                     }
                     let sides = [(i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)];
-                    let (th, w, nb) = (&mut theta_out[r], &mut coupling[r], &mut neighbours[r]);
+                    let mut th = [1.0; 4];
+                    let mut w = [0.0; 4];
+                    let mut nb = [none; 4];
                     let mut dg = 0.0;
                     for (side, &(a, b)) in sides.iter().enumerate() {
                         let f = open_at(i, j, side);
@@ -880,6 +878,7 @@ impl CoarseProjection {
                             dg += f / th[side];
                         }
                     }
+                    (theta_out[r], coupling[r], neighbours[r]) = (th, w, nb);
                     diag[r] = dg;
                     b[r] = if dg == 0.0 { 0.0 } else { scale * flux };
                 }
