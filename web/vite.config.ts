@@ -17,6 +17,13 @@ export default defineConfig({
     target: 'es2022',
     // Shaders are inlined (?raw); the wasm stays a separate file.
     assetsInlineLimit: 0,
+    // The app, and the example of rill's water in a planck.js game.
+    rollupOptions: {
+      input: {
+        app: 'index.html',
+        planck: 'examples/planck.html',
+      },
+    },
   },
   worker: { format: 'es' },
   preview: { host: '127.0.0.1', headers: ISOLATED },

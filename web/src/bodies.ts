@@ -6,7 +6,7 @@
 import { BOAT_HEIGHT, BOAT_WALL, bodyDensity, PLANK_ASPECT } from './params';
 import type { MaterialKind, Params } from './params';
 import { BODY_FLOATS } from './protocol';
-import type { BodyDrop, BodyShape, BodyShapeMsg } from './protocol';
+import type { BodyDrop, BodyShape, BodyShapeMsg, BodyStateIn } from './protocol';
 import { contains } from './geometry/polygon';
 import type { Point } from './geometry/polygon';
 
@@ -58,18 +58,10 @@ export function narrowest(s: BodyShapeMsg): number {
   return BOAT_WALL * (Math.max(...xs) - Math.min(...xs));
 }
 
-/** One body as a frame shows it. */
-export interface BodyView {
+/** One body as a frame shows it: its state (centre of mass, m; angle, rad;
+ * velocities, m/s and rad/s) and readouts. */
+export interface BodyView extends BodyStateIn {
   index: number;
-  /** Centre of mass, m. */
-  x: number;
-  y: number;
-  /** rad, counter-clockwise. */
-  angle: number;
-  /** m/s and rad/s. */
-  vx: number;
-  vy: number;
-  omega: number;
   /** Share of its area under the free surface, 0–1. */
   submerged: number;
   /** The liquid's pressure force along up, N/m. */

@@ -514,3 +514,17 @@ export function isFromWorker(x: unknown): x is FromWorker {
       return false;
   }
 }
+
+/** A body's state as another rigid-body engine has it. */
+export interface BodyStateIn {
+  /** Centre of mass, m. */
+  x: number;
+  y: number;
+  /** rad, counter-clockwise. */
+  angle: number;
+  /** m/s. */
+  vx: number;
+  vy: number;
+  /** rad/s, counter-clockwise. */
+  omega: number;
+}

@@ -147,6 +147,63 @@ pub extern "C" fn rill_release_body(h: WorldId, k: u32) -> i32 {
         .map_or_else(|e| fail(&e), |()| 1)
 }
 
+/// Gives body `k`, moved by another rigid-body engine (`"external": true`
+/// in its JSON), the state that engine has now: centre of mass `x`, `y`
+/// (m), `angle` (rad, counter-clockwise), velocity `vx`, `vy` (m/s),
+/// angular velocity `omega` (rad/s). In the next [`crate::rill_step`] the
+/// body moves freely under gravity and the liquid, meeting no wall; then
+/// [`rill_body_force`] gives the liquid's mean force and torque over that
+/// step for the other engine to apply in its own (see
+/// `rill::World::set_body_state`). Returns 1, or 0 with the error set,
+/// changing nothing (a body rill moves itself, a value not finite or out
+/// of range, a jump onto the liquid).
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn rill_set_body_state(
+    h: WorldId,
+    k: u32,
+    x: f32,
+    y: f32,
+    angle: f32,
+    vx: f32,
+    vy: f32,
+    omega: f32,
+) -> i32 {
+    let Some(h) = handle(h) else {
+        return 0;
+    };
+    let s = rill::BodyState {
+        position: Vec2::new(x, y),
+        angle,
+        velocity: Vec2::new(vx, vy),
+        omega,
+    };
+    h.world
+        .set_body_state(k as usize, s)
+        .map_or_else(|e| fail(&e), |()| 1)
+}
+
+/// Readout: the liquid's force on body `k`, averaged over the last step,
+/// 3 values at [`crate::rill_out`]: force x, y (N per metre of depth) and
+/// torque about the centre of mass (N·m per metre, counter-clockwise).
+/// Returns 1, or 0 with the error set for a bad index.
+#[no_mangle]
+pub extern "C" fn rill_body_force(h: WorldId, k: u32) -> i32 {
+    let Some(h) = handle(h) else {
+        return 0;
+    };
+    let Some(b) = h.world.bodies().get(k as usize) else {
+        set_error(format!(
+            "bodies[{k}]: there are only {} bodies",
+            h.world.bodies().len()
+        ));
+        return 0;
+    };
+    let f = b.fluid_force;
+    let t = f.total();
+    h.put([t.x as f64, t.y as f64, f.torque as f64])
+}
+
 /// Removes every body. Returns 1 (0 for a bad handle).
 #[no_mangle]
 pub extern "C" fn rill_clear_bodies(h: WorldId) -> i32 {
@@ -199,6 +256,57 @@ mod tests {
         // surface (0.3 m), not on the floor.
         assert!(s[1] > 0.25 && s[1] < 0.4, "y = {}", s[1]);
         crate::rill_world_free(h);
+    }
+
+    #[test]
+    fn another_engine_sets_an_external_body_and_reads_the_force() {
+        // A box moved by "another engine", in the water at half its height.
+        let scene = SCENE.replace(
+            r#""blocks""#,
+            r#""bodies": [{"shape": {"box": {"width": 0.2, "height": 0.1}}, "density": 500,
+                "position": [0.5, 0.3], "external": true}], "blocks""#,
+        );
+        let h = crate::tests::world(&scene);
+        assert!(h != 0, "{}", last_error());
+        let own = r#"{"shape": {"box": {"width": 0.1, "height": 0.1}}, "density": 500, "position": [0.2, 0.5]}"#;
+        assert_eq!(add_body(h, own), 1);
+        assert_eq!(rill_set_body_state(h, 1, 0.2, 0.5, 0.0, 0.0, 0.0, 0.0), 0);
+        assert!(
+            last_error().starts_with("bodies[1].external"),
+            "{}",
+            last_error()
+        );
+        assert_eq!(
+            rill_set_body_state(h, 0, 0.5, 0.3, f32::NAN, 0.0, 0.0, 0.0),
+            0
+        );
+        assert!(
+            last_error().starts_with("bodies[0].state.angle"),
+            "{}",
+            last_error()
+        );
+        // A jump into the liquid is refused: the body would trap it.
+        assert_eq!(rill_set_body_state(h, 0, 0.8, 0.15, 0.0, 0.0, 0.0, 0.0), 0);
+        assert!(
+            last_error().contains("particles of liquid"),
+            "{}",
+            last_error()
+        );
+        // Held back in the water at half its height every frame: the liquid
+        // pushes it up by about the weight of the water it displaces
+        // (0.2 × 0.05 m² × 1000 kg/m³ × 9.81 m/s² = 98 N/m).
+        let h2 = crate::tests::world(&scene);
+        for _ in 0..60 {
+            assert_eq!(rill_set_body_state(h2, 0, 0.5, 0.3, 0.0, 0.0, 0.0, 0.0), 1);
+            assert_eq!(crate::rill_step(h2, 1.0 / 60.0), 1);
+        }
+        assert_eq!(rill_body_force(h2, 0), 1);
+        let f = unsafe { crate::tests::out(h2) };
+        assert_eq!(f.len(), 3);
+        assert!(f[1] > 80.0 && f[1] < 110.0, "force {f:?}");
+        assert_eq!(rill_body_force(h2, 5), 0);
+        crate::rill_world_free(h);
+        crate::rill_world_free(h2);
     }
 
     #[test]

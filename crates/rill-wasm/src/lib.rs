@@ -1033,7 +1033,7 @@ pub(crate) mod tests {
     }"#;
 
     /// The values of the last readout.
-    unsafe fn out(h: WorldId) -> Vec<f64> {
+    pub(crate) unsafe fn out(h: WorldId) -> Vec<f64> {
         let n = rill_out_len(h) as usize;
         // SAFETY: rill_out points at rill_out_len f64 of the handle.
         unsafe { std::slice::from_raw_parts(rill_out(h), n) }.to_vec()

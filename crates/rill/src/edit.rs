@@ -1,8 +1,10 @@
 //! Edits of a running world's rigid bodies: add, drag, release, clear
-//! (the app's Bodies tool). Above the state they change, so the state
+//! (the app's Bodies tool), and the states another engine gives the bodies
+//! it moves (`BodyDef::external`). Above the state they change, so the state
 //! modules need not know the whole simulation.
 
-use crate::bodies::{Body, Drag};
+use crate::bodies::engine::BodyState;
+use crate::bodies::{Body, Drag, MAX_BODY_SPEED, MAX_BODY_TURN};
 use crate::def::body::{self as def, BodyDef};
 use crate::def::DefError;
 use crate::geometry::point_in_polygon;
@@ -61,11 +63,7 @@ pub fn add_body(sim: &mut Sim, d: &BodyDef, field: &str) -> Result<usize, DefErr
         }
     }
     let probe = Body::new(d, &sim.params);
-    let wet = sim.fluid.x.iter().filter(|&&p| {
-        (p - probe.state.position).length() <= probe.radius + dx
-            && (probe.contains(p) || probe.outline_distance(p) < 0.5 * dx)
-    });
-    let n = wet.count();
+    let n = covered(sim, &probe);
     if n > 0 {
         return refuse(format!("the body would cover {n} particles of liquid"));
     }
@@ -77,6 +75,79 @@ pub fn add_body(sim: &mut Sim, d: &BodyDef, field: &str) -> Result<usize, DefErr
 }
 
 /// Body `k` of `sim`, or an error naming it if there is none.
+/// The liquid particles inside `body` or within half a spacing of it.
+fn covered(sim: &Sim, body: &Body) -> usize {
+    let dx = sim.params.spacing;
+    let wet = sim.fluid.x.iter().filter(|&&p| {
+        (p - body.state.position).length() <= body.radius + dx
+            && (body.contains(p) || body.outline_distance(p) < 0.5 * dx)
+    });
+    wet.count()
+}
+
+/// Checks that body `k` is moved by another engine and that `s` is a
+/// state it may take; returns its field name.
+fn external_state(sim: &Sim, k: usize, s: &BodyState) -> Result<String, DefError> {
+    let field = body_field(sim, k)?;
+    if !sim.bodies.list[k].def.external {
+        return Err(DefError {
+            field: format!("{field}.external"),
+            message: "rill moves this body itself; only a body given with \"external\": true \
+                      takes its state from another engine"
+                .into(),
+        });
+    }
+    let f = format!("{field}.state");
+    let range = crate::def::check_range;
+    range(&format!("{f}.position.x"), s.position.x, -1e4, 1e4, "m")?;
+    range(&format!("{f}.position.y"), s.position.y, -1e4, 1e4, "m")?;
+    range(&format!("{f}.angle"), s.angle, -1e4, 1e4, "rad")?;
+    let v = MAX_BODY_SPEED;
+    range(&format!("{f}.velocity.x"), s.velocity.x, -v, v, "m/s")?;
+    range(&format!("{f}.velocity.y"), s.velocity.y, -v, v, "m/s")?;
+    range(
+        &format!("{f}.omega"),
+        s.omega,
+        -MAX_BODY_TURN,
+        MAX_BODY_TURN,
+        "rad/s",
+    )?;
+    Ok(field)
+}
+
+/// Puts external body `k` at `s` (see `World::set_body_state`). Refused,
+/// changing nothing, for a body rill moves itself, a value that is not
+/// finite or out of range, and a jump of over two spacings onto liquid.
+pub fn set_body_state(sim: &mut Sim, k: usize, s: BodyState) -> Result<(), DefError> {
+    let field = external_state(sim, k, &s)?;
+    let dx = sim.params.spacing;
+    let jump = (s.position - sim.bodies.list[k].state.position).length();
+    // The other engine's state differs from rill's own integration by its
+    // contacts and its integrator, a fraction of a spacing a frame; a
+    // longer jump is a teleport, and must not land on the liquid.
+    if jump > 2.0 * dx {
+        let old = core::mem::replace(&mut sim.bodies.list[k].state, s);
+        let n = covered(sim, &sim.bodies.list[k]);
+        sim.bodies.list[k].state = old;
+        if n > 0 {
+            return Err(DefError {
+                field: format!("{field}.state.position"),
+                message: format!(
+                    "a jump of {jump} m onto {n} particles of liquid, which the body would \
+                     trap; move it there through the liquid, or put it above the surface"
+                ),
+            });
+        }
+    }
+    sim.bodies.place(k, s, &mut sim.boundary);
+    // The lists the next substep's forces start from hold for moves within
+    // half a spacing, as a substep's own moves.
+    if jump > 0.5 * dx {
+        sim.invalidate_neighbours();
+    }
+    Ok(())
+}
+
 fn body_field(sim: &Sim, k: usize) -> Result<String, DefError> {
     let n = sim.bodies.len();
     if k < n {
@@ -97,6 +168,12 @@ fn body_field(sim: &Sim, k: usize) -> Result<String, DefError> {
 pub fn drag_body(sim: &mut Sim, k: usize, grab_local: Vec2, target: Vec2) -> Result<(), DefError> {
     let field = body_field(sim, k)?;
     let b = &sim.bodies.list[k];
+    if b.def.external {
+        return Err(DefError {
+            field: format!("{field}.external"),
+            message: "another engine moves the body: drag it there".into(),
+        });
+    }
     if b.is_kinematic() {
         return Err(DefError {
             field: format!("{field}.motion"),

@@ -78,6 +78,7 @@ pub mod viscosity;
 pub mod world;
 
 pub use bodies::engine::{BodyState, EngineFactory, MassProperties, RigidEngine};
+pub use bodies::FluidForce;
 pub use container::Pose;
 pub use def::body::{BodyDef, BodyShapeDef};
 pub use def::fill::FillDef;
@@ -95,7 +96,8 @@ pub use world::{FrameStats, World, WorldBuilder, MAX_EXPLOSION_SPEED, MIN_STEP};
 /// What a game needs, in one `use rill::prelude::*;`.
 pub mod prelude {
     pub use crate::{
-        BlockDef, BodyDef, BodyShapeDef, ContainerDef, DefError, EmitterDef, FluidDef, FrameStats,
-        SceneDef, ShapeDef, SolverDef, SolverMethod, Vec2, World, WorldBuilder,
+        BlockDef, BodyDef, BodyShapeDef, BodyState, ContainerDef, DefError, EmitterDef, FluidDef,
+        FluidForce, FrameStats, SceneDef, ShapeDef, SolverDef, SolverMethod, Vec2, World,
+        WorldBuilder,
     };
 }

@@ -562,6 +562,54 @@ impl World {
         crate::edit::release_body(&mut self.sim, k)
     }
 
+    /// Gives body `k`, moved by another rigid-body engine
+    /// ([`crate::BodyDef::external`]), the state that engine has now: rill
+    /// puts it there at once. In the next [`World::step`] it moves freely
+    /// under gravity and the liquid's pressure and viscosity (coupled
+    /// inside the pressure solve, as rill's own bodies are) but meets no
+    /// wall or other body; after the step its `fluid_force`
+    /// ([`World::bodies`]) is the liquid's mean force and torque on it
+    /// over the step. The other engine applies that force with gravity in
+    /// its own step of the same length, which resolves the contacts, and
+    /// gives rill its new state: the loop of `examples/other_engine.rs`.
+    ///
+    /// Refused, changing nothing, for a body rill moves itself, a value
+    /// that is not finite, a position beyond ±10 km, an angle beyond ±10⁴
+    /// rad, a velocity over 100 m/s or a spin over 3600°/s, and a jump of
+    /// more than two spacings from where rill has the body onto liquid (it
+    /// would trap the liquid inside the body).
+    ///
+    /// ```
+    /// use rill::prelude::*;
+    /// let mut scene = SceneDef::default();
+    /// scene.containers = vec![ContainerDef::rect([0.0, 0.0], [1.0, 1.0])];
+    /// scene.blocks = vec![BlockDef { min: [0.0, 0.0], max: [1.0, 0.3] }];
+    /// let mut crate_box = BodyDef::boxed(0.2, 0.1, 500.0, [0.5, 0.6]);
+    /// crate_box.external = true; // the game's engine moves it
+    /// scene.bodies = vec![crate_box];
+    /// let mut world = World::new(&scene)?;
+    /// // Where the game's engine has the box, falling at 0.6 m/s.
+    /// let s = BodyState {
+    ///     position: Vec2::new(0.5, 0.59),
+    ///     angle: 0.0,
+    ///     velocity: Vec2::new(0.0, -0.6),
+    ///     omega: 0.0,
+    /// };
+    /// world.set_body_state(0, s)?;
+    /// world.step(1.0 / 60.0)?;
+    /// // Still above the water: no force from the liquid for the game's
+    /// // engine to apply.
+    /// assert_eq!(world.bodies()[0].fluid_force.total(), Vec2::ZERO);
+    /// # Ok::<(), rill::DefError>(())
+    /// ```
+    pub fn set_body_state(
+        &mut self,
+        k: usize,
+        state: crate::bodies::engine::BodyState,
+    ) -> Result<(), DefError> {
+        crate::edit::set_body_state(&mut self.sim, k, state)
+    }
+
     /// Removes every body.
     pub fn clear_bodies(&mut self) {
         crate::edit::clear_bodies(&mut self.sim);

@@ -6,7 +6,7 @@
 // view made before; so views are made fresh on each read and never kept.
 
 import { BODY_FLOATS } from '../protocol';
-import type { PoseMsg } from '../protocol';
+import type { BodyStateIn, PoseMsg } from '../protocol';
 import { isThreaded, readLastError, sharedMemory, startPool } from './threads';
 import type { PoolWorker, SpawnThread, ThreadExports } from './threads';
 
@@ -80,6 +80,17 @@ interface RillExports {
   rill_drag_body(h: number, k: number, gx: number, gy: number, tx: number, ty: number): number;
   rill_release_body(h: number, k: number): number;
   rill_clear_bodies(h: number): number;
+  rill_set_body_state(
+    h: number,
+    k: number,
+    x: number,
+    y: number,
+    angle: number,
+    vx: number,
+    vy: number,
+    omega: number,
+  ): number;
+  rill_body_force(h: number, k: number): number;
   rill_last_error_ptr(): number;
   rill_last_error_len(): number;
 }
@@ -141,6 +152,8 @@ const FUNCTIONS = [
   'rill_drag_body',
   'rill_release_body',
   'rill_clear_bodies',
+  'rill_set_body_state',
+  'rill_body_force',
   'rill_last_error_ptr',
   'rill_last_error_len',
 ] as const satisfies readonly (keyof RillExports)[];
@@ -160,6 +173,13 @@ export interface Nozzle {
   width: number;
   speed: number;
   rate: number;
+}
+
+/** The liquid's force on a body: N and N·m per metre of depth. */
+export interface BodyForce {
+  fx: number;
+  fy: number;
+  torque: number;
 }
 
 export interface Flow {
@@ -533,6 +553,25 @@ export class World {
   }
   clearBodies(): void {
     this.ok(this.engine.call((x) => x.rill_clear_bodies(this.h)));
+  }
+  /** Gives body `k`, moved by another rigid-body engine (`"external": true`),
+   * the state that engine has now: centre of mass (m), angle (rad), velocity
+   * (m/s), angular velocity (rad/s). Over the next step it moves freely under
+   * gravity and the liquid; then `bodyForce(k)` is the liquid's mean force on
+   * it for the other engine to apply over the same time
+   * (`rill::World::set_body_state`). */
+  setBodyState(k: number, s: BodyStateIn): void {
+    this.ok(
+      this.engine.call((x) =>
+        x.rill_set_body_state(this.h, k, s.x, s.y, s.angle, s.vx, s.vy, s.omega),
+      ),
+    );
+  }
+  /** The liquid's force on body `k` averaged over the last step: N and N·m
+   * per metre of depth (torque counter-clockwise about its centre of mass). */
+  bodyForce(k: number): BodyForce {
+    const [fx = 0, fy = 0, torque = 0] = this.readout((e) => e.rill_body_force(this.h, k));
+    return { fx, fy, torque };
   }
 
   setGravity(gx: number, gy: number): void {

@@ -115,13 +115,16 @@ impl Acc {
 /// motion).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FluidForce {
+    /// The pressure part, N/m.
     pub pressure: Vec2,
+    /// The viscous part, N/m.
     pub viscous: Vec2,
     /// Torque of both about the centre of mass, N·m/m, counter-clockwise.
     pub torque: Real,
 }
 
 impl FluidForce {
+    /// The whole force, N/m.
     pub fn total(&self) -> Vec2 {
         self.pressure + self.viscous
     }
@@ -175,6 +178,13 @@ impl Frame {
         )
     }
 }
+
+/// The fastest an external body may move, m/s (what `BodyDef` allows for
+/// a starting velocity).
+pub const MAX_BODY_SPEED: Real = 100.0;
+
+/// The fastest an external body may turn, rad/s (3600°/s, as `BodyDef`).
+pub const MAX_BODY_TURN: Real = 20.0 * core::f32::consts::PI;
 
 /// One rigid body.
 pub struct Body {
@@ -626,6 +636,16 @@ impl Bodies {
         }
     }
 
+    /// Puts body k at `state` at once, its particles with it.
+    pub(crate) fn place(&mut self, k: usize, state: BodyState, b: &mut Boundary) {
+        let body = &mut self.list[k];
+        body.state = state;
+        if self.to.len() != self.list.len() {
+            self.to.resize(self.list.len(), Frame::default());
+        }
+        self.update_particles(b);
+    }
+
     /// The scene time at the start of the coming substep, s.
     pub fn set_time(&mut self, t: f64) {
         self.time = t;
@@ -716,6 +736,13 @@ impl Bodies {
             // `predict` gave it the velocities to reach.
             match b.scheduled_pose(end) {
                 Some(to) => (b.state.position, b.state.angle) = to,
+                // Moved by another engine, which resolves its contacts:
+                // here it moves freely, at the velocities the liquid and
+                // gravity gave it (`BodyDef::external`).
+                None if b.def.external => {
+                    b.state.position += b.state.velocity * dt;
+                    b.state.angle += b.state.omega * dt;
+                }
                 None => b.state = engine.state(k),
             }
             self.to.push(Frame::of(&b.state));

@@ -46,6 +46,8 @@ pub struct Rapier {
     soft_bodies: r::SoftBodySet,
     ccd: r::CCDSolver,
     handles: Vec<r::RigidBodyHandle>,
+    /// Which bodies are moved by another engine (`BodyDef::external`).
+    external: Vec<bool>,
     walls: Vec<Walls>,
 }
 
@@ -72,6 +74,7 @@ impl Rapier {
             soft_bodies: r::SoftBodySet::new(),
             ccd: r::CCDSolver::new(),
             handles: Vec::new(),
+            external: Vec::new(),
             walls: Vec::new(),
         }
     }
@@ -112,9 +115,11 @@ fn rapier_pose(p: &Pose) -> r::Pose {
 
 impl RigidEngine for Rapier {
     fn add_body(&mut self, def: &BodyDef, outline: &[Vec2], s: BodyState) -> MassProperties {
-        // A body with a prescribed motion is kinematic: it moves by the
-        // velocities it is given and pushes the dynamic ones.
-        let builder = if def.motion.is_some() {
+        // A body with a prescribed motion, or moved by another engine, is
+        // kinematic: it moves by the velocities it is given and pushes the
+        // dynamic ones.
+        let kinematic = def.motion.is_some() || def.external;
+        let builder = if kinematic {
             r::RigidBodyBuilder::kinematic_velocity_based()
         } else {
             r::RigidBodyBuilder::dynamic()
@@ -162,6 +167,7 @@ impl RigidEngine for Rapier {
             .restitution(def.restitution);
         self.colliders.insert_with_parent(c, h, &mut self.bodies);
         self.handles.push(h);
+        self.external.push(def.external);
         let mp = self.bodies[h].mass_properties().local_mprops;
         MassProperties {
             mass: mp.mass(),
@@ -195,8 +201,13 @@ impl RigidEngine for Rapier {
 
     fn step(&mut self, dt: Real, states: &[BodyState]) {
         self.params.dt = dt;
-        for (h, s) in self.handles.iter().zip(states) {
+        for ((h, s), &k) in self.handles.iter().zip(states).zip(&self.external) {
             let b = &mut self.bodies[*h];
+            if k {
+                // rill sets an external body's pose (it may be placed
+                // anywhere): the engine's copy starts from it.
+                b.set_position(r::Pose::new(v(s.position), s.angle), true);
+            }
             b.set_linvel(v(s.velocity), true);
             b.set_angvel(s.omega, true);
         }

@@ -105,6 +105,20 @@ pub struct BodyDef {
         serde(default, skip_serializing_if = "Option::is_none")
     )]
     pub motion: Option<MotionDef>,
+    /// Moved by another rigid-body engine (a game's Box2D, planck.js or
+    /// rapier), which resolves its contacts: each frame the caller gives
+    /// rill the state that engine has (`World::set_body_state`); over
+    /// rill's step the body moves freely under gravity and the liquid
+    /// (meeting no wall or other body), and `Body::fluid_force` is then the
+    /// liquid's mean force and torque on it for the other engine to apply
+    /// in its own step. Its `density` must give the other engine's mass
+    /// (per metre of depth: density × area). Default false; not with a
+    /// `motion`.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "core::ops::Not::not")
+    )]
+    pub external: bool,
 }
 
 #[cfg(feature = "serde")]
@@ -126,6 +140,7 @@ impl BodyDef {
             friction: 0.5,
             restitution: 0.0,
             motion: None,
+            external: false,
         }
     }
 
@@ -283,6 +298,13 @@ impl BodyDef {
             3600.0,
             "°/s",
         )?;
+        if self.external && self.motion.is_some() {
+            return Err(err(
+                format!("{field}.external"),
+                "a body moved by another engine cannot also have a prescribed motion; \
+                 give one or the other",
+            ));
+        }
         if let Some(m) = &self.motion {
             let still = |f: &str, v: Real, unit: &str| {
                 if v != 0.0 {
