@@ -10,7 +10,7 @@
 //! cargo run --release -p rill-wasm --example soak -- 100000 > bench/soak.csv
 //! ```
 
-use rill_wasm::bodies::{rill_add_body, rill_body_count, rill_clear_bodies};
+use rill_wasm::bodies::{rill_add_body, rill_clear_bodies};
 use rill_wasm::*;
 use std::time::Instant;
 
@@ -79,7 +79,7 @@ fn main() {
         assert_eq!(rill_step(h, 1.0 / 60.0), 1, "frame {f}: the step failed");
         times.push(t.elapsed().as_secs_f64() * 1e3);
         if (f + 1) % 1000 == 0 {
-            let n = rill_count(h) as usize;
+            let n = (scalars(h).count as u32) as usize;
             // SAFETY: positions and velocities hold 2·count f32.
             let bad = unsafe {
                 let x = std::slice::from_raw_parts(rill_positions(h), 2 * n);
@@ -90,8 +90,8 @@ fn main() {
             println!(
                 "{},{:.1},{n},{},{bad},{refused},{:.1},{:.3},{:.3}",
                 f + 1,
-                rill_time(h),
-                rill_body_count(h),
+                scalars(h).time,
+                (scalars(h).body_count as u32),
                 resident_mib(),
                 times[times.len() / 2],
                 times[times.len() - 1]

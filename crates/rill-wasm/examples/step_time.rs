@@ -39,6 +39,6 @@ fn main() {
         times.push(t.elapsed().as_secs_f64());
     }
     times.sort_by(f64::total_cmp);
-    println!("{frames},{:.6},{}", times[frames / 2], rill_count(h));
+    println!("{frames},{:.6},{}", times[frames / 2], scalars(h).count);
     rill_world_free(h);
 }

@@ -14,12 +14,6 @@ thread_local! {
     static OUTLINE: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
 }
 
-/// Number of bodies.
-#[no_mangle]
-pub extern "C" fn rill_body_count(h: WorldId) -> u32 {
-    handle(h).map_or(0, |h| h.world.bodies().len() as u32)
-}
-
 /// Every body's state, [`BODY_FLOATS`] f32 each: centre of mass x, y (m),
 /// angle (rad), velocity x, y (m/s), angular velocity (rad/s), submerged
 /// fraction, buoyant force (N/m), drag x, y (N/m) (see
@@ -246,7 +240,7 @@ mod tests {
         assert!(last_error().starts_with("bodies[1].position"));
         let bad = r#"{"shape": {"box": {"width": 0.2}}, "density": 500, "position": [0.5, 0.5]}"#;
         assert_eq!(add_body(h, bad), -1);
-        assert_eq!(rill_body_count(h), 1);
+        assert_eq!((crate::scalars(h).body_count as u32), 1);
         assert_eq!(rill_body_outline_len(h, 0), 8);
         for _ in 0..60 {
             assert_eq!(crate::rill_step(h, 1.0 / 60.0), 1);
@@ -343,7 +337,7 @@ mod tests {
         let s = unsafe { std::slice::from_raw_parts(rill_bodies(h), BODY_FLOATS) };
         assert!(s[1] < 0.1, "y = {} after release", s[1]);
         assert_eq!(rill_clear_bodies(h), 1);
-        assert_eq!(rill_body_count(h), 0);
+        assert_eq!((crate::scalars(h).body_count as u32), 0);
         assert_eq!(crate::rill_step(h, 1.0 / 60.0), 1);
         crate::rill_world_free(h);
     }

@@ -102,6 +102,8 @@ pub struct Handle {
     walls_version: u32,
     /// Values of the last readout (see [`rill_out`]).
     out: Vec<f64>,
+    /// The last [`rill_scalars`].
+    scalars: Scalars,
     /// Cells of its neighbour grid, for the memory budget.
     cells: f64,
 }
@@ -114,6 +116,7 @@ impl Handle {
             wall_poses: Vec::new(),
             walls_version: 0,
             out: Vec::new(),
+            scalars: Scalars::default(),
             cells,
         };
         h.refresh_walls(true);
@@ -494,18 +497,6 @@ pub extern "C" fn rill_step(h: WorldId, dt: f32) -> i32 {
     }
 }
 
-/// Substeps of the last step.
-#[no_mangle]
-pub extern "C" fn rill_last_substeps(h: WorldId) -> u32 {
-    handle(h).map_or(0, |h| h.world.last_frame().substeps)
-}
-
-/// Longest substep of the last step, s.
-#[no_mangle]
-pub extern "C" fn rill_last_dt_max(h: WorldId) -> f32 {
-    handle(h).map_or(0.0, |h| h.world.last_frame().dt_max)
-}
-
 /// The substep the engine would take next, s ([`World::stable_dt`]): the
 /// worker sizes the pieces it steps from this.
 #[no_mangle]
@@ -513,48 +504,78 @@ pub extern "C" fn rill_stable_dt(h: WorldId) -> f32 {
     handle(h).map_or(0.0, |h| h.world.stable_dt())
 }
 
-/// Wall-guard corrections of the last step (should stay near zero).
-#[no_mangle]
-pub extern "C" fn rill_last_guard_corrections(h: WorldId) -> u32 {
-    handle(h).map_or(0, |h| h.world.last_frame().guard_corrections)
+/// The world's scalar readouts, filled all at once by [`rill_scalars`]:
+/// one block instead of a getter each. Every field is an f64 (exact for the
+/// counts), in this order; `web/src/worker/exports.gen.ts` (`SCALAR`) names
+/// them, generated from this declaration by `tests/bindings.rs`. The ones
+/// that cost a pass over the particles ([`rill_max_speed`],
+/// [`rill_max_density_error`], [`rill_stable_dt`]) have calls of their own.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Scalars {
+    /// Simulated time, s.
+    pub time: f64,
+    /// Fluid particles now.
+    pub count: f64,
+    /// Particle capacity (the scene's `max_particles`).
+    pub capacity: f64,
+    /// Particle spacing dx, m.
+    pub spacing: f64,
+    /// Rest density ρ₀, kg/m³.
+    pub rest_density: f64,
+    /// Volume of one particle, m² (per metre of depth): m/ρ₀.
+    pub particle_volume: f64,
+    /// Substeps of the last step.
+    pub last_substeps: f64,
+    /// Longest substep of the last step, s.
+    pub last_dt_max: f64,
+    /// Wall-guard corrections of the last step (should stay near zero).
+    pub last_guard_corrections: f64,
+    /// Changes whenever the walls at [`rill_walls`] are made anew (a
+    /// container moved, an outlet opened, closed or changed width).
+    pub walls_version: f64,
+    /// Containers in the world.
+    pub container_count: f64,
+    /// Rigid bodies in the world.
+    pub body_count: f64,
 }
 
-/// Simulated time, s.
+/// Readout: the world's [`Scalars`], a pointer to them (null for a bad
+/// handle). Valid until the next call.
 #[no_mangle]
-pub extern "C" fn rill_time(h: WorldId) -> f64 {
-    handle(h).map_or(0.0, |h| h.world.time())
+pub extern "C" fn rill_scalars(h: WorldId) -> *const f64 {
+    let Some(h) = handle(h) else {
+        return std::ptr::null();
+    };
+    let w = &h.world;
+    let last = w.last_frame();
+    h.scalars = Scalars {
+        time: w.time(),
+        count: w.particle_count() as f64,
+        capacity: w.capacity() as f64,
+        spacing: w.params().spacing as f64,
+        rest_density: w.params().rest_density as f64,
+        particle_volume: (w.fluid().mass / w.params().rest_density) as f64,
+        last_substeps: last.substeps as f64,
+        last_dt_max: last.dt_max as f64,
+        last_guard_corrections: last.guard_corrections as f64,
+        walls_version: h.walls_version as f64,
+        container_count: w.containers().len() as f64,
+        body_count: w.bodies().len() as f64,
+    };
+    (&h.scalars as *const Scalars).cast()
 }
 
-/// Fluid particles now.
-#[no_mangle]
-pub extern "C" fn rill_count(h: WorldId) -> u32 {
-    handle(h).map_or(0, |h| h.world.particle_count() as u32)
-}
-
-/// Particle capacity (the scene's `max_particles`).
-#[no_mangle]
-pub extern "C" fn rill_capacity(h: WorldId) -> u32 {
-    handle(h).map_or(0, |h| h.world.capacity() as u32)
-}
-
-/// Particle spacing dx, m.
-#[no_mangle]
-pub extern "C" fn rill_spacing(h: WorldId) -> f32 {
-    handle(h).map_or(0.0, |h| h.world.params().spacing)
-}
-
-/// Rest density ρ₀, kg/m³.
-#[no_mangle]
-pub extern "C" fn rill_rest_density(h: WorldId) -> f32 {
-    handle(h).map_or(0.0, |h| h.world.params().rest_density)
-}
-
-/// Volume of one particle, m² (per metre of depth): m/ρ₀.
-#[no_mangle]
-pub extern "C" fn rill_particle_volume(h: WorldId) -> f32 {
-    handle(h).map_or(0.0, |h| {
-        h.world.fluid().mass / h.world.params().rest_density
-    })
+/// The world's [`Scalars`] read through [`rill_scalars`] as JavaScript
+/// reads them (zeros for a bad handle). Not an export: for native callers
+/// (tests, examples).
+pub fn scalars(h: WorldId) -> Scalars {
+    let p = rill_scalars(h).cast::<Scalars>();
+    if p.is_null() {
+        return Scalars::default();
+    }
+    // SAFETY: the pointer is to the handle's own block, just filled.
+    unsafe { *p }
 }
 
 /// Positions: `2·count` interleaved f32 (x, y), m.
@@ -580,7 +601,7 @@ pub extern "C" fn rill_densities(h: WorldId) -> *const f32 {
 /// Wall segments as f32 quadruples (ax, ay, bx, by), m, at the containers'
 /// current poses, open outlets left out. They are made anew after every
 /// step in which a container moved and after an outlet changed:
-/// [`rill_walls_version`] tells when.
+/// [`Scalars::walls_version`] tells when.
 #[no_mangle]
 pub extern "C" fn rill_walls(h: WorldId) -> *const f32 {
     handle(h).map_or(std::ptr::null(), |h| h.walls.as_ptr())
@@ -590,13 +611,6 @@ pub extern "C" fn rill_walls(h: WorldId) -> *const f32 {
 #[no_mangle]
 pub extern "C" fn rill_walls_len(h: WorldId) -> u32 {
     handle(h).map_or(0, |h| h.walls.len() as u32)
-}
-
-/// Changes whenever the walls at [`rill_walls`] are made anew (a container
-/// moved, an outlet opened, closed or changed width).
-#[no_mangle]
-pub extern "C" fn rill_walls_version(h: WorldId) -> u32 {
-    handle(h).map_or(0, |h| h.walls_version)
 }
 
 /// Sets gravity, m/s² (each component in [−100, 100]).
@@ -718,12 +732,6 @@ pub extern "C" fn rill_max_density_error(h: WorldId) -> f32 {
     handle(h).map_or(0.0, |h| measure::density_error(&h.world).1)
 }
 
-/// Number of containers.
-#[no_mangle]
-pub extern "C" fn rill_container_count(h: WorldId) -> u32 {
-    handle(h).map_or(0, |h| h.world.containers().len() as u32)
-}
-
 /// Turns and scales container `index` towards `tilt_deg` (degrees
 /// counter-clockwise, [−180, 180]) and `scale` ([0.5, 2]): the walls move
 /// there while the world steps, at the container's tilt rate and 0.5/s in
@@ -814,7 +822,7 @@ pub extern "C" fn rill_outlets(h: WorldId, index: u32) -> i32 {
 
 /// Opens (`open` ≠ 0) or closes outlet `outlet` of container `index` and
 /// sets its width, m (local, at least one particle spacing). The walls are
-/// made anew (see [`rill_walls_version`]).
+/// made anew (see [`Scalars::walls_version`]).
 #[no_mangle]
 pub extern "C" fn rill_set_outlet(
     h: WorldId,
@@ -1073,12 +1081,12 @@ pub(crate) mod tests {
         let h = world(TANK);
         assert!(h != 0, "{}", last_error());
         unsafe {
-            assert_eq!(rill_container_count(h), 1);
-            let v0 = rill_walls_version(h);
+            assert_eq!((scalars(h).container_count as u32), 1);
+            let v0 = scalars(h).walls_version as u32;
             let w0 = walls(h);
             // Nothing moves: the walls stay as they are.
             assert_eq!(rill_step(h, 1.0 / 60.0), 1);
-            assert_eq!(rill_walls_version(h), v0);
+            assert_eq!((scalars(h).walls_version as u32), v0);
             assert_eq!(
                 rill_set_container_pose(h, 0, 30.0, 1.0),
                 1,
@@ -1092,7 +1100,7 @@ pub(crate) mod tests {
             let mut versions = std::collections::BTreeSet::new();
             for _ in 0..40 {
                 assert_eq!(rill_step(h, 1.0 / 60.0), 1, "{}", last_error());
-                versions.insert(rill_walls_version(h));
+                versions.insert(scalars(h).walls_version as u32);
                 // Every particle is inside the outline at the pose now.
                 assert_eq!(rill_container_outline(h, 0), 1);
                 let o = out(h);
@@ -1100,7 +1108,7 @@ pub(crate) mod tests {
                     .chunks(2)
                     .map(|c| Vec2::new(c[0] as f32, c[1] as f32))
                     .collect();
-                let n = rill_count(h) as usize;
+                let n = (scalars(h).count as u32) as usize;
                 let x = std::slice::from_raw_parts(rill_positions(h), 2 * n);
                 let outside = (0..n)
                     .filter(|&i| {
@@ -1205,12 +1213,12 @@ pub(crate) mod tests {
             assert!(p[0] > 0.5 * 1000.0 * 9.81 * 0.07, "probe {p:?} Pa");
             assert_eq!(rill_outlets(h, 0), 1);
             assert_eq!(out(h), vec![0.0, -0.2f32 as f64, 0.04f32 as f64, 0.0]);
-            let (v, n) = (rill_walls_version(h), rill_walls_len(h));
+            let (v, n) = ((scalars(h).walls_version as u32), rill_walls_len(h));
             assert_eq!(rill_set_outlet(h, 0, 0, 1, 0.04), 1, "{}", last_error());
             // The floor is cut in two around the opening.
-            assert_ne!(rill_walls_version(h), v);
+            assert_ne!((scalars(h).walls_version as u32), v);
             assert_eq!(rill_walls_len(h), n + 4);
-            let before = rill_count(h);
+            let before = scalars(h).count as u32;
             for _ in 0..30 {
                 assert_eq!(rill_step(h, 1.0 / 60.0), 1, "{}", last_error());
             }
@@ -1223,7 +1231,7 @@ pub(crate) mod tests {
             assert!(removed > 20.0, "{removed} removed");
             assert!(outflow > 20.0, "outflow {outflow} particles/s");
             assert!((f[4] - 1e-4).abs() < 1e-9, "particle volume {}", f[4]);
-            assert_eq!(before as f64 - removed, rill_count(h) as f64);
+            assert_eq!(before as f64 - removed, (scalars(h).count as u32) as f64);
             assert_eq!(rill_fill_level(h, 0), 1);
             assert!(out(h)[0] < h0 - 0.01, "the level did not fall");
             assert_eq!(rill_liquid_volume(h, 0), 1);
@@ -1239,7 +1247,7 @@ pub(crate) mod tests {
     fn outlet_setter_refuses_bad_values_and_changes_nothing() {
         let h = world(TANK);
         unsafe {
-            let (v, n) = (rill_walls_version(h), rill_walls_len(h));
+            let (v, n) = ((scalars(h).walls_version as u32), rill_walls_len(h));
             assert_refused(
                 rill_set_outlet(h, 0, 0, 1, f32::NAN),
                 "containers[0].outlets[0].width",
@@ -1253,7 +1261,7 @@ pub(crate) mod tests {
                 "containers[0].outlets[3]",
             );
             assert_refused(rill_set_outlet(h, 2, 0, 1, 0.04), "containers[2]");
-            assert_eq!(rill_walls_version(h), v);
+            assert_eq!((scalars(h).walls_version as u32), v);
             assert_eq!(rill_walls_len(h), n);
             assert_eq!(rill_outlets(h, 0), 1);
             assert_eq!(out(h)[3], 0.0, "still closed");
@@ -1315,7 +1323,7 @@ pub(crate) mod tests {
             for _ in 0..12 {
                 assert_eq!(rill_step(h, 1.0 / 60.0), 1);
             }
-            let n = rill_count(h) as usize;
+            let n = (scalars(h).count as u32) as usize;
             assert!(n > 30, "{n} poured");
             let x = std::slice::from_raw_parts(rill_positions(h), 2 * n);
             // The stream's particles still in flight (the first ones reach
@@ -1361,11 +1369,11 @@ pub(crate) mod tests {
                 "emitters[1]",
             );
             // The nozzle kept its last good settings: still at x = 0.25.
-            let m = rill_count(h) as usize;
+            let m = (scalars(h).count as u32) as usize;
             for _ in 0..6 {
                 assert_eq!(rill_step(h, 1.0 / 60.0), 1);
             }
-            let k = rill_count(h) as usize;
+            let k = (scalars(h).count as u32) as usize;
             assert!(k > m);
             let x = std::slice::from_raw_parts(rill_positions(h), 2 * k);
             // The jet (not what splashed on the floor) still falls there.
@@ -1380,16 +1388,16 @@ pub(crate) mod tests {
     fn max_particles_can_be_raised_not_set_below_the_count() {
         let h = world(TANK);
         {
-            let n = rill_count(h);
+            let n = scalars(h).count as u32;
             assert_eq!(n, 300);
             assert_eq!(rill_set_max_particles(h, 5000), 1, "{}", last_error());
-            assert_eq!(rill_capacity(h), 5000);
+            assert_eq!((scalars(h).capacity as u32), 5000);
             assert_refused(rill_set_max_particles(h, 0), "max_particles");
             assert_refused(rill_set_max_particles(h, n - 1), "max_particles");
             assert_refused(rill_set_max_particles(h, 5_000_000), "max_particles");
-            assert_eq!(rill_capacity(h), 5000);
+            assert_eq!((scalars(h).capacity as u32), 5000);
             assert_eq!(rill_set_max_particles(h, n), 1);
-            assert_eq!(rill_capacity(h), n);
+            assert_eq!((scalars(h).capacity as u32), n);
             // Full: a burst adds nothing.
             assert_eq!(rill_burst(h, 0.0, 0.3, 0.03), 0);
             rill_world_free(h);
@@ -1429,15 +1437,15 @@ pub(crate) mod tests {
         let h = world(POUR);
         assert!(h != 0, "{}", last_error());
         unsafe {
-            assert_eq!(rill_count(h), 0);
-            assert_eq!(rill_capacity(h), 2000);
-            assert!((rill_spacing(h) - 0.01).abs() < 1e-7);
+            assert_eq!((scalars(h).count as u32), 0);
+            assert_eq!((scalars(h).capacity as u32), 2000);
+            assert!(((scalars(h).spacing as f32) - 0.01).abs() < 1e-7);
             for _ in 0..30 {
                 assert_eq!(rill_step(h, 1.0 / 60.0), 1, "{}", last_error());
             }
-            let t = rill_time(h);
+            let t = scalars(h).time;
             assert!((t - 0.5).abs() < 1e-4, "{t}");
-            let n = rill_count(h) as f64;
+            let n = (scalars(h).count as u32) as f64;
             // 200 particles/s for 0.5 s.
             assert!((n - 100.0).abs() <= 10.0, "{n} particles after {t} s");
             let x = std::slice::from_raw_parts(rill_positions(h), 2 * n as usize);
@@ -1484,8 +1492,8 @@ pub(crate) mod tests {
             );
             assert_eq!(rill_step(h, 0.0), 0);
             // Nothing happened: no particles, no time.
-            assert_eq!(rill_count(h), 0);
-            assert_eq!(rill_time(h), 0.0);
+            assert_eq!((scalars(h).count as u32), 0);
+            assert_eq!(scalars(h).time, 0.0);
             // Good values are taken.
             assert_eq!(rill_set_gravity(h, 0.0, -2.0), 1);
             assert_eq!(rill_set_viscosity(h, 0.05), 1);
@@ -1503,7 +1511,7 @@ pub(crate) mod tests {
             let n = rill_burst(h, 0.1, 0.2, 0.03);
             // A disc of radius 3 spacings holds about π·3² ≈ 28 lattice points.
             assert!((20..=37).contains(&n), "{n}");
-            assert_eq!(rill_count(h), n as u32);
+            assert_eq!((scalars(h).count as u32), n as u32);
             let x = std::slice::from_raw_parts(rill_positions(h), 2 * n as usize);
             for i in 0..n as usize {
                 let (dx, dy) = (x[2 * i] - 0.1, x[2 * i + 1] - 0.2);
@@ -1554,7 +1562,7 @@ pub(crate) mod tests {
             "{}",
             last_error()
         );
-        assert_eq!(rill_count(h), 0);
+        assert_eq!((scalars(h).count as u32), 0);
         assert!(rill_positions(h).is_null());
         assert_eq!(rill_world_free(h), 0);
         // Garbage: never a handle.
@@ -1586,7 +1594,11 @@ pub(crate) mod tests {
                 && e.contains("memory budget of 1074 MB"),
             "{e}"
         );
-        assert_eq!(rill_capacity(h), 3000, "a refused change changes nothing");
+        assert_eq!(
+            (scalars(h).capacity as u32),
+            3000,
+            "a refused change changes nothing"
+        );
         assert_eq!(rill_set_max_particles(h, 100_000), 1);
         // A scene asking for as many: refused before it is built.
         let big = TANK.replace("\"max_particles\": 3000", "\"max_particles\": 4000000");
@@ -1672,7 +1684,7 @@ pub(crate) mod tests {
                 for _ in 0..6 {
                     assert_eq!(rill_step(h, 1.0 / 60.0), 1, "{name}: {}", last_error());
                 }
-                assert!(rill_count(h) > 0, "{name}: nothing poured");
+                assert!((scalars(h).count as u32) > 0, "{name}: nothing poured");
                 rill_world_free(h);
             }
         }

@@ -296,7 +296,10 @@ fn run(calls: &[Call]) -> Result<(), TestCaseError> {
             }
         }
         for &h in &hs.live {
-            let (n, cap) = (rill_count(h) as usize, rill_capacity(h) as usize);
+            let (n, cap) = (
+                (scalars(h).count as u32) as usize,
+                (scalars(h).capacity as u32) as usize,
+            );
             prop_assert!(n <= cap, "{} particles over the capacity {}", n, cap);
             if n > 0 {
                 // SAFETY: positions and velocities hold 2·count f32.

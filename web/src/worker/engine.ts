@@ -9,154 +9,9 @@ import { BODY_FLOATS } from '../protocol';
 import type { BodyStateIn, PoseMsg } from '../protocol';
 import { isThreaded, readLastError, sharedMemory, startPool } from './threads';
 import type { PoolWorker, SpawnThread, ThreadExports } from './threads';
+import { FUNCTIONS, SCALAR, SCALAR_COUNT } from './exports.gen';
+import type { RillExports } from './exports.gen';
 
-/** The module's exports, as crates/rill-wasm/src/lib.rs declares them
- * (pointers are byte offsets into `memory`). */
-interface RillExports {
-  memory: WebAssembly.Memory;
-  rill_init(): void;
-  rill_alloc(len: number): number;
-  rill_free(ptr: number, len: number): number;
-  rill_world_new(ptr: number, len: number): number;
-  rill_world_free(h: number): number;
-  rill_step(h: number, dt: number): number;
-  rill_last_substeps(h: number): number;
-  rill_last_dt_max(h: number): number;
-  rill_stable_dt(h: number): number;
-  rill_last_guard_corrections(h: number): number;
-  rill_time(h: number): number;
-  rill_count(h: number): number;
-  rill_capacity(h: number): number;
-  rill_spacing(h: number): number;
-  rill_rest_density(h: number): number;
-  rill_particle_volume(h: number): number;
-  rill_positions(h: number): number;
-  rill_velocities(h: number): number;
-  rill_densities(h: number): number;
-  rill_walls(h: number): number;
-  rill_walls_len(h: number): number;
-  rill_set_gravity(h: number, gx: number, gy: number): number;
-  rill_set_viscosity(h: number, mu: number): number;
-  rill_set_wind(h: number, ux: number, uy: number, dragCoefficient: number): number;
-  rill_set_emitter_rate(h: number, index: number, rate: number): number;
-  rill_burst(h: number, x: number, y: number, radius: number): number;
-  rill_push(h: number, x: number, y: number, radius: number, dvx: number, dvy: number): number;
-  rill_pressure_at(h: number, x: number, y: number): number;
-  rill_max_speed(h: number): number;
-  rill_max_density_error(h: number): number;
-  rill_walls_version(h: number): number;
-  rill_container_count(h: number): number;
-  rill_set_container_pose(h: number, index: number, tiltDeg: number, scale: number): number;
-  rill_container_pose(h: number, index: number): number;
-  rill_container_outline(h: number, index: number): number;
-  rill_outlets(h: number, index: number): number;
-  rill_set_outlet(h: number, index: number, outlet: number, open: number, width: number): number;
-  rill_set_emitter(
-    h: number,
-    index: number,
-    x: number,
-    y: number,
-    dx: number,
-    dy: number,
-    width: number,
-    speed: number,
-    rate: number,
-  ): number;
-  rill_set_max_particles(h: number, max: number): number;
-  rill_flow(h: number): number;
-  rill_state_hash(h: number): number;
-  rill_explode(h: number, x: number, y: number, impulse: number, radius: number): number;
-  rill_fill_level(h: number, index: number): number;
-  rill_liquid_volume(h: number, index: number): number;
-  rill_probe_pressures(h: number, index: number): number;
-  rill_domain(h: number): number;
-  rill_out(h: number): number;
-  rill_out_len(h: number): number;
-  rill_body_count(h: number): number;
-  rill_bodies(h: number): number;
-  rill_body_outline(h: number, k: number): number;
-  rill_body_outline_len(h: number, k: number): number;
-  rill_add_body(h: number, ptr: number, len: number): number;
-  rill_drag_body(h: number, k: number, gx: number, gy: number, tx: number, ty: number): number;
-  rill_release_body(h: number, k: number): number;
-  rill_clear_bodies(h: number): number;
-  rill_set_body_state(
-    h: number,
-    k: number,
-    x: number,
-    y: number,
-    angle: number,
-    vx: number,
-    vy: number,
-    omega: number,
-  ): number;
-  rill_body_force(h: number, k: number): number;
-  rill_last_error_ptr(): number;
-  rill_last_error_len(): number;
-}
-
-const FUNCTIONS = [
-  'rill_init',
-  'rill_alloc',
-  'rill_free',
-  'rill_world_new',
-  'rill_world_free',
-  'rill_step',
-  'rill_last_substeps',
-  'rill_last_dt_max',
-  'rill_stable_dt',
-  'rill_last_guard_corrections',
-  'rill_time',
-  'rill_count',
-  'rill_capacity',
-  'rill_spacing',
-  'rill_rest_density',
-  'rill_particle_volume',
-  'rill_positions',
-  'rill_velocities',
-  'rill_densities',
-  'rill_walls',
-  'rill_walls_len',
-  'rill_set_gravity',
-  'rill_set_viscosity',
-  'rill_set_wind',
-  'rill_set_emitter_rate',
-  'rill_burst',
-  'rill_push',
-  'rill_pressure_at',
-  'rill_max_speed',
-  'rill_max_density_error',
-  'rill_walls_version',
-  'rill_container_count',
-  'rill_set_container_pose',
-  'rill_container_pose',
-  'rill_container_outline',
-  'rill_outlets',
-  'rill_set_outlet',
-  'rill_set_emitter',
-  'rill_set_max_particles',
-  'rill_flow',
-  'rill_state_hash',
-  'rill_explode',
-  'rill_fill_level',
-  'rill_liquid_volume',
-  'rill_probe_pressures',
-  'rill_domain',
-  'rill_out',
-  'rill_out_len',
-  'rill_body_count',
-  'rill_bodies',
-  'rill_body_outline',
-  'rill_body_outline_len',
-  'rill_add_body',
-  'rill_drag_body',
-  'rill_release_body',
-  'rill_clear_bodies',
-  'rill_set_body_state',
-  'rill_body_force',
-  'rill_last_error_ptr',
-  'rill_last_error_len',
-] as const satisfies readonly (keyof RillExports)[];
 
 
 export interface Outlet {
@@ -356,36 +211,51 @@ export class World {
     this.ok(this.engine.call((x) => x.rill_step(this.h, dt)));
   }
 
-  get count(): number {
-    return this.engine.call((x) => x.rill_count(this.h));
+  /** One of the world's scalar readouts (exports.gen.ts, `SCALAR`), read
+   * from the block `rill_scalars` fills. */
+  private scalar(i: number): number {
+    return this.engine.call((x) => {
+      const ptr = x.rill_scalars(this.h) >>> 0;
+      if (ptr === 0) throw new EngineError(this.engine.lastError(), false);
+      return new Float64Array(x.memory.buffer, ptr, SCALAR_COUNT)[i] ?? Number.NaN;
+    });
   }
+
+  get count(): number {
+    return this.scalar(SCALAR.count);
+  }
+  /** s. */
   get time(): number {
-    return this.engine.call((x) => x.rill_time(this.h));
+    return this.scalar(SCALAR.time);
   }
   get capacity(): number {
-    return this.engine.call((x) => x.rill_capacity(this.h));
+    return this.scalar(SCALAR.capacity);
   }
+  /** m. */
   get spacing(): number {
-    return this.engine.call((x) => x.rill_spacing(this.h));
+    return this.scalar(SCALAR.spacing);
   }
+  /** kg/m³. */
   get restDensity(): number {
-    return this.engine.call((x) => x.rill_rest_density(this.h));
+    return this.scalar(SCALAR.restDensity);
   }
+  /** m² per metre of depth. */
   get particleVolume(): number {
-    return this.engine.call((x) => x.rill_particle_volume(this.h));
+    return this.scalar(SCALAR.particleVolume);
   }
   get lastSubsteps(): number {
-    return this.engine.call((x) => x.rill_last_substeps(this.h));
+    return this.scalar(SCALAR.lastSubsteps);
   }
+  /** s. */
   get lastDtMax(): number {
-    return this.engine.call((x) => x.rill_last_dt_max(this.h));
+    return this.scalar(SCALAR.lastDtMax);
   }
   /** The next substep's length, s: step pieces of at least this (×0.999). */
   get stableDt(): number {
     return this.engine.call((x) => x.rill_stable_dt(this.h));
   }
   get lastGuardCorrections(): number {
-    return this.engine.call((x) => x.rill_last_guard_corrections(this.h));
+    return this.scalar(SCALAR.lastGuardCorrections);
   }
 
   /** A view of `n` f32 at the pointer `f` returns, valid until the next call. */
@@ -415,10 +285,10 @@ export class World {
   /** Changes whenever the walls are made anew (a container moved, an
    * outlet changed). */
   get wallsVersion(): number {
-    return this.engine.call((x) => x.rill_walls_version(this.h));
+    return this.scalar(SCALAR.wallsVersion);
   }
   get containerCount(): number {
-    return this.engine.call((x) => x.rill_container_count(this.h));
+    return this.scalar(SCALAR.containerCount);
   }
 
   /** Runs a readout export and copies the f64 values it left. */
@@ -516,7 +386,7 @@ export class World {
   }
 
   get bodyCount(): number {
-    return this.engine.call((x) => x.rill_body_count(this.h));
+    return this.scalar(SCALAR.bodyCount);
   }
   /** Every body's state, BODY_FLOATS (protocol.ts) f32 each: a view valid
    * until the next call. */
