@@ -101,11 +101,17 @@ export function buildHelp(dialog: HTMLDialogElement): void {
     dd.textContent = p.does;
     pointer.append(dt, dd);
   }
+  // For game developers: the engine in a game of their own.
+  const embed = document.createElement('p');
+  const link = document.createElement('a');
+  link.href = 'examples/planck.html';
+  link.textContent = 'rill water in a planck.js (Box2D) game';
+  embed.append('Example: ', link, ', where planck moves the boxes and rill the water.');
   const close = document.createElement('button');
   close.type = 'button';
   close.textContent = 'Close';
   close.addEventListener('click', () => {
     dialog.close();
   });
-  dialog.replaceChildren(h, keys, pointer, close);
+  dialog.replaceChildren(h, keys, pointer, embed, close);
 }
