@@ -74,7 +74,6 @@ pub fn add_body(sim: &mut Sim, d: &BodyDef, field: &str) -> Result<usize, DefErr
     Ok(k)
 }
 
-/// Body `k` of `sim`, or an error naming it if there is none.
 /// The liquid particles inside `body` or within half a spacing of it.
 fn covered(sim: &Sim, body: &Body) -> usize {
     let dx = sim.params.spacing;
@@ -148,6 +147,7 @@ pub fn set_body_state(sim: &mut Sim, k: usize, s: BodyState) -> Result<(), DefEr
     Ok(())
 }
 
+/// Body `k` of `sim`, or an error naming it if there is none.
 fn body_field(sim: &Sim, k: usize) -> Result<String, DefError> {
     let n = sim.bodies.len();
     if k < n {
