@@ -29,7 +29,7 @@ export function newPlanckWorld() {
 /** planck's world class (`planck.World` as a type would also name planck's
  * deprecated factory function of that name). */
 export type PlanckWorld = ReturnType<typeof newPlanckWorld>;
-import type { World as RillWorld } from '../src/worker/engine';
+import type { BodyForce, World as RillWorld } from '../src/worker/engine';
 
 /** A body planck moves that rill's liquid pushes. */
 export interface Coupled {
@@ -39,8 +39,9 @@ export interface Coupled {
   body: planck.Body;
 }
 
-/** One frame of `dt` seconds of both worlds (see the top of this file). */
-export function stepCoupled(rill: RillWorld, world: PlanckWorld, bodies: readonly Coupled[], dt: number): void {
+/** One frame of `dt` seconds of both worlds (see the top of this file);
+ * returns the liquid's force on each body, which planck applied. */
+export function stepCoupled(rill: RillWorld, world: PlanckWorld, bodies: readonly Coupled[], dt: number): BodyForce[] {
   for (const { index, body } of bodies) {
     const c = body.getWorldCenter();
     const v = body.getLinearVelocity();
@@ -54,12 +55,14 @@ export function stepCoupled(rill: RillWorld, world: PlanckWorld, bodies: readonl
     });
   }
   rill.step(dt);
-  for (const { index, body } of bodies) {
+  const forces = bodies.map(({ index, body }) => {
     const f = rill.bodyForce(index);
     body.applyForceToCenter(new planck.Vec2(f.fx, f.fy), true);
     body.applyTorque(f.torque, true);
-  }
+    return f;
+  });
   world.step(dt, 8, 3);
+  return forces;
 }
 
 /** The demo's tank: inner width and height (m), its floor at y = 0. */

@@ -152,9 +152,8 @@ async function main(): Promise<void> {
     try {
       do {
         const t0 = performance.now();
-        stepCoupled(r.rill, r.world, r.bodies, DT);
+        lastForce = stepCoupled(r.rill, r.world, r.bodies, DT).map((f) => f.fy);
         stepMs = performance.now() - t0;
-        lastForce = r.bodies.map(({ index }) => r.rill.bodyForce(index).fy);
         r.frames += 1;
         behind -= DT;
       } while (behind >= DT && performance.now() < budget);

@@ -79,7 +79,7 @@ fn main() {
         assert_eq!(rill_step(h, 1.0 / 60.0), 1, "frame {f}: the step failed");
         times.push(t.elapsed().as_secs_f64() * 1e3);
         if (f + 1) % 1000 == 0 {
-            let n = (scalars(h).count as u32) as usize;
+            let n = scalars(h).count as usize;
             // SAFETY: positions and velocities hold 2·count f32.
             let bad = unsafe {
                 let x = std::slice::from_raw_parts(rill_positions(h), 2 * n);

@@ -14,6 +14,18 @@ thread_local! {
     static OUTLINE: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
 }
 
+/// Body `k` of world `h`, or `None` with the error set for a bad index.
+fn body(h: &crate::Handle, k: u32) -> Option<&rill::bodies::Body> {
+    let b = h.world.bodies().get(k as usize);
+    if b.is_none() {
+        set_error(format!(
+            "bodies[{k}]: there are only {} bodies",
+            h.world.bodies().len()
+        ));
+    }
+    b
+}
+
 /// Every body's state, [`BODY_FLOATS`] f32 each: centre of mass x, y (m),
 /// angle (rad), velocity x, y (m/s), angular velocity (rad/s), submerged
 /// fraction, buoyant force (N/m), drag x, y (N/m) (see
@@ -55,11 +67,7 @@ pub extern "C" fn rill_body_outline(h: WorldId, k: u32) -> *const f32 {
     let Some(h) = handle(h) else {
         return std::ptr::null();
     };
-    let Some(b) = h.world.bodies().get(k as usize) else {
-        set_error(format!(
-            "bodies[{k}]: there are only {} bodies",
-            h.world.bodies().len()
-        ));
+    let Some(b) = body(h, k) else {
         return std::ptr::null();
     };
     OUTLINE.with(|o| {
@@ -186,14 +194,9 @@ pub extern "C" fn rill_body_force(h: WorldId, k: u32) -> i32 {
     let Some(h) = handle(h) else {
         return 0;
     };
-    let Some(b) = h.world.bodies().get(k as usize) else {
-        set_error(format!(
-            "bodies[{k}]: there are only {} bodies",
-            h.world.bodies().len()
-        ));
+    let Some(f) = body(h, k).map(|b| b.fluid_force) else {
         return 0;
     };
-    let f = b.fluid_force;
     let t = f.total();
     h.put([t.x as f64, t.y as f64, f.torque as f64])
 }
@@ -240,7 +243,7 @@ mod tests {
         assert!(last_error().starts_with("bodies[1].position"));
         let bad = r#"{"shape": {"box": {"width": 0.2}}, "density": 500, "position": [0.5, 0.5]}"#;
         assert_eq!(add_body(h, bad), -1);
-        assert_eq!((crate::scalars(h).body_count as u32), 1);
+        assert_eq!(crate::scalars(h).body_count as u32, 1);
         assert_eq!(rill_body_outline_len(h, 0), 8);
         for _ in 0..60 {
             assert_eq!(crate::rill_step(h, 1.0 / 60.0), 1);
@@ -337,7 +340,7 @@ mod tests {
         let s = unsafe { std::slice::from_raw_parts(rill_bodies(h), BODY_FLOATS) };
         assert!(s[1] < 0.1, "y = {} after release", s[1]);
         assert_eq!(rill_clear_bodies(h), 1);
-        assert_eq!((crate::scalars(h).body_count as u32), 0);
+        assert_eq!(crate::scalars(h).body_count as u32, 0);
         assert_eq!(crate::rill_step(h, 1.0 / 60.0), 1);
         crate::rill_world_free(h);
     }

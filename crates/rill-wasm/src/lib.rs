@@ -1081,12 +1081,12 @@ pub(crate) mod tests {
         let h = world(TANK);
         assert!(h != 0, "{}", last_error());
         unsafe {
-            assert_eq!((scalars(h).container_count as u32), 1);
+            assert_eq!(scalars(h).container_count as u32, 1);
             let v0 = scalars(h).walls_version as u32;
             let w0 = walls(h);
             // Nothing moves: the walls stay as they are.
             assert_eq!(rill_step(h, 1.0 / 60.0), 1);
-            assert_eq!((scalars(h).walls_version as u32), v0);
+            assert_eq!(scalars(h).walls_version as u32, v0);
             assert_eq!(
                 rill_set_container_pose(h, 0, 30.0, 1.0),
                 1,
@@ -1108,7 +1108,7 @@ pub(crate) mod tests {
                     .chunks(2)
                     .map(|c| Vec2::new(c[0] as f32, c[1] as f32))
                     .collect();
-                let n = (scalars(h).count as u32) as usize;
+                let n = scalars(h).count as usize;
                 let x = std::slice::from_raw_parts(rill_positions(h), 2 * n);
                 let outside = (0..n)
                     .filter(|&i| {
@@ -1213,10 +1213,10 @@ pub(crate) mod tests {
             assert!(p[0] > 0.5 * 1000.0 * 9.81 * 0.07, "probe {p:?} Pa");
             assert_eq!(rill_outlets(h, 0), 1);
             assert_eq!(out(h), vec![0.0, -0.2f32 as f64, 0.04f32 as f64, 0.0]);
-            let (v, n) = ((scalars(h).walls_version as u32), rill_walls_len(h));
+            let (v, n) = (scalars(h).walls_version as u32, rill_walls_len(h));
             assert_eq!(rill_set_outlet(h, 0, 0, 1, 0.04), 1, "{}", last_error());
             // The floor is cut in two around the opening.
-            assert_ne!((scalars(h).walls_version as u32), v);
+            assert_ne!(scalars(h).walls_version as u32, v);
             assert_eq!(rill_walls_len(h), n + 4);
             let before = scalars(h).count as u32;
             for _ in 0..30 {
@@ -1231,7 +1231,7 @@ pub(crate) mod tests {
             assert!(removed > 20.0, "{removed} removed");
             assert!(outflow > 20.0, "outflow {outflow} particles/s");
             assert!((f[4] - 1e-4).abs() < 1e-9, "particle volume {}", f[4]);
-            assert_eq!(before as f64 - removed, (scalars(h).count as u32) as f64);
+            assert_eq!(before as f64 - removed, scalars(h).count);
             assert_eq!(rill_fill_level(h, 0), 1);
             assert!(out(h)[0] < h0 - 0.01, "the level did not fall");
             assert_eq!(rill_liquid_volume(h, 0), 1);
@@ -1247,7 +1247,7 @@ pub(crate) mod tests {
     fn outlet_setter_refuses_bad_values_and_changes_nothing() {
         let h = world(TANK);
         unsafe {
-            let (v, n) = ((scalars(h).walls_version as u32), rill_walls_len(h));
+            let (v, n) = (scalars(h).walls_version as u32, rill_walls_len(h));
             assert_refused(
                 rill_set_outlet(h, 0, 0, 1, f32::NAN),
                 "containers[0].outlets[0].width",
@@ -1261,7 +1261,7 @@ pub(crate) mod tests {
                 "containers[0].outlets[3]",
             );
             assert_refused(rill_set_outlet(h, 2, 0, 1, 0.04), "containers[2]");
-            assert_eq!((scalars(h).walls_version as u32), v);
+            assert_eq!(scalars(h).walls_version as u32, v);
             assert_eq!(rill_walls_len(h), n);
             assert_eq!(rill_outlets(h, 0), 1);
             assert_eq!(out(h)[3], 0.0, "still closed");
@@ -1323,7 +1323,7 @@ pub(crate) mod tests {
             for _ in 0..12 {
                 assert_eq!(rill_step(h, 1.0 / 60.0), 1);
             }
-            let n = (scalars(h).count as u32) as usize;
+            let n = scalars(h).count as usize;
             assert!(n > 30, "{n} poured");
             let x = std::slice::from_raw_parts(rill_positions(h), 2 * n);
             // The stream's particles still in flight (the first ones reach
@@ -1369,11 +1369,11 @@ pub(crate) mod tests {
                 "emitters[1]",
             );
             // The nozzle kept its last good settings: still at x = 0.25.
-            let m = (scalars(h).count as u32) as usize;
+            let m = scalars(h).count as usize;
             for _ in 0..6 {
                 assert_eq!(rill_step(h, 1.0 / 60.0), 1);
             }
-            let k = (scalars(h).count as u32) as usize;
+            let k = scalars(h).count as usize;
             assert!(k > m);
             let x = std::slice::from_raw_parts(rill_positions(h), 2 * k);
             // The jet (not what splashed on the floor) still falls there.
@@ -1391,13 +1391,13 @@ pub(crate) mod tests {
             let n = scalars(h).count as u32;
             assert_eq!(n, 300);
             assert_eq!(rill_set_max_particles(h, 5000), 1, "{}", last_error());
-            assert_eq!((scalars(h).capacity as u32), 5000);
+            assert_eq!(scalars(h).capacity as u32, 5000);
             assert_refused(rill_set_max_particles(h, 0), "max_particles");
             assert_refused(rill_set_max_particles(h, n - 1), "max_particles");
             assert_refused(rill_set_max_particles(h, 5_000_000), "max_particles");
-            assert_eq!((scalars(h).capacity as u32), 5000);
+            assert_eq!(scalars(h).capacity as u32, 5000);
             assert_eq!(rill_set_max_particles(h, n), 1);
-            assert_eq!((scalars(h).capacity as u32), n);
+            assert_eq!(scalars(h).capacity as u32, n);
             // Full: a burst adds nothing.
             assert_eq!(rill_burst(h, 0.0, 0.3, 0.03), 0);
             rill_world_free(h);
@@ -1437,15 +1437,15 @@ pub(crate) mod tests {
         let h = world(POUR);
         assert!(h != 0, "{}", last_error());
         unsafe {
-            assert_eq!((scalars(h).count as u32), 0);
-            assert_eq!((scalars(h).capacity as u32), 2000);
+            assert_eq!(scalars(h).count as u32, 0);
+            assert_eq!(scalars(h).capacity as u32, 2000);
             assert!(((scalars(h).spacing as f32) - 0.01).abs() < 1e-7);
             for _ in 0..30 {
                 assert_eq!(rill_step(h, 1.0 / 60.0), 1, "{}", last_error());
             }
             let t = scalars(h).time;
             assert!((t - 0.5).abs() < 1e-4, "{t}");
-            let n = (scalars(h).count as u32) as f64;
+            let n = scalars(h).count;
             // 200 particles/s for 0.5 s.
             assert!((n - 100.0).abs() <= 10.0, "{n} particles after {t} s");
             let x = std::slice::from_raw_parts(rill_positions(h), 2 * n as usize);
@@ -1492,7 +1492,7 @@ pub(crate) mod tests {
             );
             assert_eq!(rill_step(h, 0.0), 0);
             // Nothing happened: no particles, no time.
-            assert_eq!((scalars(h).count as u32), 0);
+            assert_eq!(scalars(h).count as u32, 0);
             assert_eq!(scalars(h).time, 0.0);
             // Good values are taken.
             assert_eq!(rill_set_gravity(h, 0.0, -2.0), 1);
@@ -1511,7 +1511,7 @@ pub(crate) mod tests {
             let n = rill_burst(h, 0.1, 0.2, 0.03);
             // A disc of radius 3 spacings holds about π·3² ≈ 28 lattice points.
             assert!((20..=37).contains(&n), "{n}");
-            assert_eq!((scalars(h).count as u32), n as u32);
+            assert_eq!(scalars(h).count as u32, n as u32);
             let x = std::slice::from_raw_parts(rill_positions(h), 2 * n as usize);
             for i in 0..n as usize {
                 let (dx, dy) = (x[2 * i] - 0.1, x[2 * i + 1] - 0.2);
@@ -1562,7 +1562,7 @@ pub(crate) mod tests {
             "{}",
             last_error()
         );
-        assert_eq!((scalars(h).count as u32), 0);
+        assert_eq!(scalars(h).count as u32, 0);
         assert!(rill_positions(h).is_null());
         assert_eq!(rill_world_free(h), 0);
         // Garbage: never a handle.

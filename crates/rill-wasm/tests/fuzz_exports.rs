@@ -296,10 +296,7 @@ fn run(calls: &[Call]) -> Result<(), TestCaseError> {
             }
         }
         for &h in &hs.live {
-            let (n, cap) = (
-                (scalars(h).count as u32) as usize,
-                (scalars(h).capacity as u32) as usize,
-            );
+            let (n, cap) = (scalars(h).count as usize, scalars(h).capacity as usize);
             prop_assert!(n <= cap, "{} particles over the capacity {}", n, cap);
             if n > 0 {
                 // SAFETY: positions and velocities hold 2·count f32.

@@ -98,12 +98,11 @@ fn external_state(sim: &Sim, k: usize, s: &BodyState) -> Result<String, DefError
     }
     let f = format!("{field}.state");
     let range = crate::def::check_range;
-    range(&format!("{f}.position.x"), s.position.x, -1e4, 1e4, "m")?;
-    range(&format!("{f}.position.y"), s.position.y, -1e4, 1e4, "m")?;
+    let xy = |v: Vec2| [v.x, v.y];
+    let (v, components) = (MAX_BODY_SPEED, crate::def::check_components);
+    components(&format!("{f}.position"), xy(s.position), -1e4, 1e4, "m")?;
     range(&format!("{f}.angle"), s.angle, -1e4, 1e4, "rad")?;
-    let v = MAX_BODY_SPEED;
-    range(&format!("{f}.velocity.x"), s.velocity.x, -v, v, "m/s")?;
-    range(&format!("{f}.velocity.y"), s.velocity.y, -v, v, "m/s")?;
+    components(&format!("{f}.velocity"), xy(s.velocity), -v, v, "m/s")?;
     range(
         &format!("{f}.omega"),
         s.omega,

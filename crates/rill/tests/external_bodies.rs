@@ -171,7 +171,7 @@ fn bad_states_are_refused_and_change_nothing() {
         velocity: Vec2::new(0.0, -150.0),
         ..s
     };
-    refused(&mut world, 0, fast, "bodies[0].state.velocity.y");
+    refused(&mut world, 0, fast, "bodies[0].state.velocity[1]");
     // A teleport into the water would trap liquid inside the body.
     let under = BodyState {
         position: Vec2::new(0.5 * TANK_W, 0.5 * DEPTH),
