@@ -2,6 +2,9 @@
 // number boxes, the URL query string, input validation and the scene JSON
 // are all driven from PARAMS below, so a range or default lives in one place.
 
+import { SCENE_FIELDS } from './scene-fields.gen';
+import type { SceneFieldPath } from './scene-fields.gen';
+
 export type ContainerKind = 'rect' | 'cylinder' | 'cone' | 'ramp';
 export type SolverKind = 'wcsph' | 'dfsph' | 'pbf';
 /** CPU threads for the engine: 'auto' takes the cores the browser reports
@@ -71,6 +74,11 @@ interface SpecBase {
 export interface NumberSpec extends SpecBase {
   kind: 'number';
   unit: string;
+  /** The scene field the value goes into as it is (or, for a pair such as
+   * gravity, as a component's magnitude), in the field's unit: the range
+   * and default here must lie within the field's, from the one table of
+   * scene fields (test/unit/scene-fields.test.ts). */
+  scene?: SceneFieldPath;
   min: number;
   max: number;
   default: number;
@@ -203,6 +211,7 @@ export const PARAMS: ParamSpecs = {
     kind: 'number',
     label: 'Tilt',
     unit: '°',
+    scene: 'containers[].tilt_deg',
     min: -90,
     max: 90,
     default: 0,
@@ -217,6 +226,7 @@ export const PARAMS: ParamSpecs = {
     kind: 'number',
     label: 'Size',
     unit: '×',
+    scene: 'containers[].scale',
     min: 0.5,
     max: 2,
     default: 1,
@@ -270,6 +280,7 @@ export const PARAMS: ParamSpecs = {
     kind: 'number',
     label: 'Gravity',
     unit: 'm/s²',
+    scene: 'gravity',
     min: 0.5,
     max: 15,
     default: 9.81,
@@ -297,6 +308,7 @@ export const PARAMS: ParamSpecs = {
     kind: 'number',
     label: 'Viscosity',
     unit: 'Pa·s',
+    scene: 'fluid.viscosity',
     min: 0.001,
     max: 0.1,
     default: 0.001,
@@ -319,6 +331,7 @@ export const PARAMS: ParamSpecs = {
     kind: 'number',
     label: 'Wind speed',
     unit: 'm/s',
+    scene: 'wind.velocity',
     min: 0,
     max: 30,
     default: 0,
@@ -350,6 +363,7 @@ export const PARAMS: ParamSpecs = {
     unit: '',
     // The engine takes C_D in [0, 10]; the sea's 1.3e-3 (Large & Pond
     // 1981) moves the app's tank only slowly, so the range goes to 1.
+    scene: 'wind.drag_coefficient',
     min: 0.001,
     max: 1,
     default: 0.0013,
@@ -421,6 +435,7 @@ export const PARAMS: ParamSpecs = {
     kind: 'number',
     label: 'Max particles',
     unit: 'particles',
+    scene: 'max_particles',
     min: 1000,
     max: 50000,
     // About real time in headless Chromium on 2 cores (bench/web-pour.csv);
@@ -566,9 +581,10 @@ export const PARAMS: ParamSpecs = {
     kind: 'number',
     label: 'Density',
     unit: 'kg/m³',
-    // The engine's range for a body's density (BodyDef::validate).
-    min: 1,
-    max: 20000,
+    // The engine's range for a body's density, from its table of fields.
+    scene: 'bodies[].density',
+    min: SCENE_FIELDS['bodies[].density'].min,
+    max: SCENE_FIELDS['bodies[].density'].max,
     default: 600,
     scale: 'log',
     digits: 3,

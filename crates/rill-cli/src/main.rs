@@ -31,6 +31,9 @@ enum Command {
     /// Benchmark the dam-break scene at several resolutions, solvers and
     /// thread counts; print a table and write CSV.
     Bench(bench::BenchArgs),
+    /// Print the JSON Schema of scene files (what `scene.schema.json`
+    /// holds), for editors and other tools.
+    Schema,
 }
 
 /// Exit code for a refused scene or option value.
@@ -42,6 +45,7 @@ fn main() -> ExitCode {
         Command::Run(a) => run::run(a),
         Command::Check { scene } => run::check(&scene),
         Command::Bench(a) => bench::bench(a),
+        Command::Schema => schema(),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
@@ -50,6 +54,15 @@ fn main() -> ExitCode {
             ExitCode::from(e.code)
         }
     }
+}
+
+fn schema() -> Result<(), CliError> {
+    let s = rill_scene::schema::scene_schema().map_err(|message| CliError { code: 1, message })?;
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&s).expect("a JSON value serialises")
+    );
+    Ok(())
 }
 
 /// An error for the user, with its exit code.

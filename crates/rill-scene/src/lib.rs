@@ -4,6 +4,8 @@
 //! and what is wrong with it: a wrong type, an unknown field or method name,
 //! a value out of range, impossible geometry.
 
+pub mod schema;
+
 use rill::{DefError, SceneDef};
 
 /// Parses and validates a scene. The error's `field` is the JSON path.

@@ -11,6 +11,7 @@ use core::f32::consts::PI;
 /// Kernel choice, selected by name in scene files.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum KernelKind {
     /// Monaghan & Lattanzio (1985) M4 cubic B-spline; support R = 2h.

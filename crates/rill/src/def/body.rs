@@ -1,7 +1,7 @@
 //! Scene definitions of rigid bodies: plain data with documented units,
 //! defaults and ranges, checked by [`BodyDef::validate`].
 
-use super::{check_range, err, DefError, MotionDef};
+use super::{check_range, err, fields, DefError, MotionDef};
 use crate::geometry::{centroid, signed_area};
 use crate::math::{Portable, Real, Vec2};
 
@@ -21,6 +21,7 @@ pub const MIN_BODY_SPACINGS: Real = 4.0;
 /// Lengths in m.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(
     feature = "serde",
     serde(rename_all = "snake_case", deny_unknown_fields)
@@ -59,6 +60,7 @@ pub const MIN_BALL_SEGMENTS: usize = 24;
 /// (two-way coupled), collides with the walls and the other bodies.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct BodyDef {
     /// Its outline.
@@ -269,34 +271,13 @@ impl BodyDef {
                 }
             }
         }
-        check_range(
-            &format!("{field}.density"),
-            self.density,
-            1.0,
-            20_000.0,
-            "kg/m³",
-        )?;
-        super::check_components(&format!("{field}.position"), self.position, -1e4, 1e4, "m")?;
-        super::check_components(
-            &format!("{field}.velocity"),
-            self.velocity,
-            -100.0,
-            100.0,
-            "m/s",
-        )?;
-        check_range(
-            &format!("{field}.angle_deg"),
-            self.angle_deg,
-            -180.0,
-            180.0,
-            "°",
-        )?;
-        check_range(
+        fields::BODY_DENSITY.check_at(&format!("{field}.density"), self.density)?;
+        fields::BODY_POSITION.check_pair_at(&format!("{field}.position"), self.position)?;
+        fields::BODY_VELOCITY.check_pair_at(&format!("{field}.velocity"), self.velocity)?;
+        fields::BODY_ANGLE.check_at(&format!("{field}.angle_deg"), self.angle_deg)?;
+        fields::BODY_SPIN.check_at(
             &format!("{field}.angular_velocity_deg"),
             self.angular_velocity_deg,
-            -3600.0,
-            3600.0,
-            "°/s",
         )?;
         if self.external && self.motion.is_some() {
             return Err(err(
@@ -323,14 +304,8 @@ impl BodyDef {
             still("angular_velocity_deg", self.angular_velocity_deg, "°/s")?;
             m.validate(&format!("{field}.motion"), self.angle_deg)?;
         }
-        check_range(&format!("{field}.friction"), self.friction, 0.0, 10.0, "")?;
-        check_range(
-            &format!("{field}.restitution"),
-            self.restitution,
-            0.0,
-            1.0,
-            "",
-        )?;
+        fields::BODY_FRICTION.check_at(&format!("{field}.friction"), self.friction)?;
+        fields::BODY_RESTITUTION.check_at(&format!("{field}.restitution"), self.restitution)?;
         Ok(())
     }
 

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 /// its lowest point (world y, at its starting pose).
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct FillDef {
     /// Index into `containers`.

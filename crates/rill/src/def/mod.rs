@@ -6,6 +6,7 @@
 //! reason, never clamped.
 
 pub mod body;
+pub mod fields;
 pub mod fill;
 pub mod polygon;
 pub mod shape;
@@ -99,6 +100,7 @@ pub fn dfsph_max_support_ratio(kernel: KernelKind) -> Real {
 /// Pressure solver, selected by name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum SolverMethod {
     /// Divergence-free SPH (Bender & Koschier 2015, 2017), the default:
@@ -128,6 +130,7 @@ impl SolverMethod {
 /// Equation of state of the weakly compressible solver, selected by name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum EquationOfState {
     /// P = k (ρ − ρ₀) with k = c₀² (the seed guide's form).
@@ -140,6 +143,7 @@ pub enum EquationOfState {
 /// The liquid and its discretisation.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct FluidDef {
     /// Particle spacing dx, m. Default 0.02; range [1e-4, 1].
@@ -190,6 +194,7 @@ impl Default for FluidDef {
 /// Pressure solver and time stepping.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct SolverDef {
     /// `dfsph` (default), `wcsph` or `pbf`.
@@ -277,6 +282,7 @@ impl Default for SolverDef {
 /// `"shape": {"rect": {"width": 0.3, "height": 0.4}}`. Lengths in m.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(
     feature = "serde",
     serde(rename_all = "snake_case", deny_unknown_fields)
@@ -335,6 +341,7 @@ pub enum ShapeDef {
 /// as outflow.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct OutletDef {
     /// Centre, in the container's local frame, m: the nearest point of the
@@ -354,6 +361,7 @@ pub struct OutletDef {
 /// stays where it is.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SlidingWallDef {
     /// Which edge of the container's `outline`: edge k runs from vertex k
@@ -374,6 +382,7 @@ pub const MAX_SLIDING_SPEED: Real = 50.0;
 /// (`World::set_container_pose` refuses it).
 #[derive(Clone, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct MotionDef {
     /// A translation x(t) = position + A·sin(2π(t − start)/period).
@@ -395,6 +404,7 @@ pub struct MotionDef {
 /// A sinusoidal translation (see [`MotionDef::oscillation`]).
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct OscillationDef {
     /// A, m; each component in [−10, 10].
@@ -410,6 +420,7 @@ pub struct OscillationDef {
 /// One tilt keyframe (see [`MotionDef::tilt`]).
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct TiltKeyDef {
     /// s; in (0, 3600], after the keyframe before it.
@@ -430,9 +441,9 @@ impl MotionDef {
     pub fn validate(&self, field: &str, tilt_deg: Real) -> Result<(), DefError> {
         if let Some(o) = &self.oscillation {
             let f = format!("{field}.oscillation");
-            check_components(&format!("{f}.amplitude"), o.amplitude, -10.0, 10.0, "m")?;
-            check_range(&format!("{f}.period"), o.period, 0.01, 3600.0, "s")?;
-            check_range(&format!("{f}.start"), o.start, 0.0, 3600.0, "s")?;
+            fields::OSCILLATION_AMPLITUDE.check_pair_at(&format!("{f}.amplitude"), o.amplitude)?;
+            fields::OSCILLATION_PERIOD.check_at(&format!("{f}.period"), o.period)?;
+            fields::OSCILLATION_START.check_at(&format!("{f}.start"), o.start)?;
             let a = Vec2::new(o.amplitude[0], o.amplitude[1]).length();
             let speed = core::f64::consts::TAU as Real * a / o.period;
             if speed > MAX_MOTION_SPEED {
@@ -454,8 +465,8 @@ impl MotionDef {
         let (mut t0, mut a0) = (0.0, tilt_deg);
         for (k, key) in self.tilt.iter().enumerate() {
             let f = format!("{field}.tilt[{k}]");
-            check_range(&format!("{f}.time"), key.time, 0.0, 3600.0, "s")?;
-            check_range(&format!("{f}.tilt_deg"), key.tilt_deg, -180.0, 180.0, "°")?;
+            fields::TILT_KEY_TIME.check_at(&format!("{f}.time"), key.time)?;
+            fields::TILT_KEY_TILT.check_at(&format!("{f}.tilt_deg"), key.tilt_deg)?;
             if key.time <= t0 {
                 return Err(err(
                     format!("{f}.time"),
@@ -494,6 +505,7 @@ impl MotionDef {
 /// vertex to the last.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct ContainerDef {
     /// A preset; exactly one of `shape` and `outline` is given.
@@ -760,36 +772,11 @@ impl ContainerDef {
                 check_range(&format!("{field}.outline[{k}][{a}]"), v, -1e4, 1e4, "m")?;
             }
         }
-        for a in 0..2 {
-            check_range(
-                &format!("{field}.position[{a}]"),
-                self.position[a],
-                -1e4,
-                1e4,
-                "m",
-            )?;
-        }
-        check_range(
-            &format!("{field}.tilt_deg"),
-            self.tilt_deg,
-            -180.0,
-            180.0,
-            "°",
-        )?;
-        check_range(
-            &format!("{field}.scale"),
-            self.scale,
-            shape::MIN_SCALE,
-            shape::MAX_SCALE,
-            "",
-        )?;
-        check_range(
-            &format!("{field}.tilt_rate_deg"),
-            self.tilt_rate_deg,
-            1.0,
-            720.0,
-            "°/s",
-        )?;
+        fields::CONTAINER_POSITION.check_pair_at(&format!("{field}.position"), self.position)?;
+        fields::CONTAINER_TILT.check_at(&format!("{field}.tilt_deg"), self.tilt_deg)?;
+        fields::CONTAINER_SCALE.check_at(&format!("{field}.scale"), self.scale)?;
+        fields::CONTAINER_TILT_RATE
+            .check_at(&format!("{field}.tilt_rate_deg"), self.tilt_rate_deg)?;
         let local = self.local_outline();
         let what = if self.shape.is_some() {
             "shape"
@@ -810,9 +797,7 @@ impl ContainerDef {
         let perimeter: Real = segs.iter().map(|s| s.length()).sum();
         for (k, o) in self.all_outlets().iter().enumerate() {
             let f = format!("{field}.outlets[{k}]");
-            for a in 0..2 {
-                check_range(&format!("{f}.at[{a}]"), o.at[a], -1e4, 1e4, "m")?;
-            }
+            fields::OUTLET_AT.check_pair_at(&format!("{f}.at"), o.at)?;
             check_range(&format!("{f}.width"), o.width, dx, 0.5 * perimeter, "m")?;
             let at = Vec2::new(o.at[0], o.at[1]);
             let d = segs
@@ -827,9 +812,7 @@ impl ContainerDef {
             }
         }
         for (k, p) in self.probes.iter().enumerate() {
-            for (a, &v) in p.iter().enumerate() {
-                check_range(&format!("{field}.probes[{k}][{a}]"), v, -1e4, 1e4, "m")?;
-            }
+            fields::PROBES.check_pair_at(&format!("{field}.probes[{k}]"), *p)?;
             if self.closed && !crate::geometry::point_in_polygon(Vec2::new(p[0], p[1]), &local) {
                 return Err(err(
                     format!("{field}.probes[{k}]"),
@@ -894,13 +877,7 @@ impl ContainerDef {
                     format!("edge {} slides twice", w.edge),
                 ));
             }
-            check_range(
-                &format!("{f}.speed"),
-                w.speed,
-                -MAX_SLIDING_SPEED,
-                MAX_SLIDING_SPEED,
-                "m/s",
-            )?;
+            fields::SLIDING_SPEED.check_at(&format!("{f}.speed"), w.speed)?;
         }
         Ok(())
     }
@@ -925,6 +902,7 @@ impl ContainerDef {
 /// with the first particle half a spacing in from `min`.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct BlockDef {
     /// Lower-left corner, m.
@@ -937,6 +915,7 @@ pub struct BlockDef {
 /// width, one row each time the previous one has moved a spacing away.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct EmitterDef {
     /// Centre of the nozzle exit, m. Must be inside a closed container.
@@ -995,14 +974,8 @@ impl EmitterDef {
             return Err(err(format!("{field}.direction"), "must not be zero"));
         }
         check_range(&format!("{field}.width"), self.width, dx, 10.0, "m")?;
-        check_range(&format!("{field}.speed"), self.speed, 0.01, 50.0, "m/s")?;
-        check_range(
-            &format!("{field}.rate"),
-            self.rate,
-            0.0,
-            100_000.0,
-            "particles/s",
-        )?;
+        fields::EMITTER_SPEED.check_at(&format!("{field}.speed"), self.speed)?;
+        fields::EMITTER_RATE.check_at(&format!("{field}.rate"), self.rate)?;
         let max = self.max_rate(dx);
         if self.rate > max {
             return Err(err(
@@ -1020,8 +993,17 @@ impl EmitterDef {
 /// A whole scene.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(default, deny_unknown_fields))]
 pub struct SceneDef {
+    /// The address of the scene files' JSON Schema (`scene.schema.json`
+    /// at the repository's root), for editors that check and complete
+    /// scene files; not read otherwise.
+    #[cfg_attr(
+        feature = "serde",
+        serde(rename = "$schema", skip_serializing_if = "Option::is_none")
+    )]
+    pub schema: Option<String>,
     /// Free text.
     pub name: String,
     /// The liquid (see [`FluidDef`]).
@@ -1083,6 +1065,7 @@ pub struct SceneDef {
 /// the liquid's. See `force::wind`.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct WindDef {
     /// The air's velocity U, m/s; each component in [−100, 100].
@@ -1122,33 +1105,16 @@ impl WindDef {
 
     /// Checks the ranges; `field` is its path (`wind`).
     pub fn validate(&self, field: &str) -> Result<(), DefError> {
-        check_components(
-            &format!("{field}.velocity"),
-            self.velocity,
-            -100.0,
-            100.0,
-            "m/s",
-        )?;
-        check_range(
-            &format!("{field}.drag_coefficient"),
-            self.drag_coefficient,
-            0.0,
-            10.0,
-            "",
-        )?;
-        check_range(
-            &format!("{field}.air_density"),
-            self.air_density,
-            0.0,
-            100.0,
-            "kg/m³",
-        )
+        fields::WIND_VELOCITY.check_pair_at(&format!("{field}.velocity"), self.velocity)?;
+        fields::WIND_DRAG.check_at(&format!("{field}.drag_coefficient"), self.drag_coefficient)?;
+        fields::WIND_AIR_DENSITY.check_at(&format!("{field}.air_density"), self.air_density)
     }
 }
 
 impl Default for SceneDef {
     fn default() -> Self {
         SceneDef {
+            schema: None,
             name: String::new(),
             fluid: FluidDef::default(),
             solver: SolverDef::default(),
@@ -1202,6 +1168,7 @@ pub const MAX_POLYGON_BLOCKS: usize = 64;
 /// 1 − r/radius, so that Σ m·Δv·r̂ = impulse (`World::explode`).
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct ExplosionDef {
     /// Centre, world m; each coordinate in [−10⁴, 10⁴].
@@ -1216,6 +1183,7 @@ pub struct ExplosionDef {
 /// interval [t, t + frame_dt) holds `time` applies it before its substeps.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct EventDef {
     /// Simulated time, s; [0, 3600].
@@ -1227,16 +1195,9 @@ pub struct EventDef {
 impl ExplosionDef {
     /// Checks the values (not the liquid they act on), naming `field`.
     pub fn validate(&self, field: &str) -> Result<(), DefError> {
-        for (a, &v) in self.position.iter().enumerate() {
-            check_range(&format!("{field}.position[{a}]"), v, -1e4, 1e4, "m")?;
-        }
-        if !(self.impulse.is_finite() && self.impulse > 0.0 && self.impulse <= 1e4) {
-            return Err(err(
-                format!("{field}.impulse"),
-                format!("{} N·s/m is not in (0, 10000] N·s/m", self.impulse),
-            ));
-        }
-        check_radius(&format!("{field}.radius"), self.radius)
+        fields::EXPLOSION_POSITION.check_pair_at(&format!("{field}.position"), self.position)?;
+        fields::EXPLOSION_IMPULSE.check_at(&format!("{field}.impulse"), self.impulse)?;
+        fields::EXPLOSION_RADIUS.check_at(&format!("{field}.radius"), self.radius)
     }
 }
 
@@ -1399,10 +1360,10 @@ impl SceneDef {
     /// Checks every field; the first problem found is returned.
     pub fn validate(&self) -> Result<(), DefError> {
         let f = &self.fluid;
-        check_range("fluid.spacing", f.spacing, 1e-4, 1.0, "m")?;
-        check_range("fluid.rest_density", f.rest_density, 1.0, 20_000.0, "kg/m³")?;
-        check_range("fluid.viscosity", f.viscosity, 0.0, 100.0, "Pa·s")?;
-        check_range("fluid.support_ratio", f.support_ratio, 1.8, 4.0, "spacings")?;
+        fields::SPACING.check(f.spacing)?;
+        fields::REST_DENSITY.check(f.rest_density)?;
+        fields::VISCOSITY.check(f.viscosity)?;
+        fields::SUPPORT_RATIO.check(f.support_ratio)?;
         if self.solver.method == SolverMethod::Dfsph {
             let hi = dfsph_max_support_ratio(f.kernel);
             if f.support_ratio > hi {
@@ -1419,61 +1380,30 @@ impl SceneDef {
                 ));
             }
         }
-        check_range(
-            "fluid.artificial_viscosity",
-            f.artificial_viscosity,
-            0.0,
-            1.0,
-            "",
-        )?;
-        check_range(
-            "fluid.wall_artificial_viscosity",
-            f.wall_artificial_viscosity,
-            0.0,
-            1.0,
-            "",
-        )?;
+        fields::ARTIFICIAL_VISCOSITY.check(f.artificial_viscosity)?;
+        fields::WALL_ARTIFICIAL_VISCOSITY.check(f.wall_artificial_viscosity)?;
         let s = &self.solver;
         if let Some(c) = s.sound_speed {
-            check_range("solver.sound_speed", c, 0.1, 2000.0, "m/s")?;
+            fields::SOUND_SPEED.check(c)?;
         }
         if let Some(c) = s.cfl {
-            check_range("solver.cfl", c, 0.01, 1.0, "")?;
+            fields::CFL.check(c)?;
         }
-        check_range("solver.max_dt", s.max_dt, 1e-6, 0.1, "s")?;
-        check_range(
-            "solver.density_tolerance",
-            s.density_tolerance,
-            1e-6,
-            0.1,
-            "",
-        )?;
-        check_range(
-            "solver.divergence_tolerance",
-            s.divergence_tolerance,
-            1e-6,
-            0.1,
-            "",
-        )?;
-        for (name, value, lo, hi) in [
-            ("solver.max_iterations", s.max_iterations, 1, 10_000),
-            ("solver.substeps", s.substeps, 1, 20),
-            ("solver.iterations", s.iterations, 1, 100),
-            ("solver.tensile_n", s.tensile_n, 1, 8),
-        ] {
-            if !(lo..=hi).contains(&value) {
-                return Err(err(name, format!("{value} is out of range [{lo}, {hi}]")));
-            }
-        }
-        check_range("solver.cfm", s.cfm, 0.0, 100.0, "")?;
-        check_range("solver.tensile_k", s.tensile_k, 0.0, 1.0, "")?;
-        check_range("solver.tensile_dq", s.tensile_dq, 0.05, 0.9, "supports")?;
-        check_range("solver.vorticity", s.vorticity, 0.0, 10.0, "m/s")?;
-        check_range("gravity[0]", self.gravity[0], -100.0, 100.0, "m/s²")?;
-        check_range("gravity[1]", self.gravity[1], -100.0, 100.0, "m/s²")?;
-        check_range("gravity_ramp", self.gravity_ramp, 0.0, 60.0, "s")?;
-        check_range("frame_dt", self.frame_dt, 1e-4, 0.1, "s")?;
-        check_range("duration", self.duration, 1e-6, 3600.0, "s")?;
+        fields::MAX_DT.check(s.max_dt)?;
+        fields::DENSITY_TOLERANCE.check(s.density_tolerance)?;
+        fields::DIVERGENCE_TOLERANCE.check(s.divergence_tolerance)?;
+        fields::MAX_ITERATIONS.check_integer(s.max_iterations)?;
+        fields::SUBSTEPS.check_integer(s.substeps)?;
+        fields::ITERATIONS.check_integer(s.iterations)?;
+        fields::TENSILE_N.check_integer(s.tensile_n)?;
+        fields::CFM.check(s.cfm)?;
+        fields::TENSILE_K.check(s.tensile_k)?;
+        fields::TENSILE_DQ.check(s.tensile_dq)?;
+        fields::VORTICITY.check(s.vorticity)?;
+        fields::GRAVITY.check_pair(self.gravity)?;
+        fields::GRAVITY_RAMP.check(self.gravity_ramp)?;
+        fields::FRAME_DT.check(self.frame_dt)?;
+        fields::DURATION.check(self.duration)?;
         if self.containers.is_empty() {
             return Err(err("containers", "at least one container is needed"));
         }
@@ -1487,7 +1417,7 @@ impl SceneDef {
         check_count("emitters", self.emitters.len(), MAX_EMITTERS, "emitters")?;
         check_count("gauges", self.gauges.len(), MAX_GAUGES, "gauges")?;
         for (k, &x) in self.gauges.iter().enumerate() {
-            check_range(&format!("gauges[{k}]"), x, -1e4, 1e4, "m")?;
+            fields::GAUGES.check_at(&format!("gauges[{k}]"), x)?;
         }
         if let Some(w) = &self.wind {
             w.validate("wind")?;
@@ -1500,9 +1430,9 @@ impl SceneDef {
         let (lo, hi) = self.containers_bounds();
         check_grid_size("containers", lo, hi, f.support_ratio * f.spacing, f.spacing)?;
         for (i, b) in self.blocks.iter().enumerate() {
+            fields::BLOCK_MIN.check_pair_at(&format!("blocks[{i}].min"), b.min)?;
+            fields::BLOCK_MAX.check_pair_at(&format!("blocks[{i}].max"), b.max)?;
             for a in 0..2 {
-                check_range(&format!("blocks[{i}].min[{a}]"), b.min[a], -1e4, 1e4, "m")?;
-                check_range(&format!("blocks[{i}].max[{a}]"), b.max[a], -1e4, 1e4, "m")?;
                 if b.max[a] <= b.min[a] {
                     return Err(err(
                         format!("blocks[{i}]"),
@@ -1519,7 +1449,7 @@ impl SceneDef {
         }
         check_count("events", self.events.len(), MAX_EVENTS, "events")?;
         for (k, e) in self.events.iter().enumerate() {
-            check_range(&format!("events[{k}].time"), e.time, 0.0, 3600.0, "s")?;
+            fields::EVENT_TIME.check_at(&format!("events[{k}].time"), e.time)?;
             e.explosion.validate(&format!("events[{k}].explosion"))?;
         }
         // The particle cap before anything that visits the particles: the

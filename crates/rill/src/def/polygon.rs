@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 /// edges, none nearer an edge than a quarter spacing.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct PolygonBlockDef {
     /// The outline, m (world): 3 to 1,024 vertices, closed, either
