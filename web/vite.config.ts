@@ -1,3 +1,4 @@
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 
 // public/rill.wasm and public/rill-mt.wasm are built by scripts/build-wasm.sh
@@ -13,6 +14,11 @@ const ISOLATED = {
 
 export default defineConfig({
   base: './',
+  // The app uses the engine's npm package (packages/rill) from its sources,
+  // as tsconfig.json's `paths` does.
+  resolve: {
+    alias: { 'rill-sph': fileURLToPath(new URL('../packages/rill/src/index.ts', import.meta.url)) },
+  },
   build: {
     target: 'es2022',
     // Shaders are inlined (?raw); the wasm stays a separate file.

@@ -29,7 +29,7 @@ export function newPlanckWorld() {
 /** planck's world class (`planck.World` as a type would also name planck's
  * deprecated factory function of that name). */
 export type PlanckWorld = ReturnType<typeof newPlanckWorld>;
-import type { BodyForce, World as RillWorld } from '../src/worker/engine';
+import type { BodyForce, World as RillWorld } from 'rill-sph';
 
 /** A body planck moves that rill's liquid pushes. */
 export interface Coupled {

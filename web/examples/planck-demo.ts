@@ -1,7 +1,7 @@
 // The example page: rill's single-thread module on the page's own thread,
 // the loop of planck-coupling.ts, and a canvas drawing of both worlds.
-import { Engine } from '../src/worker/engine';
-import type { World as RillWorld } from '../src/worker/engine';
+import { Engine } from 'rill-sph';
+import type { World as RillWorld } from 'rill-sph';
 import { BODY_FLOATS } from '../src/protocol';
 import { BOXES, TANK, demoPlanck, demoScene, stepCoupled } from './planck-coupling';
 import type { Coupled, PlanckWorld } from './planck-coupling';

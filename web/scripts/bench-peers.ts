@@ -21,7 +21,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
-import { Engine } from '../src/worker/engine';
+import { Engine } from 'rill-sph';
 import { WEB_ROOT } from './lib/server';
 
 const REPO = join(WEB_ROOT, '..');

@@ -19,7 +19,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { Engine } from '../src/worker/engine';
+import { Engine } from 'rill-sph';
 import { defaults } from '../src/params';
 import type { SolverKind } from '../src/params';
 import { sceneJson } from '../src/scene';

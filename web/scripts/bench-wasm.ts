@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { Engine } from '../src/worker/engine';
+import { Engine } from 'rill-sph';
 import { defaults } from '../src/params';
 import { sceneJson } from '../src/scene';
 import { WEB_ROOT } from './lib/server';

@@ -45,7 +45,7 @@ if ! rustup run "$nightly" rustc --version >/dev/null 2>&1 \
   echo "== installing $nightly with rust-src for the threaded module (about 20 s)"
   rustup toolchain install "$nightly" --profile minimal --component rust-src --target wasm32-unknown-unknown
 fi
-# Shared, imported memory of 32 MiB to 4 GiB (web/src/worker/threads.ts
+# Shared, imported memory of 32 MiB to 4 GiB (packages/rill/src/threads.ts
 # MEMORY_PAGES), and the globals each pool thread sets for itself: its stack
 # pointer and its thread-local block. Its own target directory: std rebuilt
 # with atomics must not mix with the stable build's.

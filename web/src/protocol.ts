@@ -4,13 +4,12 @@
 // below, since a structured-clone message is untyped at run time.
 
 import type { MaterialKind } from './params';
-import { MAX_THREADS } from './worker/threads';
+import { BODY_FLOATS, MAX_THREADS } from 'rill-sph';
+import type { BodyStateIn, ContainerPose } from 'rill-sph';
 
-/** f32 per body in a frame's `bodies` (crates/rill-wasm/src/bodies.rs,
- * BODY_FLOATS): centre of mass x, y (m), angle (rad), velocity x, y (m/s),
- * angular velocity (rad/s), submerged fraction (0–1), buoyant force (N/m),
- * drag x, y (N/m). */
-export const BODY_FLOATS = 10;
+/** f32 per body in a frame's `bodies`: the engine's `BODY_FLOATS`. */
+export { BODY_FLOATS };
+export type { BodyStateIn };
 
 /** A body's shape as a scene's `bodies` entry names it, m. */
 export type BodyShapeMsg =
@@ -148,17 +147,7 @@ export type ToWorker =
   | { type: 'debugPoolPanic' };
 
 /** Container 0 where it is now and where it is going. */
-export interface PoseMsg {
-  /** Centre, m. */
-  x: number;
-  y: number;
-  /** Degrees, counter-clockwise. */
-  tilt: number;
-  scale: number;
-  targetTilt: number;
-  targetScale: number;
-  moving: boolean;
-}
+export type PoseMsg = ContainerPose;
 
 /** [min x, min y, max x, max y], m: liquid leaving it is removed. */
 export type Domain = [number, number, number, number];
@@ -513,18 +502,4 @@ export function isFromWorker(x: unknown): x is FromWorker {
     default:
       return false;
   }
-}
-
-/** A body's state as another rigid-body engine has it. */
-export interface BodyStateIn {
-  /** Centre of mass, m. */
-  x: number;
-  y: number;
-  /** rad, counter-clockwise. */
-  angle: number;
-  /** m/s. */
-  vx: number;
-  vy: number;
-  /** rad/s, counter-clockwise. */
-  omega: number;
 }

@@ -4,7 +4,7 @@
 
 import { isFromWorker } from './protocol';
 import type { FromWorker, ToWorker } from './protocol';
-import { isPoolFailure } from './worker/threads';
+import { isPoolFailure } from 'rill-sph';
 
 type Handlers = { [K in FromWorker['type']]?: (m: Extract<FromWorker, { type: K }>) => void };
 

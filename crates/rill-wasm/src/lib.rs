@@ -2,7 +2,7 @@
 //!
 //! No wasm-bindgen: every export is a plain `extern "C"` function on numbers
 //! and pointers into the module's linear memory, so the JavaScript side is a
-//! few typed-array views (see `web/src/worker/engine.ts`).
+//! few typed-array views (see `packages/rill/src/engine.ts`).
 //!
 //! Conventions:
 //! - A world is a [`WorldId`] returned by [`rill_world_new`], an index into
@@ -506,7 +506,7 @@ pub extern "C" fn rill_stable_dt(h: WorldId) -> f32 {
 
 /// The world's scalar readouts, filled all at once by [`rill_scalars`]:
 /// one block instead of a getter each. Every field is an f64 (exact for the
-/// counts), in this order; `web/src/worker/exports.gen.ts` (`SCALAR`) names
+/// counts), in this order; `packages/rill/src/exports.gen.ts` (`SCALAR`) names
 /// them, generated from this declaration by `tests/bindings.rs`. The ones
 /// that cost a pass over the particles ([`rill_max_speed`],
 /// [`rill_max_density_error`], [`rill_stable_dt`]) have calls of their own.

@@ -13,7 +13,7 @@
 //! builder and runs the rayon worker loop, never to return; then it builds
 //! the pool ([`rill_threads_start`]), which returns once every thread has
 //! started. This is what `wasm-bindgen-rayon` does, without wasm-bindgen
-//! (see `web/src/worker/threads.ts`).
+//! (see `packages/rill/src/threads.ts`).
 //!
 //! The loops cut their work into the same fixed chunks for any thread count
 //! (`rill::par`), so a world's state is bit-identical to the single-threaded

@@ -1,18 +1,18 @@
 //! The TypeScript declarations of the module's exports, generated from
 //! their Rust signatures: every `#[no_mangle] extern "C" fn` of `src/lib.rs`
 //! and `src/bodies.rs` is one method of `RillExports` and one name of
-//! `FUNCTIONS` in `web/src/worker/exports.gen.ts`, with the first paragraph
+//! `FUNCTIONS` in `packages/rill/src/exports.gen.ts`, with the first paragraph
 //! of its doc comment. The test fails when that file differs from what the
 //! signatures give; `RILL_BLESS=1 cargo test -p rill-wasm --test bindings`
 //! writes it. (The threaded module's own exports, `src/threads.rs`, are
-//! declared by hand in `web/src/worker/threads.ts`: four functions that only
+//! declared by hand in `packages/rill/src/threads.ts`: four functions that only
 //! the pool's start-up calls.)
 
 use std::fmt::Write as _;
 use std::path::Path;
 
 const SOURCES: [&str; 2] = ["src/lib.rs", "src/bodies.rs"];
-const OUT: &str = "../../web/src/worker/exports.gen.ts";
+const OUT: &str = "../../packages/rill/src/exports.gen.ts";
 
 /// The TypeScript type of a parameter or result: every one is a number in
 /// WebAssembly (pointers are byte offsets into the module's memory).
@@ -213,7 +213,7 @@ fn the_typescript_declarations_match_the_exports() {
     let have = std::fs::read_to_string(path).unwrap_or_default();
     assert!(
         have == want,
-        "web/src/worker/exports.gen.ts differs from the exports' signatures: \
+        "packages/rill/src/exports.gen.ts differs from the exports' signatures: \
          run RILL_BLESS=1 cargo test -p rill-wasm --test bindings"
     );
     // The block JavaScript reads is the declaration the generator read.

@@ -1,7 +1,7 @@
 // Starts pool threads of the threaded engine module in Node (worker_threads
 // running thread-node.ts through tsx): the `spawn` of Engine.threaded.
 import { Worker } from 'node:worker_threads';
-import type { SpawnThread, ThreadReply } from '../../src/worker/threads';
+import type { SpawnThread, ThreadReply } from 'rill-sph';
 
 export const nodeSpawn: SpawnThread = (start) => {
   // The worker loads thread-node.ts through tsx's loader, registered in

@@ -6,11 +6,9 @@ import type { BodyShape, Domain, FromWorker, LiveKey, NozzleMount, PoseMsg, ToWo
 import type { MaterialKind } from '../params';
 import { FRAME_DT } from '../scene';
 import { applyPose } from '../geometry/presets';
-import { Engine, EngineError } from './engine';
-import type { World } from './engine';
+import { Engine, EngineError, threadSupport } from 'rill-sph';
+import type { SpawnThread, ThreadReply, World } from 'rill-sph';
 import { Pacer, runTick, TICK_MS } from './pacer';
-import { threadSupport } from './threads';
-import type { SpawnThread, ThreadReply } from './threads';
 
 /** What this file uses of the worker global (the DOM lib types `self` as a
  * Window; the app is compiled with the DOM lib, not WebWorker). */

@@ -2,8 +2,8 @@
 // simulation worker with its ThreadStart, it enters the module's pool and
 // never returns, unless it fails first: then it says why to its parent and,
 // on the ThreadStart's `failures` channel, to the page (`runThread`).
-import { runThread } from './threads';
-import type { ThreadReply, ThreadStart } from './threads';
+import { runThread } from 'rill-sph';
+import type { ThreadReply, ThreadStart } from 'rill-sph';
 
 interface ThreadScope {
   postMessage(message: ThreadReply): void;

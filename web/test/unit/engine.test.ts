@@ -3,7 +3,8 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { Engine, EngineError } from '../../src/worker/engine';
+import { Engine, EngineError, World } from 'rill-sph';
+import type { Scene } from 'rill-sph';
 import { defaults } from '../../src/params';
 import { contains } from '../../src/geometry/polygon';
 import { layout, pourOf, sceneJson } from '../../src/scene';
@@ -21,6 +22,35 @@ beforeAll(async () => {
 
 // 4.8 L/s: 200 particles/s at 1,000 particles (0.024 L each).
 const small = { ...defaults(), maxParticles: 1000, pourFlow: 4.8 };
+
+describe('the package facade', () => {
+  const wasm = join(import.meta.dirname, '../../public/rill.wasm');
+  const scene: Scene = {
+    containers: [{ shape: { rect: { width: 1, height: 1 } }, position: [0, 0.5] }],
+    blocks: [{ min: [-0.48, 0.02], max: [0, 0.6] }],
+  };
+
+  it('makes a world from a typed scene object, the module found by its path', async () => {
+    const w = await World.fromScene(scene, wasm);
+    // 0.48 m × 0.58 m at the default 2 cm spacing.
+    expect(w.count).toBe(24 * 29);
+    w.step(1 / 60);
+    expect(w.time).toBeCloseTo(1 / 60, 6);
+    w.free();
+  });
+
+  it('refuses a scene with the field and the reason, and keeps the engine usable', async () => {
+    const bad: Scene = { ...scene, fluid: { spacing: 2 } };
+    await expect(World.fromScene(bad, wasm)).rejects.toThrow(/^fluid\.spacing: 2 m is out of range \[0\.0001, 1\] m$/);
+    await expect(World.fromScene(bad, wasm)).rejects.toBeInstanceOf(EngineError);
+    const w = await World.fromScene(JSON.stringify(scene), await Engine.compile(readFileSync(wasm)));
+    expect(w.count).toBe(696);
+  });
+
+  it('says where the module is missing', async () => {
+    await expect(Engine.load(join(import.meta.dirname, 'no-such.wasm'))).rejects.toThrow(/no-such\.wasm/);
+  });
+});
 
 describe('bodies through the engine wrapper', () => {
   it('drops, drags, releases and clears bodies, and passes on the refusals', () => {

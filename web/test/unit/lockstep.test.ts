@@ -12,8 +12,8 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { Engine } from '../../src/worker/engine';
-import type { World } from '../../src/worker/engine';
+import { Engine } from 'rill-sph';
+import type { World } from 'rill-sph';
 import { nodeSpawn } from '../../scripts/lib/node-pool';
 
 const ROOT = join(import.meta.dirname, '..', '..', '..');

@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as planck from 'planck';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { Engine } from '../../src/worker/engine';
+import { Engine } from 'rill-sph';
 import { BODY_FLOATS } from '../../src/protocol';
 import { BOXES, demoPlanck, demoScene, stepCoupled } from '../../examples/planck-coupling';
 

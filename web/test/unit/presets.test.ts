@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { Engine } from '../../src/worker/engine';
+import { Engine } from 'rill-sph';
 import { defaults } from '../../src/params';
 import type { ContainerKind, Params } from '../../src/params';
 import { layout, sceneJson } from '../../src/scene';

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { defaults } from '../../src/params';
 import { sceneJson } from '../../src/scene';
 import { actionRefusal, bodyRefusal } from '../../src/ui/refusal';
-import { Engine } from '../../src/worker/engine';
+import { Engine } from 'rill-sph';
 
 describe('bodyRefusal', () => {
   it('says what to do for each refusal of a drop, and keeps the engine text', () => {

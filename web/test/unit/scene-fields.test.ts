@@ -9,6 +9,7 @@ import { defaults, PARAMS } from '../../src/params';
 import type { AnySpec, ContainerKind } from '../../src/params';
 import { SCENE_FIELDS } from '../../src/scene-fields.gen';
 import { sceneJson } from '../../src/scene';
+import { OUT, sceneTypes } from '../../scripts/scene-types';
 
 const ROOT = join(import.meta.dirname, '../../..');
 const schema = JSON.parse(readFileSync(join(ROOT, 'scene.schema.json'), 'utf8')) as object;
@@ -85,5 +86,11 @@ describe('scene.schema.json', () => {
       ['events[].explosion.radius 0', { ...good, events: [{ time: 0, explosion: { position: [0, 0], impulse: 1, radius: 0 } }] }],
     ];
     for (const [what, scene] of bad) expect(errors(scene), what).not.toBe('');
+  });
+});
+
+describe('the scene types of the npm package', () => {
+  it('are what scene.schema.json gives (npm run scene-types writes them)', async () => {
+    expect(readFileSync(OUT, 'utf8')).toBe(await sceneTypes());
   });
 });

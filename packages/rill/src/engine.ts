@@ -1,16 +1,54 @@
 // Typed wrapper over rill.wasm's C-ABI exports (crates/rill-wasm). Works in
-// the worker and in Node (the unit tests load the same module).
+// a browser (a page or a worker) and in Node.
 //
 // Per-particle data is read through typed-array views straight over wasm
 // memory. Any call into the module may grow memory, which detaches every
 // view made before; so views are made fresh on each read and never kept.
 
-import { BODY_FLOATS } from '../protocol';
-import type { BodyStateIn, PoseMsg } from '../protocol';
-import { isThreaded, readLastError, sharedMemory, startPool } from './threads';
-import type { PoolWorker, SpawnThread, ThreadExports } from './threads';
-import { FUNCTIONS, SCALAR, SCALAR_COUNT } from './exports.gen';
-import type { RillExports } from './exports.gen';
+import { BODY_FLOATS } from './types.js';
+import type { BodyStateIn, ContainerPose } from './types.js';
+import { isThreaded, readLastError, sharedMemory, startPool } from './threads.js';
+import type { PoolWorker, SpawnThread, ThreadExports } from './threads.js';
+import { FUNCTIONS, SCALAR, SCALAR_COUNT } from './exports.gen.js';
+import type { RillExports } from './exports.gen.js';
+import type { RillScene } from './scene.gen.js';
+
+/** Where `Engine.load` finds the single-thread module: its bytes, a
+ * compiled module, or its address (a URL or a path, fetched in a browser
+ * and read from disk in Node). Default: the `rill.wasm` beside this file. */
+export type WasmSource = WebAssembly.Module | BufferSource | URL | string;
+
+/** Node's `fs` as far as reading the module needs it (no Node types in a
+ * browser build). */
+interface NodeFs {
+  readFileSync(path: URL | string): Uint8Array;
+}
+interface NodeProcess {
+  getBuiltinModule?: (id: string) => unknown;
+  cwd?: () => string;
+}
+
+async function compileFrom(source: WasmSource): Promise<WebAssembly.Module> {
+  if (source instanceof WebAssembly.Module) return source;
+  if (typeof source !== 'string' && !(source instanceof URL)) return WebAssembly.compile(source);
+  // A relative address is the page's in a browser, the working directory's
+  // in Node.
+  const proc = (globalThis as { process?: NodeProcess }).process;
+  const page = (globalThis as { location?: { href: string } }).location?.href;
+  const cwd = proc?.cwd?.();
+  const base = page ?? (cwd === undefined ? undefined : `file://${cwd.replace(/\/?$/, '/')}`);
+  const url = source instanceof URL ? source : new URL(source, base);
+  if (url.protocol === 'file:') {
+    const fs = proc?.getBuiltinModule?.('node:fs') as NodeFs | undefined;
+    if (fs === undefined) throw new EngineError(`cannot read ${url.href}: no file system here`, true);
+    return WebAssembly.compile(fs.readFileSync(url) as Uint8Array<ArrayBuffer>);
+  }
+  const response = await fetch(url);
+  if (!response.ok) throw new EngineError(`cannot load ${url.href}: HTTP ${String(response.status)}`, true);
+  return WebAssembly.compile(await response.arrayBuffer());
+}
+
+let shared: Promise<Engine> | null = null;
 
 
 
@@ -87,7 +125,18 @@ export class Engine {
     this.x.rill_init();
   }
 
-  /** The single-thread module (public/rill.wasm). */
+  /**
+   * The single-thread module, compiled and instantiated: from `wasm`, or
+   * (without it) the `rill.wasm` shipped beside this file, loaded once and
+   * shared by every later call without `wasm`.
+   */
+  static async load(wasm?: WasmSource): Promise<Engine> {
+    if (wasm !== undefined) return Engine.instantiate(await compileFrom(wasm));
+    shared ??= compileFrom(new URL('./rill.wasm', import.meta.url)).then((m) => Engine.instantiate(m));
+    return shared;
+  }
+
+  /** The single-thread module (rill.wasm). */
   static async instantiate(module: WebAssembly.Module): Promise<Engine> {
     if (isThreaded(module)) throw new EngineError('this is the threaded module: use Engine.threaded', true);
     const instance = await WebAssembly.instantiate(module, {});
@@ -95,7 +144,7 @@ export class Engine {
   }
 
   /**
-   * The threaded module (public/rill-mt.wasm) over a fresh shared memory,
+   * The threaded module (rill-mt.wasm) over a fresh shared memory,
    * its loops on a pool of `threads` workers that `spawn` starts (see
    * threads.ts). Only where the calling thread may wait (a worker, or Node).
    */
@@ -173,10 +222,10 @@ export class Engine {
     }
   }
 
-  /** Builds a world from scene JSON; throws EngineError with the field and
-   * reason if the scene is refused. */
-  createWorld(sceneJson: string): World {
-    const bytes = encoder.encode(sceneJson);
+  /** Builds a world from a scene (object or JSON text); throws EngineError
+   * with the field and reason if the scene is refused. */
+  createWorld(scene: RillScene | string): World {
+    const bytes = encoder.encode(typeof scene === 'string' ? scene : JSON.stringify(scene));
     const handle = this.call((x) => {
       const ptr = x.rill_alloc(bytes.length) >>> 0;
       new Uint8Array(x.memory.buffer, ptr, bytes.length).set(bytes);
@@ -192,6 +241,16 @@ export class Engine {
 /** A world inside an Engine. */
 export class World {
   private freed = false;
+
+  /**
+   * A world from a scene (an object of the scene file's type, or its JSON
+   * text), in the engine `Engine.load(wasm)` gives. Throws EngineError with
+   * the field and the reason where the scene is refused.
+   */
+  static async fromScene(scene: RillScene | string, wasm?: WasmSource): Promise<World> {
+    const engine = await Engine.load(wasm);
+    return engine.createWorld(scene);
+  }
 
   constructor(
     private readonly engine: Engine,
@@ -308,7 +367,7 @@ export class World {
     this.ok(this.engine.call((x) => x.rill_set_container_pose(this.h, index, tiltDeg, scale)));
   }
   /** A container's pose: where it is and where it is turning or growing to. */
-  containerPose(index: number): PoseMsg {
+  containerPose(index: number): ContainerPose {
     const [x = 0, y = 0, tilt = 0, scale = 1, targetTilt = 0, targetScale = 1, moving = 0] = this.readout((e) =>
       e.rill_container_pose(this.h, index),
     );
@@ -388,7 +447,7 @@ export class World {
   get bodyCount(): number {
     return this.scalar(SCALAR.bodyCount);
   }
-  /** Every body's state, BODY_FLOATS (protocol.ts) f32 each: a view valid
+  /** Every body's state, BODY_FLOATS (types.ts) f32 each: a view valid
    * until the next call. */
   bodiesView(): Float32Array {
     const n = this.bodyCount;
