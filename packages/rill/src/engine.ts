@@ -45,7 +45,20 @@ async function compileFrom(source: WasmSource): Promise<WebAssembly.Module> {
   }
   const response = await fetch(url);
   if (!response.ok) throw new EngineError(`cannot load ${url.href}: HTTP ${String(response.status)}`, true);
-  return WebAssembly.compile(await response.arrayBuffer());
+  const bytes = await response.arrayBuffer();
+  // A development server that bundled the package elsewhere answers the
+  // module's address with its page: say so, not "expected magic word".
+  const magic = new Uint8Array(bytes, 0, Math.min(4, bytes.byteLength));
+  if (magic.length < 4 || magic[0] !== 0 || magic[1] !== 0x61 || magic[2] !== 0x73 || magic[3] !== 0x6d) {
+    const type = response.headers.get('content-type') ?? 'no content type';
+    throw new EngineError(
+      `${url.href} is not a WebAssembly module (${type}): where a bundler moved this package's code away ` +
+        "from its rill.wasm (Vite's development server: optimizeDeps: { exclude: ['rill-sph'] }), pass the " +
+        "module's address, World.fromScene(scene, wasmUrl)",
+      true,
+    );
+  }
+  return WebAssembly.compile(bytes);
 }
 
 let shared: Promise<Engine> | null = null;

@@ -111,7 +111,9 @@ async function pause(page: Page): Promise<void> {
   await page.evaluate(() => {
     if (document.activeElement instanceof HTMLElement) document.activeElement.blur();
   });
-  await page.locator('#canvas-wrap').hover({ position: { x: 5, y: 5 } });
+  // At 50,000 particles on a loaded machine the page may take longer than
+  // Playwright's default 30 s to take the pointer.
+  await page.locator('#canvas-wrap').hover({ position: { x: 5, y: 5 }, timeout: 90_000 });
   await page.keyboard.press('Space');
   await page.waitForFunction(() => window.rill?.state().playing === false, null, { timeout: 30_000 });
   // Frames already in flight when the pause arrived.
@@ -312,7 +314,9 @@ void describe('Liquid Pour Simulator', () => {
     assert.ok(await page.locator('#play.ready').isVisible(), 'Play is not marked as the way to start');
     assert.equal(await page.locator('#speed-badge').textContent(), 'paused');
     // Space, with the pointer over the canvas, as the hint says.
-    await page.locator('#canvas-wrap').hover({ position: { x: 5, y: 5 } });
+    // At 50,000 particles on a loaded machine the page may take longer than
+  // Playwright's default 30 s to take the pointer.
+  await page.locator('#canvas-wrap').hover({ position: { x: 5, y: 5 }, timeout: 90_000 });
     await page.keyboard.press('Space');
     const t = await simUntil(page, 0.3);
     assert.ok(t.count > 0, 'nothing poured after Play');
@@ -329,7 +333,9 @@ void describe('Liquid Pour Simulator', () => {
     assert.deepEqual(await axeViolations(page), []);
     assert.match((await page.locator('#gl').getAttribute('aria-label')) ?? '', /liquid/);
     // ? opens the list; it names every shortcut; Escape closes it.
-    await page.locator('#canvas-wrap').hover({ position: { x: 5, y: 5 } });
+    // At 50,000 particles on a loaded machine the page may take longer than
+  // Playwright's default 30 s to take the pointer.
+  await page.locator('#canvas-wrap').hover({ position: { x: 5, y: 5 }, timeout: 90_000 });
     await page.keyboard.press('?');
     assert.ok(await page.locator('#help').isVisible(), '? did not open the help');
     const keys = await page.locator('#help kbd').allTextContents();
