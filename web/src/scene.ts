@@ -27,14 +27,17 @@ import {
   tidy,
   worldOutline,
 } from './geometry/presets';
+import type { SolverDef } from 'rill-sph';
 import type { Pose, ShapeJson } from './geometry/presets';
 import { pourTotal, sectionArea } from './physics/theory';
 
-/** The fields of rill's SceneDef this app writes. */
+/** The fields of rill's SceneDef this app writes: a `Scene` of the engine's
+ * package (test/unit/scene-fields.test.ts checks it is one, and that the
+ * schema accepts it). */
 export interface SceneJson {
   name: string;
   fluid: { spacing: number; viscosity: number };
-  solver: { method: string; sound_speed: number; coarse_projection?: boolean };
+  solver: { method: NonNullable<SolverDef['method']>; sound_speed: number; coarse_projection?: boolean };
   gravity: [number, number];
   frame_dt: number;
   containers: {

@@ -7,6 +7,7 @@ import { Ajv2020 } from 'ajv/dist/2020.js';
 import { describe, expect, it } from 'vitest';
 import { defaults, PARAMS } from '../../src/params';
 import type { AnySpec, ContainerKind } from '../../src/params';
+import type { Scene } from 'rill-sph';
 import { SCENE_FIELDS } from '../../src/scene-fields.gen';
 import { sceneJson } from '../../src/scene';
 import { OUT, sceneTypes } from '../../scripts/scene-types';
@@ -45,6 +46,13 @@ describe('the app parameters and the scene fields', () => {
         );
       }
     }
+  });
+
+  it("make scenes of the package's scene type", () => {
+    // A compile-time check as much as a run-time one: the app's scene JSON
+    // is assignable to the type generated from the schema.
+    const typed: Scene = sceneJson(defaults());
+    expect(typed.containers?.length).toBe(1);
   });
 
   it('make scenes the schema accepts, at the ends of every range', () => {
