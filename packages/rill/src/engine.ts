@@ -7,7 +7,7 @@
 
 import { BODY_FLOATS } from './types.js';
 import type { BodyStateIn, ContainerPose } from './types.js';
-import { isThreaded, readLastError, sharedMemory, startPool } from './threads.js';
+import { checkThreadExports, isThreaded, readLastError, sharedMemory, startPool } from './threads.js';
 import type { PoolWorker, SpawnThread, ThreadExports } from './threads.js';
 import { FUNCTIONS, SCALAR, SCALAR_COUNT } from './exports.gen.js';
 import type { RillExports } from './exports.gen.js';
@@ -171,7 +171,8 @@ export class Engine {
     const memory = sharedMemory();
     const instance = await WebAssembly.instantiate(module, { env: { memory } });
     const engine = new Engine({ ...instance.exports, memory });
-    const x = instance.exports as unknown as ThreadExports;
+    const x = checkThreadExports(instance.exports);
+    if (typeof x === 'string') throw new EngineError(`rill-mt.wasm lacks ${x}: rebuild it (npm run wasm)`, true);
     try {
       engine.pool = await startPool(x, module, memory, threads, spawn, () => engine.lastError(), failures);
       engine.threadExports = x;

@@ -1,7 +1,7 @@
 // The threaded engine module's pool (crates/rill-wasm/src/threads.rs): the
 // engine's data-parallel loops on Web Workers that share the module's memory.
 //
-// The module (public/rill-mt.wasm, built with shared memory and atomics)
+// The module (rill-mt.wasm, built with shared memory and atomics)
 // imports its memory. The thread that drives it makes a shared memory and
 // instantiates the module over it. For each of n pool threads it allocates a
 // stack and a thread-local block in the module and starts a worker, which
@@ -13,6 +13,9 @@
 // Works in the app's simulation worker and in Node (worker_threads), never
 // on a page's main thread: the driving thread waits for the pool with
 // `memory.atomic.wait32`.
+
+import { THREAD_FUNCTIONS } from './exports.gen.js';
+import type { ThreadFunctions } from './exports.gen.js';
 
 /** The module's memory: 32 MiB to start (the linker's `--initial-memory`),
  * up to 4 GiB (`--max-memory`), in 64 KiB pages. */
@@ -71,17 +74,25 @@ export function readLastError(x: LastErrorExports, memory: WebAssembly.Memory): 
   return decoder.decode(new Uint8Array(memory.buffer, ptr, len).slice());
 }
 
-/** The threaded module's exports besides the engine's own. */
-export interface ThreadExports extends LastErrorExports {
+/** The threaded module's exports besides the engine's own: its functions
+ * (generated, exports.gen.ts) and what the linker exports for each thread
+ * to set itself up (web/scripts/build-wasm.sh's `--export` list). */
+export interface ThreadExports extends LastErrorExports, ThreadFunctions {
   __stack_pointer: WebAssembly.Global;
   __tls_size: WebAssembly.Global;
   __tls_align: WebAssembly.Global;
   __wasm_init_tls(tls: number): void;
-  rill_threads_start(n: number): number;
-  rill_thread_alloc(tlsSize: number, tlsAlign: number): number;
-  rill_thread_enter(): void;
-  /** Panics on pool thread 0 (threads.rs; for the browser test only). */
-  rill_debug_pool_panic(): number;
+}
+
+/** The threaded module's exports, checked: every function of
+ * `THREAD_FUNCTIONS` and the linker's, or what is missing. */
+export function checkThreadExports(e: WebAssembly.Exports): ThreadExports | string {
+  const names = [...THREAD_FUNCTIONS, '__wasm_init_tls'];
+  const missing = names.filter((n) => typeof e[n] !== 'function');
+  for (const g of ['__stack_pointer', '__tls_size', '__tls_align']) {
+    if (!(e[g] instanceof WebAssembly.Global)) missing.push(g);
+  }
+  return missing.length > 0 ? missing.join(', ') : (e as unknown as ThreadExports);
 }
 
 /** Is this module the threaded build (it imports its memory)? */
