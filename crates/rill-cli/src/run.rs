@@ -47,7 +47,8 @@ pub struct RunArgs {
 pub const CSV_HEADER: &str =
     "time_s,substeps,density_iterations,divergence_iterations,kinetic_energy_j_per_m,\
 mean_density_error,max_density_error,surge_front_m,column_height_m,particles,guard_corrections,\
-fill_level_m,liquid_volume_m2,inflow_per_s,outflow_per_s,removed,probe_pressure_pa,tilt_deg,max_speed_m_per_s";
+fill_level_m,liquid_volume_m2,inflow_per_s,outflow_per_s,removed,probe_pressure_pa,tilt_deg,max_speed_m_per_s,\
+blobs,largest_blob_area_m2,largest_blob_circularity";
 
 pub fn parse_solver(s: &str) -> Result<SolverMethod, CliError> {
     match s {
@@ -100,8 +101,9 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
         .copied()
         .flatten()
         .map_or(String::new(), |p| format!("{p:.3}"));
+    let blobs = measure::blobs(w);
     let mut row = format!(
-        "{:.6},{},{},{},{:.6e},{:.6e},{:.6e},{:.6},{:.6},{},{},{:.6},{:.6e},{:.3},{:.3},{},{},{:.3},{:.6e}",
+        "{:.6},{},{},{},{:.6e},{:.6e},{:.6e},{:.6},{:.6},{},{},{:.6},{:.6e},{:.3},{:.3},{},{},{:.3},{:.6e},{},{:.6e},{:.4}",
         w.time(),
         stats.substeps,
         stats.density_iterations,
@@ -120,7 +122,10 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
         flow.removed,
         probe,
         w.containers()[0].pose.angle.to_degrees(),
-        measure::max_speed(w)
+        measure::max_speed(w),
+        blobs.count,
+        blobs.largest_area,
+        blobs.largest_circularity
     );
     let empty_or = |v: Option<String>| v.map_or(",".to_string(), |v| format!(",{v}"));
     for &x in &w.def().gauges {

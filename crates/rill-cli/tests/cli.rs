@@ -425,6 +425,15 @@ fn every_probe_has_a_column() {
             .unwrap_or_else(|| panic!("no {name}"));
         last[k].parse().unwrap()
     };
+    // At rest, one blob holding every particle.
+    assert_eq!(col("blobs"), 1.0);
+    // hydrostatic.json's spacing.
+    let dx = 0.025;
+    let (area, n) = (col("largest_blob_area_m2"), col("particles"));
+    assert!(
+        (area - n * dx * dx).abs() < 1e-6 * area,
+        "{area} m² for {n} particles"
+    );
     // 0.5 m of water (the fill level column says how much exactly).
     let h = col("fill_level_m");
     for (name, y) in [

@@ -1,8 +1,11 @@
 //! Measurements of a world's state, for the runner, benchmarks and tests.
 //! None of these change the simulation.
 
+mod blobs;
 pub mod bodies;
 mod level;
+
+pub use blobs::{blobs, blobs_of, Blobs};
 
 use crate::grid::Grid;
 use crate::kernel::SmoothingKernel;
@@ -46,8 +49,21 @@ pub fn density_error(w: &World) -> (Real, Real) {
 /// Labels of the largest connected body of liquid: particles linked when
 /// closer than `link` metres. Returns a mask over particle slots.
 pub fn main_body(w: &World, link: Real) -> Vec<bool> {
-    let f = w.fluid();
-    let n = f.len();
+    let label = components(&w.fluid().x, link);
+    let mut size = vec![0u32; label.len()];
+    for &r in &label {
+        size[r as usize] += 1;
+    }
+    let Some(biggest) = (0..label.len()).max_by_key(|&i| (size[i], core::cmp::Reverse(i))) else {
+        return Vec::new();
+    };
+    label.iter().map(|&r| r == biggest as u32).collect()
+}
+
+/// The connected components of points linked when closer than `link`
+/// metres: for each point the lowest index in its component.
+fn components(x: &[Vec2], link: Real) -> Vec<u32> {
+    let n = x.len();
     let mut parent: Vec<u32> = (0..n as u32).collect();
     fn find(p: &mut [u32], mut i: u32) -> u32 {
         while p[i as usize] != i {
@@ -57,23 +73,13 @@ pub fn main_body(w: &World, link: Real) -> Vec<bool> {
         i
     }
     // Its own grid: the solver's lists may be stale (after a burst).
-    for_each_pair_within(&f.x, link, |i, j| {
+    for_each_pair_within(x, link, |i, j| {
         let (a, b) = (find(&mut parent, i as u32), find(&mut parent, j as u32));
         if a != b {
             parent[a.max(b) as usize] = a.min(b);
         }
     });
-    let mut size = vec![0u32; n];
-    for i in 0..n {
-        let r = find(&mut parent, i as u32);
-        size[r as usize] += 1;
-    }
-    let Some(biggest) = (0..n).max_by_key(|&i| (size[i], core::cmp::Reverse(i))) else {
-        return Vec::new();
-    };
-    (0..n)
-        .map(|i| find(&mut parent, i as u32) == biggest as u32)
-        .collect()
+    (0..n).map(|i| find(&mut parent, i as u32)).collect()
 }
 
 /// Calls `f(i, j)` once for every pair i < j of points closer than
