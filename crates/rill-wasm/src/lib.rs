@@ -933,6 +933,29 @@ pub extern "C" fn rill_flow(h: WorldId) -> i32 {
     ])
 }
 
+/// Readout: the blobs of liquid (`measure::blobs`), 5 values: how many
+/// separate bodies (particles closer than 2 spacings linked; a lone
+/// particle is one), and of the largest its particles, its area N dx²
+/// (m² per metre of depth), the length of its outline (m) and its
+/// circularity 4πA/P² (1 for a disk; 0 for a blob too small to have an
+/// outline). Its cost grows with the particles (a connected-components
+/// pass and a grid of half spacings over the largest blob): a readout to
+/// take now and then, not every frame at 50,000 particles.
+#[no_mangle]
+pub extern "C" fn rill_blobs(h: WorldId) -> i32 {
+    let Some(h) = handle(h) else {
+        return 0;
+    };
+    let b = measure::blobs(&h.world);
+    h.put([
+        b.count as f64,
+        b.largest_particles as f64,
+        b.largest_area as f64,
+        b.largest_perimeter as f64,
+        b.largest_circularity as f64,
+    ])
+}
+
 /// Readout: the fill level of closed container `index`, 1 value: the
 /// height of the free surface of the main body of liquid above the
 /// container's lowest point, measured against gravity, m; NaN when the

@@ -99,6 +99,23 @@ export interface Flow {
   particleVolume: number;
 }
 
+/** The separate bodies of liquid, and the largest one's size and shape
+ * (`World.blobs`). */
+export interface Blobs {
+  /** Separate bodies: particles closer than 2 spacings are one; a lone
+   * particle is one. */
+  count: number;
+  /** The largest one's particles. */
+  largestParticles: number;
+  /** Its area N dx², m² per metre of depth. */
+  largestArea: number;
+  /** Its outline's length, m (0 for a blob too small to have one). */
+  largestPerimeter: number;
+  /** Its circularity 4πA/P²: 1 for a disk, π/4 for a square, 0 without an
+   * outline. */
+  largestCircularity: number;
+}
+
 /** A refusal or failure reported by the engine, with its text
  * (`field: message`). */
 export class EngineError extends Error {
@@ -436,6 +453,13 @@ export class World {
       e.rill_flow(this.h),
     );
     return { added, removed, inflow, outflow, particleVolume };
+  }
+  /** The blobs of liquid. Its cost grows with the particles: take it now
+   * and then, not every frame at 50,000. */
+  blobs(): Blobs {
+    const [count = 0, largestParticles = 0, largestArea = 0, largestPerimeter = 0, largestCircularity = 0] =
+      this.readout((e) => e.rill_blobs(this.h));
+    return { count, largestParticles, largestArea, largestPerimeter, largestCircularity };
   }
   /** The free surface above the container's lowest point, m; null when
    * it holds no liquid. */

@@ -71,6 +71,8 @@ export interface RillExports {
   rill_state_hash(h: number): number;
   /** Readout: liquid in and out, 5 values: particles added (by nozzles and bursts) and removed (left the domain) since the start, inflow and outflow in particles/s over the last 0.5 s, and the volume of one particle, m² per metre of depth. */
   rill_flow(h: number): number;
+  /** Readout: the blobs of liquid (`measure::blobs`), 5 values: how many separate bodies (particles closer than 2 spacings linked; a lone particle is one), and of the largest its particles, its area N dx² (m² per metre of depth), the length of its outline (m) and its circularity 4πA/P² (1 for a disk; 0 for a blob too small to have an outline). Its cost grows with the particles (a connected-components pass and a grid of half spacings over the largest blob): a readout to take now and then, not every frame at 50,000 particles. */
+  rill_blobs(h: number): number;
   /** Readout: the fill level of closed container `index`, 1 value: the height of the free surface of the main body of liquid above the container's lowest point, measured against gravity, m; NaN when the container holds no liquid. */
   rill_fill_level(h: number, index: number): number;
   /** Readout: the liquid inside closed container `index`, 1 value: m² per metre of depth (particles inside × dx²). */
@@ -142,6 +144,7 @@ export const FUNCTIONS = [
   'rill_set_max_particles',
   'rill_state_hash',
   'rill_flow',
+  'rill_blobs',
   'rill_fill_level',
   'rill_liquid_volume',
   'rill_probe_pressures',

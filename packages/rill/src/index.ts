@@ -3,7 +3,7 @@
 // place to start; see README.md.
 
 export { Engine, EngineError, World } from './engine.js';
-export type { BodyForce, Flow, Nozzle, Outlet, WasmSource } from './engine.js';
+export type { Blobs, BodyForce, Flow, Nozzle, Outlet, WasmSource } from './engine.js';
 export { BODY_FLOATS } from './types.js';
 export type { BodyStateIn, ContainerPose } from './types.js';
 export type * from './scene.gen.js';

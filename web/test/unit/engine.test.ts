@@ -277,6 +277,29 @@ describe('engine (rill.wasm)', () => {
     w.free();
   });
 
+  it('reads the blobs of a block of liquid as a 2:1 rectangle', () => {
+    // A 0.2 m × 0.1 m block at dx = 0.01 m in a closed box: one blob of
+    // every particle, N dx² of area, and the circularity of a 2:1
+    // rectangle, 2π/9 = 0.698 with sharp corners and 0.785 with corners
+    // rounded to two spacings (the outline's colour field rounds them;
+    // the engine's own tests bound it against theory).
+    const scene: Scene = {
+      fluid: { spacing: 0.01 },
+      solver: { method: 'dfsph' },
+      containers: [{ outline: [[-0.3, 0], [0.3, 0], [0.3, 0.3], [-0.3, 0.3]] }],
+      blocks: [{ min: [-0.1, 0], max: [0.1, 0.1] }],
+    };
+    const w = engine.createWorld(JSON.stringify(scene));
+    const b = w.blobs();
+    expect(b.count).toBe(1);
+    expect(b.largestParticles).toBe(w.count);
+    expect(b.largestArea).toBeCloseTo(w.count * 1e-4, 8);
+    expect(b.largestCircularity).toBeGreaterThan((2 * Math.PI) / 9);
+    expect(b.largestCircularity).toBeLessThan(0.785);
+    expect(b.largestPerimeter).toBeGreaterThan(0.55);
+    w.free();
+  });
+
   it('refuses bad live settings with the field and changes nothing', () => {
     const w = engine.createWorld(JSON.stringify(sceneJson(small)));
     const v = w.wallsVersion;
