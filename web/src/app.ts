@@ -634,6 +634,12 @@ export class App {
           : `; the nozzle stops at ${fmt.count(total)} (${litres(total * w.particleVolume).toFixed(2)} L)`),
     );
     this.readouts.set('particles', `${fmt.count(m.count)} / ${fmt.count(m.capacity)}`);
+    this.readouts.set(
+      'blobs',
+      m.blobs.count === 0
+        ? 'none'
+        : `${fmt.count(m.blobs.count)} · the largest ${m.blobs.largestCircularity.toFixed(2)} round (4πA/P²: 1 for a disk)`,
+    );
 
     // Means of the probe pressure and of ρgh over the same samples of the
     // last PRESSURE_WINDOW s of simulated time (SPH pressure is noisy from

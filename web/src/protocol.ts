@@ -229,6 +229,10 @@ export type FromWorker =
       maxSpeed: number;
       maxDensityError: number;
       guardCorrections: number;
+      /** Separate bodies of liquid, and the largest one's circularity
+       * 4πA/P² (1 for a disk; 0 when it is too small for an outline);
+       * taken at most once a second. */
+      blobs: { count: number; largestCircularity: number };
       playing: boolean;
     }
   | {
@@ -488,6 +492,9 @@ export function isFromWorker(x: unknown): x is FromWorker {
         isNum(x.maxSpeed) &&
         isNum(x.maxDensityError) &&
         isNum(x.guardCorrections) &&
+        isRecord(x.blobs) &&
+        isNum(x.blobs.count) &&
+        isNum(x.blobs.largestCircularity) &&
         typeof x.playing === 'boolean'
       );
     case 'error':

@@ -9,6 +9,7 @@ export const READOUTS = {
   outflow: 'Outflow',
   poured: 'Added (nozzle, clicks)',
   pressure: 'Bottom pressure',
+  blobs: 'Blobs',
   frame: 'Frame time',
   simTime: 'Simulated time',
   simSpeed: 'Sim speed',

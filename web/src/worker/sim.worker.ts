@@ -20,6 +20,13 @@ const scope = self as unknown as WorkerScope;
 
 /** How often measurements (pressure probe, max speed) are sent, ms. */
 const STATS_MS = 250;
+/** The blob readout's least period, ms. It costs a pass over every
+ * particle and a grid over the largest blob, so it is taken at most this
+ * often, and for no more than BLOBS_SHARE of the time; every stats message
+ * between sends the last one. */
+const BLOBS_MS = 1000;
+/** The most of the worker's time the blob readout may take. */
+const BLOBS_SHARE = 0.02;
 
 const state = {
   /** Compiled modules by URL. */
@@ -46,6 +53,11 @@ const state = {
   immediatePending: false,
   lastTick: 0,
   lastStats: 0,
+  /** The last blob readout, and when it was taken (performance.now()). */
+  blobs: null as { count: number; largestCircularity: number } | null,
+  lastBlobs: 0,
+  /** When the next blob readout is due, ms after the last. */
+  blobsEvery: BLOBS_MS,
   lastStepMs: 0,
   pacer: new Pacer(),
 };
@@ -231,6 +243,12 @@ function postStats(): void {
   state.lastStats = performance.now();
   const flow = w.flow();
   const outlet = w.outlets(0)[0];
+  if (state.blobs === null || state.lastStats - state.lastBlobs >= state.blobsEvery) {
+    const b = w.blobs();
+    state.blobs = { count: b.count, largestCircularity: b.largestCircularity };
+    state.lastBlobs = state.lastStats;
+    state.blobsEvery = Math.max(BLOBS_MS, (performance.now() - state.lastStats) / BLOBS_SHARE);
+  }
   post({
     type: 'stats',
     time: w.time,
@@ -248,6 +266,7 @@ function postStats(): void {
     maxSpeed: w.maxSpeed(),
     maxDensityError: w.maxDensityError(),
     guardCorrections: w.lastGuardCorrections,
+    blobs: state.blobs,
     playing: state.playing,
   });
 }
@@ -425,6 +444,7 @@ async function handle(m: ToWorker): Promise<void> {
         }
         state.threadNote = note;
         state.world = w;
+        state.blobs = null;
         state.bodies = [];
         state.nozzle = m.nozzle;
         state.nozzlePose = '';

@@ -1080,6 +1080,17 @@ void describe('Liquid Pour Simulator', () => {
     const want = 0.01 / (0.3 * 0.2);
     assert.ok(Math.abs(h - want) <= 0.03 * want + 0.5 * s0.spacing, `level ${(h * 1000).toFixed(1)} mm for ${(want * 1000).toFixed(1)}`);
     assert.match(await readout(page, 'poured'), /; the nozzle stops at 417 \(10\.00 L\)$/);
+    // The pool at rest is the largest blob: a 0.3 m × 167 mm rectangle,
+    // 4πA/P² = 0.72 with sharp corners, 0.75–0.78 with the outline's
+    // corners rounded to one to two spacings (dx = 11 mm here); a rough
+    // surface lowers it. Stray drops may count as blobs of their own.
+    const blobText = await readout(page, 'blobs');
+    console.log(`blobs at rest: ${blobText}`);
+    const blobs = /^(\d+) · the largest (\d\.\d\d) round/.exec(blobText);
+    assert.ok(blobs !== null, blobText);
+    assert.ok(Number(blobs[1]) >= 1, blobs[0]);
+    const round = Number(blobs[2]);
+    assert.ok(round > 0.7 && round < 0.8, `the pool reads ${round} round`);
     assert.deepEqual(errors, []);
     await page.close();
   });

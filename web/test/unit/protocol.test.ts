@@ -149,9 +149,12 @@ describe('messages from the worker', () => {
       maxSpeed: 2,
       maxDensityError: 0.01,
       guardCorrections: 0,
+      blobs: { count: 1, largestCircularity: 0.8 },
       playing: true,
     };
     expect(isFromWorker(stats)).toBe(true);
+    expect(isFromWorker({ ...stats, blobs: { count: 1 } })).toBe(false);
+    expect(isFromWorker({ ...stats, blobs: null })).toBe(false);
     expect(isFromWorker({ ...stats, probePressure: null, fillLevel: null, outlet: null })).toBe(true);
     expect(isFromWorker({ ...stats, simSpeed: 'fast' })).toBe(false);
     expect(isFromWorker({ ...stats, flow: { added: 1, removed: 0, inflow: 1 } })).toBe(false);
