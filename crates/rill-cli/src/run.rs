@@ -88,7 +88,8 @@ pub fn csv_header(def: &rill::SceneDef) -> String {
 /// finds no liquid).
 pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
     let (wall, floor) = wall_and_floor(w.def());
-    let body = measure::main_body(w, 2.0 * w.params().spacing);
+    // The main body is the largest blob (linked within 2 spacings).
+    let (blobs, body) = measure::blobs_and_main_body(w);
     let (mean_err, max_err) = measure::density_error(w);
     let flow = w.flow();
     let fill = measure::fill_level(w, 0, &body).unwrap_or(0.0);
@@ -101,7 +102,6 @@ pub fn csv_row(w: &World, stats: &rill::FrameStats) -> String {
         .copied()
         .flatten()
         .map_or(String::new(), |p| format!("{p:.3}"));
-    let blobs = measure::blobs(w);
     let mut row = format!(
         "{:.6},{},{},{},{:.6e},{:.6e},{:.6e},{:.6},{:.6},{},{},{:.6},{:.6e},{:.3},{:.3},{},{},{:.3},{:.6e},{},{:.6e},{:.4}",
         w.time(),

@@ -19,7 +19,7 @@
 //! particles, whose field never reaches the level, has no outline: its
 //! perimeter and circularity read 0.
 
-use super::components;
+use super::Components;
 use crate::kernel::{CubicSpline, SmoothingKernel};
 use crate::math::{Real, Vec2};
 use crate::world::World;
@@ -60,31 +60,35 @@ pub fn blobs(w: &World) -> Blobs {
     blobs_of(&w.fluid().x, w.params().spacing)
 }
 
+/// The blobs of a world's liquid and the mask of its largest body, as
+/// [`super::main_body`] gives it with a link of 2 spacings, from
+/// one pass over the particles.
+pub fn blobs_and_main_body(w: &World) -> (Blobs, Vec<bool>) {
+    let (x, dx) = (&w.fluid().x, w.params().spacing);
+    let c = Components::of(x, LINK * dx);
+    (summarise(x, dx, &c), c.largest_mask())
+}
+
 /// The blobs of particles at `x` with spacing `dx` m.
 pub fn blobs_of(x: &[Vec2], dx: Real) -> Blobs {
-    if x.is_empty() {
+    summarise(x, dx, &Components::of(x, LINK * dx))
+}
+
+/// The count of `c`'s components, and the size and shape of its largest.
+fn summarise(x: &[Vec2], dx: Real, c: &Components) -> Blobs {
+    let Some(biggest) = c.largest() else {
         return Blobs::default();
-    }
-    let label = components(x, LINK * dx);
-    let mut size = vec![0u32; x.len()];
-    for &r in &label {
-        size[r as usize] += 1;
-    }
-    let count = size.iter().filter(|&&s| s > 0).count();
-    // The largest, and of equal ones the one with the lowest index.
-    let biggest = (0..x.len())
-        .max_by_key(|&i| (size[i], core::cmp::Reverse(i)))
-        .unwrap_or(0) as u32;
+    };
     let members: Vec<Vec2> = x
         .iter()
-        .zip(&label)
+        .zip(&c.label)
         .filter(|(_, &r)| r == biggest)
         .map(|(p, _)| *p)
         .collect();
     let area = members.len() as Real * dx * dx;
     let perimeter = outline_length(&members, dx);
     Blobs {
-        count,
+        count: c.count(),
         largest_particles: members.len(),
         largest_area: area,
         largest_perimeter: perimeter,

@@ -5,7 +5,7 @@ mod blobs;
 pub mod bodies;
 mod level;
 
-pub use blobs::{blobs, blobs_of, Blobs};
+pub use blobs::{blobs, blobs_and_main_body, blobs_of, Blobs};
 
 use crate::grid::Grid;
 use crate::kernel::SmoothingKernel;
@@ -49,37 +49,65 @@ pub fn density_error(w: &World) -> (Real, Real) {
 /// Labels of the largest connected body of liquid: particles linked when
 /// closer than `link` metres. Returns a mask over particle slots.
 pub fn main_body(w: &World, link: Real) -> Vec<bool> {
-    let label = components(&w.fluid().x, link);
-    let mut size = vec![0u32; label.len()];
-    for &r in &label {
-        size[r as usize] += 1;
-    }
-    let Some(biggest) = (0..label.len()).max_by_key(|&i| (size[i], core::cmp::Reverse(i))) else {
-        return Vec::new();
-    };
-    label.iter().map(|&r| r == biggest as u32).collect()
+    Components::of(&w.fluid().x, link).largest_mask()
 }
 
-/// The connected components of points linked when closer than `link`
-/// metres: for each point the lowest index in its component.
-fn components(x: &[Vec2], link: Real) -> Vec<u32> {
-    let n = x.len();
-    let mut parent: Vec<u32> = (0..n as u32).collect();
-    fn find(p: &mut [u32], mut i: u32) -> u32 {
-        while p[i as usize] != i {
-            p[i as usize] = p[p[i as usize] as usize];
-            i = p[i as usize];
+/// The connected components of points linked when closer than a distance.
+struct Components {
+    /// For each point the lowest index in its component.
+    label: Vec<u32>,
+    /// For each index the points labelled with it (zero for all but the
+    /// lowest index of each component).
+    size: Vec<u32>,
+}
+
+impl Components {
+    /// The components of `x`, linked when closer than `link` metres.
+    fn of(x: &[Vec2], link: Real) -> Components {
+        let n = x.len();
+        let mut parent: Vec<u32> = (0..n as u32).collect();
+        fn find(p: &mut [u32], mut i: u32) -> u32 {
+            while p[i as usize] != i {
+                p[i as usize] = p[p[i as usize] as usize];
+                i = p[i as usize];
+            }
+            i
         }
-        i
+        // Its own grid: the solver's lists may be stale (after a burst).
+        for_each_pair_within(x, link, |i, j| {
+            let (a, b) = (find(&mut parent, i as u32), find(&mut parent, j as u32));
+            if a != b {
+                parent[a.max(b) as usize] = a.min(b);
+            }
+        });
+        let label: Vec<u32> = (0..n).map(|i| find(&mut parent, i as u32)).collect();
+        let mut size = vec![0u32; n];
+        for &r in &label {
+            size[r as usize] += 1;
+        }
+        Components { label, size }
     }
-    // Its own grid: the solver's lists may be stale (after a burst).
-    for_each_pair_within(x, link, |i, j| {
-        let (a, b) = (find(&mut parent, i as u32), find(&mut parent, j as u32));
-        if a != b {
-            parent[a.max(b) as usize] = a.min(b);
-        }
-    });
-    (0..n).map(|i| find(&mut parent, i as u32)).collect()
+
+    /// How many components there are.
+    fn count(&self) -> usize {
+        self.size.iter().filter(|&&s| s > 0).count()
+    }
+
+    /// The label of the largest component (of equal ones, the lowest);
+    /// `None` with no points.
+    fn largest(&self) -> Option<u32> {
+        (0..self.size.len())
+            .max_by_key(|&i| (self.size[i], core::cmp::Reverse(i)))
+            .map(|i| i as u32)
+    }
+
+    /// A mask of the largest component's points (empty with no points).
+    fn largest_mask(&self) -> Vec<bool> {
+        let Some(biggest) = self.largest() else {
+            return Vec::new();
+        };
+        self.label.iter().map(|&r| r == biggest).collect()
+    }
 }
 
 /// Calls `f(i, j)` once for every pair i < j of points closer than
