@@ -64,6 +64,8 @@ export const SCENE_FIELDS = {
   'wind.velocity': { unit: "m/s", min: -100.0, max: 100.0, exclusiveMin: false, integer: false },
   'wind.drag_coefficient': { unit: "", min: 0.0, max: 10.0, exclusiveMin: false, integer: false, default: 0.0013 },
   'wind.air_density': { unit: "kg/m³", min: 0.0, max: 100.0, exclusiveMin: false, integer: false, default: 1.2 },
+  'periodic.x': { unit: "m (world)", min: -10000.0, max: 10000.0, exclusiveMin: false, integer: false },
+  'periodic.y': { unit: "m (world)", min: -10000.0, max: 10000.0, exclusiveMin: false, integer: false },
   'gauges[]': { unit: "m (world x)", min: -10000.0, max: 10000.0, exclusiveMin: false, integer: false },
   'bodies[].density': { unit: "kg/m³", min: 1.0, max: 20000.0, exclusiveMin: false, integer: false },
   'bodies[].position': { unit: "m", min: -10000.0, max: 10000.0, exclusiveMin: false, integer: false },

@@ -179,6 +179,9 @@ fn other_check_first(path: &str, value: f64) -> bool {
         // The emitter's rate is capped by (width/dx)(speed/dx): 0.01 m/s
         // allows 2.5 particles/s and the rate is 10.
         "emitters[].speed" => value < 0.1,
+        // A period [x, 0] around the scene's containers is refused by the
+        // period's own checks (its length, the containers within it).
+        "periodic.x" | "periodic.y" => true,
         "emitters[].rate" => value > 1000.0,
         "max_particles" => value < 1000.0,
         _ => false,

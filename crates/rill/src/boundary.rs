@@ -145,6 +145,10 @@ impl Boundary {
             scratch_r: Vec::new(),
             scratch_u: Vec::new(),
         };
+        // Along a periodic axis the walls are sampled once per period: the
+        // band's lattice points beyond the period's ends are the images of
+        // those kept (and count in their volumes, as the band always does).
+        let periodic = b.grid.periodic();
         for (ci, c) in containers.iter_mut().enumerate() {
             let s = c.pose.scale;
             c.sampled_scale = s;
@@ -154,6 +158,9 @@ impl Boundary {
             let (pts, psi) = sample_outline(&outline, o, dx, rest_density, kernel, support);
             for (p, ps) in pts.into_iter().zip(psi) {
                 let l = p / s;
+                if !periodic.holds(c.pose.apply(l)) {
+                    continue;
+                }
                 let slide = c.slide_at(l);
                 b.local.push(l);
                 b.slide.push(slide);

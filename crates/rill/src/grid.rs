@@ -13,11 +13,90 @@ pub const GRID_SPLIT: usize = 2;
 /// `split`).
 pub const MAX_REACH: usize = 3;
 
+/// Most row ranges around one point: its own rows and, near the seams of
+/// periodic axes, those of up to three images, each searched one cell
+/// wider (see [`Grid::neighbour_ranges`]).
+pub const MAX_ROWS: usize = 4 * (2 * MAX_REACH + 3);
+
+/// Periodic axes of a domain: an axis with a period wraps positions into
+/// `[lo, lo + len)` and makes neighbours of points across its seam
+/// (`Grid::neighbour_ranges`), at the offset of the nearest image
+/// ([`Periodic::offsets`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Periodic {
+    /// Lower end of each periodic axis, m.
+    pub lo: Vec2,
+    /// Period of each axis, m; zero where the axis is not periodic.
+    pub len: Vec2,
+}
+
+impl Periodic {
+    /// Is neither axis periodic?
+    #[inline(always)]
+    pub fn is_open(&self) -> bool {
+        self.len.x == 0.0 && self.len.y == 0.0
+    }
+
+    /// Is `p` inside `[lo, lo + len)` on every periodic axis (the one
+    /// copy of a periodic wall, or of a block's particle, that is kept)?
+    pub fn holds(&self, p: Vec2) -> bool {
+        let one = |x: Real, lo: Real, len: Real| len == 0.0 || (x >= lo && x < lo + len);
+        one(p.x, self.lo.x, self.len.x) && one(p.y, self.lo.y, self.len.y)
+    }
+
+    /// `p` wrapped into `[lo, lo + len)` on the periodic axes.
+    #[inline(always)]
+    pub fn wrap_point(&self, p: Vec2) -> Vec2 {
+        let one = |x: Real, lo: Real, len: Real| {
+            if len == 0.0 || !x.is_finite() {
+                return x;
+            }
+            let mut u = x - lo;
+            if !(0.0..len).contains(&u) {
+                u -= len * (u / len).floor();
+                // Rounding can land exactly on len.
+                if u >= len {
+                    u -= len;
+                }
+            }
+            lo + u
+        };
+        Vec2::new(
+            one(p.x, self.lo.x, self.len.x),
+            one(p.y, self.lo.y, self.len.y),
+        )
+    }
+
+    /// The nearest-image offsets for the passes over pair lists.
+    pub fn offsets(&self) -> crate::simd::MinImage {
+        crate::simd::MinImage::new(self.len)
+    }
+}
+
+/// Runs `$body` with `$w` bound to the offsets of `$periodic` (a
+/// [`Periodic`]): [`crate::simd::Open`] where no axis is periodic, so that
+/// those scenes run the loops as they were, else its
+/// [`crate::simd::MinImage`].
+#[macro_export]
+#[doc(hidden)]
+macro_rules! with_offsets {
+    ($periodic:expr, |$w:ident| $body:expr) => {{
+        let periodic: $crate::grid::Periodic = $periodic;
+        if periodic.is_open() {
+            let $w = $crate::simd::Open;
+            $body
+        } else {
+            let $w = periodic.offsets();
+            $body
+        }
+    }};
+}
+
 /// Slot ranges of the rows around a point (see [`Grid::neighbour_ranges`]).
 #[derive(Clone, Copy, Debug)]
 pub struct RowRanges {
     /// (start, end) slots of each row.
-    pub ranges: [(u32, u32); 2 * MAX_REACH + 1],
+    pub ranges: [(u32, u32); MAX_ROWS],
     /// How many of `ranges` are used.
     pub len: usize,
 }
@@ -57,6 +136,7 @@ pub struct Grid {
     /// After [`Grid::sort`], sorted slot k holds old index `order[k]`.
     pub order: Vec<u32>,
     cell_of: Vec<u32>,
+    periodic: Periodic,
 }
 
 impl Grid {
@@ -75,7 +155,23 @@ impl Grid {
             cell_start: vec![0; nx * ny + 1],
             order: Vec::new(),
             cell_of: Vec::new(),
+            periodic: Periodic::default(),
         }
+    }
+
+    /// The grid with periodic axes `p`, whose `[lo, lo + len)` it must
+    /// cover with one kernel support to spare on each side (the images of
+    /// points near a seam), each period at least four supports (two
+    /// images of one point are then never in the same search).
+    pub fn with_periodic(mut self, p: Periodic) -> Self {
+        self.periodic = p;
+        self
+    }
+
+    /// Its periodic axes.
+    #[inline(always)]
+    pub fn periodic(&self) -> Periodic {
+        self.periodic
     }
 
     /// A grid for neighbour searches within `radius`, with cells of
@@ -181,11 +277,20 @@ impl Grid {
     #[inline(always)]
     pub fn neighbour_ranges(&self, p: Vec2) -> RowRanges {
         let mut out = RowRanges {
-            ranges: [(0, 0); 2 * MAX_REACH + 1],
+            ranges: [(0, 0); MAX_ROWS],
             len: 0,
         };
         let (cx, cy) = self.coords(p);
-        let r = self.reach;
+        self.push_rows(&mut out, (cx, cy), self.reach);
+        if !self.periodic.is_open() {
+            self.push_images(&mut out, (cx, cy));
+        }
+        out
+    }
+
+    /// Appends the rows of the cells within `r` of cell `(cx, cy)`.
+    #[inline(always)]
+    fn push_rows(&self, out: &mut RowRanges, (cx, cy): (usize, usize), r: usize) {
         let x0 = cx.saturating_sub(r);
         let x1 = (cx + r).min(self.nx - 1);
         let y0 = cy.saturating_sub(r);
@@ -199,7 +304,51 @@ impl Grid {
                 out.len += 1;
             }
         }
-        out
+    }
+
+    /// Appends the rows around the images of `p` (in cell `c`) one period
+    /// away across the seams its search reaches. Which images, and their
+    /// cells, follow from `p`'s cell alone (a caller may reuse the ranges
+    /// for every point of a cell): an image is searched where the cell's
+    /// search comes within a cell of the seam, around the image of the
+    /// cell's centre, one cell wider than a point's own search.
+    #[cold]
+    fn push_images(&self, out: &mut RowRanges, c: (usize, usize)) {
+        let per = self.periodic;
+        let r = self.reach;
+        let centre = self.origin
+            + Vec2::new(
+                (c.0 as Real + 0.5) * self.cell,
+                (c.1 as Real + 0.5) * self.cell,
+            );
+        // Per axis: no shift, then a shift of one period towards each seam
+        // within reach (at most one of them: a period is longer than the
+        // search).
+        let shifts = |ci: usize, lo: Real, len: Real, o: Real| -> ([Real; 2], usize) {
+            if len == 0.0 {
+                return ([0.0, 0.0], 1);
+            }
+            let (ci, reach) = (ci as isize, r as isize + 1);
+            let low = ((lo - o) * self.inv_cell).floor() as isize;
+            let high = ((lo + len - o) * self.inv_cell).floor() as isize;
+            if ci - reach <= low {
+                ([0.0, len], 2)
+            } else if ci + reach >= high {
+                ([0.0, -len], 2)
+            } else {
+                ([0.0, 0.0], 1)
+            }
+        };
+        let (sx, nx) = shifts(c.0, per.lo.x, per.len.x, self.origin.x);
+        let (sy, ny) = shifts(c.1, per.lo.y, per.len.y, self.origin.y);
+        for (i, &dx) in sx[..nx].iter().enumerate() {
+            for (j, &dy) in sy[..ny].iter().enumerate() {
+                if i + j > 0 {
+                    let img = self.coords(centre + Vec2::new(dx, dy));
+                    self.push_rows(out, img, r + 1);
+                }
+            }
+        }
     }
 
     /// For points `x` sorted by [`Grid::sort`], the largest depth of a point

@@ -85,8 +85,8 @@ pub use def::fill::FillDef;
 pub use def::polygon::PolygonBlockDef;
 pub use def::{
     BlockDef, ContainerDef, DefError, EmitterDef, EquationOfState, EventDef, ExplosionDef,
-    FluidDef, MotionDef, OscillationDef, OutletDef, SceneDef, ShapeDef, SlidingWallDef, SolverDef,
-    SolverMethod, TiltKeyDef, ViscositySolve, WindDef,
+    FluidDef, MotionDef, OscillationDef, OutletDef, PeriodicDef, SceneDef, ShapeDef,
+    SlidingWallDef, SolverDef, SolverMethod, TiltKeyDef, ViscositySolve, WindDef,
 };
 pub use fluid::Fluid;
 pub use kernel::KernelKind;

@@ -25,7 +25,7 @@ use crate::grid::{Grid, RowRanges};
 use crate::kernel::{KernelKind, SmoothingKernel};
 use crate::math::{Real, Vec2};
 use crate::par::{self, Scatter};
-use crate::simd::{first_lanes, gather, gather2, hsum, indices, load2, store, F4, LANES};
+use crate::simd::{first_lanes, gather, gather2, hsum, indices, load2, store, Offsets, F4, LANES};
 
 pub(crate) use crate::simd::at;
 
@@ -426,13 +426,9 @@ impl Neighbourhood {
         rho: &mut [Real],
     ) {
         let walls = Walls { x: bx, v: bv, psi };
-        crate::with_kernel!(kernel, support, |k| self.build_with(
-            &k,
-            (x, v),
-            mass,
-            &walls,
-            bgrid,
-            rho
+        crate::with_kernel!(kernel, support, |k| crate::with_offsets!(
+            self.grid.periodic(),
+            |w| self.build_with(&k, w, (x, v), mass, &walls, bgrid, rho)
         ));
         self.wall.build(&self.boundary, bx.len());
     }
@@ -444,9 +440,10 @@ impl Neighbourhood {
     /// the whole build runs again. Where the lists lie in the arrays
     /// changes nothing that is computed from them.
     #[allow(clippy::too_many_arguments)]
-    fn build_with<K: SmoothingKernel>(
+    fn build_with<K: SmoothingKernel, W: Offsets>(
         &mut self,
         k: &K,
+        wrap: W,
         (x, v): (&[Vec2], &[Vec2]),
         mass: Real,
         walls: &Walls,
@@ -524,7 +521,7 @@ impl Neighbourhood {
                 for (o, ((r, d), dr)) in out.enumerate() {
                     let i = c * CHUNK + o;
                     rows.update(grid, bgrid, x[i]);
-                    match walk(k, i, o, (x, v), mass, &rows, walls, f, b) {
+                    match walk(k, wrap, i, o, (x, v), mass, &rows, walls, f, b) {
                         Some(s) => {
                             *r = s.rho;
                             *d = s.factor_denominator;
@@ -568,8 +565,9 @@ impl Neighbourhood {
 /// distances computed again from the gathered positions.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn walk<K: SmoothingKernel>(
+fn walk<K: SmoothingKernel, W: Offsets>(
     k: &K,
+    wrap: W,
     i: usize,
     o: usize,
     (x, v): (&[Vec2], &[Vec2]),
@@ -587,7 +585,7 @@ fn walk<K: SmoothingKernel>(
     let m = F4::splat(mass);
     // Fluid neighbours.
     let f0 = fl.used;
-    let nf = candidates(&rows.fluid, x, xi, r2max, Some(i), fl, o)?;
+    let nf = candidates(wrap, &rows.fluid, x, xi, r2max, Some(i), fl, o)?;
     let f1 = fl.used;
     let (mut wsum, mut sx, mut sy, mut sq) = (F4::ZERO, F4::ZERO, F4::ZERO, F4::ZERO);
     let mut rate = F4::ZERO;
@@ -596,7 +594,7 @@ fn walk<K: SmoothingKernel>(
         let valid = first_lanes(f0 + nf - e.min(f0 + nf));
         let j = indices(fl.index, e);
         let (xjx, xjy) = gather2(x, j);
-        let (dx, dy) = (xix - xjx, xiy - xjy);
+        let (dx, dy) = wrap.wrap4(xix - xjx, xiy - xjy);
         let (w, f) = k.w_grad4((dx * dx + dy * dy).sqrt());
         let (w, f) = (w & valid, f & valid);
         let gx = dx * f;
@@ -614,7 +612,7 @@ fn walk<K: SmoothingKernel>(
     }
     // Wall neighbours.
     let b0 = bl.used;
-    let nb = candidates(&rows.boundary, bx, xi, r2max, None, bl, o)?;
+    let nb = candidates(wrap, &rows.boundary, bx, xi, r2max, None, bl, o)?;
     let b1 = bl.used;
     let (mut bsum, mut bsx, mut bsy) = (F4::ZERO, F4::ZERO, F4::ZERO);
     let mut brate = F4::ZERO;
@@ -623,7 +621,7 @@ fn walk<K: SmoothingKernel>(
         let valid = first_lanes(b0 + nb - e.min(b0 + nb));
         let b = indices(bl.index, e);
         let (xbx, xby) = gather2(bx, b);
-        let (dx, dy) = (xix - xbx, xiy - xby);
+        let (dx, dy) = wrap.wrap4(xix - xbx, xiy - xby);
         let (w, f) = k.w_grad4((dx * dx + dy * dy).sqrt());
         let (w, f) = (w & valid, f & valid);
         let gx = dx * f;
@@ -658,7 +656,7 @@ struct Rows {
 impl Default for Rows {
     fn default() -> Self {
         let empty = RowRanges {
-            ranges: Default::default(),
+            ranges: [(0, 0); crate::grid::MAX_ROWS],
             len: 0,
         };
         Rows {
@@ -719,7 +717,9 @@ const FIRST: [u32; LANES + 1] = [0b0000, 0b0001, 0b0011, 0b0111, 0b1111];
 /// About half of the 5×5 cells' candidates are within the support, in no
 /// predictable order, so the test is branch-free (below).
 #[inline(always)]
-fn candidates(
+#[allow(clippy::too_many_arguments)]
+fn candidates<W: Offsets>(
+    wrap: W,
     rows: &RowRanges,
     pts: &[Vec2],
     xi: Vec2,
@@ -756,7 +756,7 @@ fn candidates(
                 let (a, b, c, d) = (q(0), q(1), q(2), q(3));
                 (F4::new([a.x, b.x, c.x, d.x]), F4::new([a.y, b.y, c.y, d.y]))
             };
-            let (dx, dy) = (px - qx, py - qy);
+            let (dx, dy) = wrap.wrap4(px - qx, py - qy);
             let d2 = dx * dx + dy * dy;
             let mut mask = d2.simd_lt(r2v).to_bitmask() & FIRST[(end - k).min(LANES)];
             let skip_lane = skip_i.wrapping_sub(k);
@@ -792,6 +792,7 @@ fn candidates(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::grid::Periodic;
     use crate::math::Portable;
 
     /// Tiny deterministic generator for test data (xorshift), in [0, 1).
@@ -813,12 +814,29 @@ mod tests {
         raw: &[Vec2],
         raw_walls: &[Vec2],
         support: Real,
-        (min, max): (Vec2, Vec2),
+        box_: (Vec2, Vec2),
     ) -> (usize, usize) {
+        build_and_check_periodic(nb, raw, raw_walls, support, box_, Periodic::default())
+    }
+
+    /// As [`build_and_check`], with periodic axes `per`: the brute force
+    /// takes every offset to its nearest image, and the lists are compared
+    /// as sets (the images' rows come after a point's own).
+    fn build_and_check_periodic(
+        nb: &mut Neighbourhood,
+        raw: &[Vec2],
+        raw_walls: &[Vec2],
+        support: Real,
+        (min, max): (Vec2, Vec2),
+        per: Periodic,
+    ) -> (usize, usize) {
+        use crate::simd::Offsets;
+        let wrap = per.offsets();
         use crate::kernel::{CubicSpline, SmoothingKernel};
         let mass = 0.01;
         let sorted = |pts: &[Vec2]| {
-            let mut g = Grid::for_radius(min, max, support, crate::grid::GRID_SPLIT);
+            let mut g =
+                Grid::for_radius(min, max, support, crate::grid::GRID_SPLIT).with_periodic(per);
             g.sort(pts);
             let s: Vec<Vec2> = g.order.iter().map(|&o| pts[o as usize]).collect();
             (g, s)
@@ -844,14 +862,18 @@ mod tests {
             &mut rho,
         );
         let k = CubicSpline::new(support);
-        let near = |a: Vec2, b: Vec2| (a - b).length_squared() < support * support;
+        let near = |a: Vec2, b: Vec2| wrap.wrap(a - b).length_squared() < support * support;
         let close = |a: Real, b: Real, scale: Real| (a - b).abs() <= 1e-5 * scale;
         let (mut pairs, mut wall_pairs) = (0, 0);
         for (i, &xi) in x.iter().enumerate() {
             let fluid: Vec<usize> = (0..x.len()).filter(|&j| j != i && near(xi, x[j])).collect();
             let walls: Vec<usize> = (0..bx.len()).filter(|&b| near(xi, bx[b])).collect();
-            let listed: Vec<usize> = nb.fluid.of(i).map(|(j, _)| j).collect();
-            let listed_walls: Vec<usize> = nb.boundary.of(i).map(|(b, _)| b).collect();
+            let mut listed: Vec<usize> = nb.fluid.of(i).map(|(j, _)| j).collect();
+            let mut listed_walls: Vec<usize> = nb.boundary.of(i).map(|(b, _)| b).collect();
+            if !per.is_open() {
+                listed.sort();
+                listed_walls.sort();
+            }
             assert_eq!(listed, fluid, "fluid neighbours of {i}");
             assert_eq!(listed_walls, walls, "wall neighbours of {i}");
             pairs += fluid.len();
@@ -861,7 +883,7 @@ mod tests {
             // The continuity equation's sum, and a scale for its rounding.
             let (mut rate, mut rate_scale) = (0.0, 0.0);
             for (j, g) in nb.fluid.of(i) {
-                let d = xi - x[j];
+                let d = wrap.wrap(xi - x[j]);
                 let want = k.grad(d, d.length());
                 assert!(close(g.x, want.x, g_scale) && close(g.y, want.y, g_scale));
                 density += mass * k.w(d.length());
@@ -871,7 +893,7 @@ mod tests {
             }
             for e in nb.boundary.range(i) {
                 let b = nb.boundary.index[e] as usize;
-                let d = xi - bx[b];
+                let d = wrap.wrap(xi - bx[b]);
                 assert!(close(nb.boundary.w[e], k.w(d.length()), k.w(0.0)));
                 density += psi[b] * k.w(d.length());
                 let term = psi[b] * (v[i] - bv[b]).dot(k.grad(d, d.length()));
@@ -914,6 +936,34 @@ mod tests {
             pairs > 10 * raw.len() && wall_pairs > 20,
             "{pairs} {wall_pairs}"
         );
+    }
+
+    /// Periodic axes (x, y, both): the lists against a brute-force search
+    /// at the nearest image, with the liquid and walls filling the periods
+    /// to their seams, where points near one end must find those near the
+    /// other (and the corner's three images where both axes are periodic).
+    #[test]
+    fn periodic_lists_match_brute_force() {
+        let box_ = (Vec2::new(-0.2, -0.2), Vec2::new(1.2, 0.8));
+        let (lo, len) = (Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.6));
+        for axes in [Vec2::new(len.x, 0.0), Vec2::new(0.0, len.y), len] {
+            let per = Periodic { lo, len: axes };
+            let mut seed = 0x2545f4914f6cdd1du64;
+            let pt = |s: &mut u64| Vec2::new(rng(s), 0.6 * rng(s));
+            let raw: Vec<Vec2> = (0..900).map(|_| pt(&mut seed)).collect();
+            let raw_walls: Vec<Vec2> = (0..30).map(|_| pt(&mut seed)).collect();
+            let mut nb = Neighbourhood::new(Grid::new(box_.0, box_.1, 0.1));
+            let (pairs, wall_pairs) =
+                build_and_check_periodic(&mut nb, &raw, &raw_walls, 0.1, box_, per);
+            // Teeth: pairs across the seam were found (the open search
+            // finds fewer).
+            let mut open = Neighbourhood::new(Grid::new(box_.0, box_.1, 0.1));
+            let (open_pairs, _) = build_and_check(&mut open, &raw, &raw_walls, 0.1, box_);
+            assert!(
+                pairs > open_pairs + 100 && wall_pairs > 50,
+                "{axes:?}: {pairs} pairs, {open_pairs} without the period, {wall_pairs}"
+            );
+        }
     }
 
     /// Work units whose lists outgrow their regions: 2,500 points (three

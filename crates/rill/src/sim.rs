@@ -163,7 +163,8 @@ impl Sim {
             ghi.max(hi),
             self.params.support,
             crate::grid::GRID_SPLIT,
-        );
+        )
+        .with_periodic(self.nb.grid.periodic());
         self.nb.grid = grid.clone();
         self.boundary.set_grid(grid);
         self.invalidate_neighbours();
@@ -244,6 +245,11 @@ impl Sim {
     /// left through an outlet or over a rim and fell away.
     pub fn sort_particles(&mut self, extra: &mut [&mut Vec<Real>]) {
         let n = self.fluid.len();
+        // Particles that crossed a periodic seam come in through the other.
+        let periodic = self.nb.grid.periodic();
+        if !periodic.is_open() {
+            par::update(&mut self.fluid.x, |_, x| *x = periodic.wrap_point(*x));
+        }
         self.removed += self.nb.grid.sort_inside(&self.fluid.x) as u64;
         let order = &self.nb.grid.order;
         self.fluid.permute(order);

@@ -246,3 +246,85 @@ pub fn first_lanes(n: usize) -> F4 {
         _ => F4::new([ON, ON, ON, ON]),
     }
 }
+
+/// The offsets xᵢ − xⱼ a pass computes from positions, four pairs at a
+/// time: as they are ([`Open`]) or taken to the nearest periodic image
+/// ([`MinImage`]). Passes are generic over it, so a scene without periodic
+/// axes runs the same instructions (and gets the same bits) as before
+/// periodic boundaries existed.
+pub trait Offsets: Copy + Send + Sync {
+    /// The offset (dx, dy) taken to its nearest image.
+    fn wrap4(&self, dx: F4, dy: F4) -> (F4, F4);
+    /// The same for one offset.
+    fn wrap(&self, d: crate::math::Vec2) -> crate::math::Vec2;
+}
+
+/// No periodic axis: offsets as computed.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Open;
+
+impl Offsets for Open {
+    #[inline(always)]
+    fn wrap4(&self, dx: F4, dy: F4) -> (F4, F4) {
+        (dx, dy)
+    }
+    #[inline(always)]
+    fn wrap(&self, d: crate::math::Vec2) -> crate::math::Vec2 {
+        d
+    }
+}
+
+/// Periodic axes of lengths `len` (zero on an open axis): an offset d more
+/// than half a period from zero moves one period towards it. The lists
+/// hold only pairs closer than a quarter period (`grid::Periodic`), and
+/// the candidates' cells lie within about one period and a half, so one
+/// period either way always suffices. A comparison and a select, not a
+/// rounding: the same bits on every target.
+#[derive(Clone, Copy, Debug)]
+pub struct MinImage {
+    len: [F4; 2],
+    half: [F4; 2],
+    len1: crate::math::Vec2,
+    half1: crate::math::Vec2,
+}
+
+impl MinImage {
+    /// Periods `len` (m; zero: that axis is open).
+    pub fn new(len: crate::math::Vec2) -> MinImage {
+        let half = |l: f32| if l > 0.0 { 0.5 * l } else { f32::INFINITY };
+        let half1 = crate::math::Vec2::new(half(len.x), half(len.y));
+        MinImage {
+            len: [F4::splat(len.x), F4::splat(len.y)],
+            half: [F4::splat(half1.x), F4::splat(half1.y)],
+            len1: len,
+            half1,
+        }
+    }
+}
+
+impl Offsets for MinImage {
+    #[inline(always)]
+    fn wrap4(&self, dx: F4, dy: F4) -> (F4, F4) {
+        let one = |d: F4, a: usize| {
+            let (l, h) = (self.len[a], self.half[a]);
+            d - (d.simd_gt(h) & l) + (d.simd_lt(-h) & l)
+        };
+        (one(dx, 0), one(dy, 1))
+    }
+    #[inline(always)]
+    fn wrap(&self, d: crate::math::Vec2) -> crate::math::Vec2 {
+        let one = |d: f32, l: f32, h: f32| {
+            if d > h {
+                d - l
+            } else if d < -h {
+                d + l
+            } else {
+                d
+            }
+        };
+        crate::math::Vec2::new(
+            one(d.x, self.len1.x, self.half1.x),
+            one(d.y, self.len1.y, self.half1.y),
+        )
+    }
+}

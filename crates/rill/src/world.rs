@@ -7,7 +7,7 @@ use crate::emit::{self, Emitter};
 use crate::fluid::Fluid;
 use crate::force::NonPressureForce;
 use crate::geometry::Segment;
-use crate::grid::Grid;
+use crate::grid::{Grid, Periodic};
 use crate::math::{Portable, Real, Vec2};
 use crate::sim::{Params, Sim};
 use crate::solver::dfsph::Dfsph;
@@ -169,10 +169,15 @@ impl World {
         }
         let (lo, hi) = def.containers_bounds();
         let margin = Vec2::new(2.0 * params.support, 2.0 * params.support);
-        let grid = Grid::for_radius(lo - margin, hi + margin, params.support, GRID_SPLIT);
+        let periodic = def.periodic.as_ref().map_or_else(Periodic::default, |p| {
+            let (lo, len) = p.axes();
+            Periodic { lo, len }
+        });
+        let grid = Grid::for_radius(lo - margin, hi + margin, params.support, GRID_SPLIT)
+            .with_periodic(periodic);
         // The wall lattice continues the fluid blocks' lattice when blocks
         // start at a container corner (the usual case).
-        let origin = def
+        let mut origin = def
             .blocks
             .first()
             .map(|b| Vec2::new(b.min[0], b.min[1]))
@@ -183,6 +188,14 @@ impl World {
                     .map(|b| crate::geometry::bounds(b.outline()).0)
             })
             .unwrap_or(lo);
+        // Along a periodic axis it starts at the period's lower end, so that
+        // the walls' lattice continues across the seam.
+        if periodic.len.x > 0.0 {
+            origin.x = periodic.lo.x;
+        }
+        if periodic.len.y > 0.0 {
+            origin.y = periodic.lo.y;
+        }
         // The fills' and polygon blocks' sites once (`initial_particles`
         // would lay them out again).
         let fill_sites = def.fill_sites();
@@ -550,6 +563,12 @@ impl World {
     /// [`crate::edit::add_body`] for what is refused. Returns its index.
     pub fn add_body(&mut self, body: crate::BodyDef) -> Result<usize, DefError> {
         let field = format!("bodies[{}]", self.sim.bodies.len());
+        if self.def.periodic.is_some() {
+            return Err(DefError {
+                field,
+                message: "rigid bodies are not supported with periodic boundaries".into(),
+            });
+        }
         let k = crate::edit::add_body(&mut self.sim, &body, &field)?;
         self.def.bodies.push(body);
         Ok(k)
@@ -652,6 +671,13 @@ impl World {
         scale: Real,
     ) -> Result<(), DefError> {
         let field = self.container_field(index)?;
+        if self.def.periodic.is_some() {
+            return Err(DefError {
+                field: format!("{field}.tilt_deg"),
+                message: "with periodic boundaries the walls stay as sampled: not posed by hand"
+                    .into(),
+            });
+        }
         if self.def.containers[index].motion.is_some() {
             return Err(DefError {
                 field: format!("{field}.motion"),

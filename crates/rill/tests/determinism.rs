@@ -104,6 +104,20 @@ fn implicit_viscosity_is_bit_identical_for_any_thread_count() {
 }
 
 #[test]
+fn periodic_channel_is_bit_identical_for_any_thread_count() {
+    // Poiseuille flow through the periodic channel at 4,096 particles (four
+    // work units), the seam crossed by the flow: wrapped positions and
+    // lists across the seam, the same for any thread count.
+    for method in [SolverMethod::Dfsph, SolverMethod::Wcsph, SolverMethod::Pbf] {
+        let run = |threads| hash_with("poiseuille.json", method, 0.000625, 20, threads, |_| {});
+        let one = run(1);
+        for threads in [2, 3] {
+            assert_eq!(one, run(threads), "{method:?}, {threads} threads");
+        }
+    }
+}
+
+#[test]
 fn state_changes_when_the_simulation_runs() {
     // Guards against a hash that ignores the state.
     assert_ne!(hash_after(1, 1), hash_after(2, 1));

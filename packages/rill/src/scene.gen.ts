@@ -150,6 +150,10 @@ export interface RillScene {
    */
   name?: string;
   /**
+   * Periodic boundaries (see [`PeriodicDef`]). Default none.
+   */
+  periodic?: PeriodicDef | null;
+  /**
    * Blocks of any polygonal outline (`polygon::PolygonBlockDef`): a
    * sloped or curved surface at the start, a pool of any shape. Default
    * none; at most 64, none over a block, a fill or another polygon
@@ -520,6 +524,31 @@ export interface FluidDef {
    * The same against walls and bodies, where it acts as a friction, so kept small. Range: [0, 1]. Default: 0.02.
    */
   wall_artificial_viscosity?: number;
+}
+/**
+ * Periodic axes: liquid that leaves through one end of a period comes in
+ * through the other, and particles near one end are neighbours of those
+ * near the other (the classic channel flows of Morris, Fox & Zhu 1997,
+ * and an infinitely long tank). Walls that run along a periodic axis are
+ * sampled once per period; an outline's edges at the period's ends are
+ * not walls there, so a channel is two open outlines (floor and lid)
+ * from one end to the other (`scenes/poiseuille.json`).
+ */
+export interface PeriodicDef {
+  /**
+   * [x0, x1]: liquid leaving at one end comes in at the other, and particles near one end are neighbours of those near the other; a whole number of spacings, at least 4 kernel supports; every container and block within it; containers not moved, tilted or scaled; no bodies, no coarse projection; used by scenes/poiseuille.json and scenes/couette.json. Unit: m (world). Range: each in [−10⁴, 10⁴]. Default: none.
+   *
+   * @minItems 2
+   * @maxItems 2
+   */
+  x?: [number, number] | null;
+  /**
+   * [y0, y1], as periodic.x. Unit: m (world). Range: each in [−10⁴, 10⁴]. Default: none.
+   *
+   * @minItems 2
+   * @maxItems 2
+   */
+  y?: [number, number] | null;
 }
 /**
  * A polygon of liquid at rest, laid out as a fill is

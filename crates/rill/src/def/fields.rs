@@ -330,6 +330,10 @@ fields! {
         "C_D; 1.3e-3 is the sea's (Large & Pond 1981), a game may want far more";
     WIND_AIR_DENSITY: "wind.air_density", "kg/m³", Value("1.2"), num(0.0, 100.0),
         "ρ_air";
+    PERIODIC_X: "periodic.x", "m (world)", Absent, pair(-COORD, COORD),
+        "`[x0, x1]`: liquid leaving at one end comes in at the other, and particles near one end are neighbours of those near the other; a whole number of spacings, at least 4 kernel supports; every container and block within it; containers not moved, tilted or scaled; no bodies, no coarse projection; used by `scenes/poiseuille.json` and `scenes/couette.json`";
+    PERIODIC_Y: "periodic.y", "m (world)", Absent, pair(-COORD, COORD),
+        "`[y0, y1]`, as `periodic.x`";
     GAUGES: "gauges[]", "m (world x)", Required, num(-COORD, COORD),
         "at most 256; `rill run` writes the free-surface height at each as `surface_y_m_at_X` (the top of the main body's highest particle within a spacing of x, plus half a spacing; empty where no liquid is); used by `scenes/dam-break.json`";
     BODY_BOX_WIDTH: "bodies[].shape.box.width", "m", Required, Range::Described,

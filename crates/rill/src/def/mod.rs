@@ -1078,6 +1078,140 @@ pub struct SceneDef {
         serde(default, skip_serializing_if = "Option::is_none")
     )]
     pub wind: Option<WindDef>,
+    /// Periodic boundaries (see [`PeriodicDef`]). Default none.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub periodic: Option<PeriodicDef>,
+}
+
+/// Periodic axes: liquid that leaves through one end of a period comes in
+/// through the other, and particles near one end are neighbours of those
+/// near the other (the classic channel flows of Morris, Fox & Zhu 1997,
+/// and an infinitely long tank). Walls that run along a periodic axis are
+/// sampled once per period; an outline's edges at the period's ends are
+/// not walls there, so a channel is two open outlines (floor and lid)
+/// from one end to the other (`scenes/poiseuille.json`).
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(Deserialize, Serialize))]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
+pub struct PeriodicDef {
+    /// The period along x, `[x0, x1]` (world, m). Default none.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub x: Option<[Real; 2]>,
+    /// The period along y, `[y0, y1]` (world, m). Default none.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Option::is_none")
+    )]
+    pub y: Option<[Real; 2]>,
+}
+
+/// Shortest period, in kernel supports: the neighbour search finds each
+/// pair once, at its nearest image (`grid::Periodic`).
+pub const MIN_PERIOD_SUPPORTS: Real = 4.0;
+
+impl PeriodicDef {
+    /// The periodic axes as the grid takes them: the lower ends and the
+    /// periods (zero on an open axis), m.
+    pub fn axes(&self) -> (Vec2, Vec2) {
+        let one = |a: Option<[Real; 2]>| a.map_or((0.0, 0.0), |[lo, hi]| (lo, hi - lo));
+        let ((x0, lx), (y0, ly)) = (one(self.x), one(self.y));
+        (Vec2::new(x0, y0), Vec2::new(lx, ly))
+    }
+
+    /// Checks it against the rest of `scene` (validated before it).
+    fn validate(&self, scene: &SceneDef) -> Result<(), DefError> {
+        let dx = scene.fluid.spacing;
+        let support = scene.fluid.support_ratio * dx;
+        if self.x.is_none() && self.y.is_none() {
+            return Err(err("periodic", "names neither axis: give x, y or both"));
+        }
+        let checks = [
+            (&fields::PERIODIC_X, self.x, 0),
+            (&fields::PERIODIC_Y, self.y, 1),
+        ];
+        for (field, axis, a) in checks {
+            let Some([lo, hi]) = axis else { continue };
+            field.check_pair_at(field.path, [lo, hi])?;
+            let len = hi - lo;
+            if len < MIN_PERIOD_SUPPORTS * support {
+                return Err(err(
+                    field.path,
+                    format!(
+                        "a period of {len} m is shorter than {MIN_PERIOD_SUPPORTS} kernel supports ({} m)",
+                        MIN_PERIOD_SUPPORTS * support
+                    ),
+                ));
+            }
+            let cells = len / dx;
+            if (cells - cells.round()).abs() > 1e-3 {
+                return Err(err(
+                    field.path,
+                    format!(
+                        "a period of {len} m is {cells:.4} spacings: it must be a whole number of \
+                         them, so that the lattice continues across the seam"
+                    ),
+                ));
+            }
+            let name = ["x", "y"][a];
+            let inside = |v: Real| v >= lo - 1e-6 * len.max(1.0) && v <= hi + 1e-6 * len.max(1.0);
+            for (i, c) in scene.containers.iter().enumerate() {
+                let f = format!("containers[{i}]");
+                if c.motion.is_some() || c.tilt_deg != 0.0 || c.scale != 1.0 {
+                    return Err(err(
+                        f,
+                        "is moved, tilted or scaled: with periodic boundaries the walls must stay \
+                         as sampled (tilt 0, scale 1, no motion)",
+                    ));
+                }
+                let (clo, chi) = c.swept_bounds();
+                let (clo, chi) = if a == 0 {
+                    (clo.x, chi.x)
+                } else {
+                    (clo.y, chi.y)
+                };
+                if !inside(clo) || !inside(chi) {
+                    return Err(err(
+                        f,
+                        format!(
+                            "reaches {name} = [{clo}, {chi}] m, beyond the period [{lo}, {hi}] m"
+                        ),
+                    ));
+                }
+            }
+            for (i, b) in scene.blocks.iter().enumerate() {
+                if !inside(b.min[a]) || !inside(b.max[a]) {
+                    return Err(err(
+                        format!("blocks[{i}]"),
+                        format!(
+                            "spans {name} = [{}, {}] m, beyond the period [{lo}, {hi}] m",
+                            b.min[a], b.max[a]
+                        ),
+                    ));
+                }
+            }
+        }
+        if !scene.bodies.is_empty() {
+            return Err(err(
+                "bodies",
+                "rigid bodies are not supported with periodic boundaries (the rigid-body engine \
+                 does not wrap them across the seam)",
+            ));
+        }
+        if scene.solver.coarse_projection {
+            return Err(err(
+                "solver.coarse_projection",
+                "the coarse projection's grid is not periodic: turn it off with periodic boundaries",
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// Air moving over the liquid: a stress τ = ρ_air C_D |U − v|(U − v) on
@@ -1154,6 +1288,7 @@ impl Default for SceneDef {
             events: Vec::new(),
             gauges: Vec::new(),
             wind: None,
+            periodic: None,
         }
     }
 }
@@ -1539,17 +1674,21 @@ impl SceneDef {
         }
         for (i, b) in self.blocks.iter().enumerate() {
             // Every particle must start inside a closed container and on the
-            // fluid side of every wall segment near it.
-            if let Some(p) = b
-                .lattice(f.spacing)
-                .find(|&p| !self.inside_some_container(p))
-            {
+            // fluid side of every wall segment near it; with periodic
+            // boundaries, between open walls will do (a channel's floor and
+            // lid).
+            let periodic = self.periodic.is_some();
+            if let Some(p) = b.lattice(f.spacing).find(|&p| {
+                !(self.inside_some_container(p) || (periodic && self.inside_open_walls(p)))
+            }) {
+                let what = if periodic {
+                    "outside every closed container and not on the liquid's side of every open one"
+                } else {
+                    "outside every closed container"
+                };
                 return Err(err(
                     format!("blocks[{i}]"),
-                    format!(
-                        "particle at ({:.4}, {:.4}) m is outside every closed container",
-                        p.x, p.y
-                    ),
+                    format!("particle at ({:.4}, {:.4}) m is {what}", p.x, p.y),
                 ));
             }
         }
@@ -1582,6 +1721,9 @@ impl SceneDef {
                 ));
             }
         }
+        if let Some(p) = &self.periodic {
+            p.validate(self)?;
+        }
         body::validate_bodies(self)?;
         if let Some(m) = self.max_particles {
             if !(1..=MAX_PARTICLES).contains(&m) {
@@ -1606,6 +1748,25 @@ impl SceneDef {
             let (lo, hi) = c.swept_bounds();
             [lo, hi]
         }))
+    }
+
+    /// Is the point `p` (world, m) on the liquid's side (the left of
+    /// travel) of every open container's nearest edge, with at least one
+    /// open container?
+    pub fn inside_open_walls(&self, p: Vec2) -> bool {
+        let mut open = self.containers.iter().filter(|c| !c.closed).peekable();
+        open.peek().is_some()
+            && open.all(|c| {
+                let v = c.vertices();
+                let nearest = v
+                    .windows(2)
+                    .map(|w| crate::geometry::Segment { a: w[0], b: w[1] })
+                    .min_by(|s, t| {
+                        let d = |s: &crate::geometry::Segment| (p - s.closest_point(p)).length();
+                        d(s).total_cmp(&d(t))
+                    });
+                nearest.is_some_and(|s| s.side(p) > 0.0)
+            })
     }
 
     /// Is the point `p` (world, m) inside one of the containers?

@@ -9,7 +9,7 @@ use crate::math::{Portable, Real, Vec2};
 use crate::neighbourhood::{at, Neighbourhood};
 use crate::par;
 use crate::sim::{Params, StepContext};
-use crate::simd::{gather, gather2, hsum, indices, load, F4, LANES};
+use crate::simd::{gather, gather2, hsum, indices, load, Offsets, F4, LANES};
 
 /// What one substep did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -265,6 +265,8 @@ pub(crate) fn extrapolate_to_walls(
     out.resize(bx.len(), 0.0);
     let wl = &nb.wall;
     let hydro = gravity != Vec2::ZERO;
+    // Across a periodic seam x_b − x_f is the nearest image's offset.
+    let wrap = nb.grid.periodic().offsets();
     let o = crate::par::Scatter::new(out);
     crate::par::for_each(wl.wet.len(), |k| {
         let b = wl.wet[k] as usize;
@@ -274,7 +276,7 @@ pub(crate) fn extrapolate_to_walls(
             let f = at(&wl.fluid, e) as usize;
             let mut p = pf(f);
             if hydro {
-                p += at(rho, f) * gravity.dot(xb - at(x, f));
+                p += at(rho, f) * gravity.dot(wrap.wrap(xb - at(x, f)));
             }
             sum += at(&wl.weight, e) * p;
         }

@@ -75,7 +75,7 @@ use crate::math::{Real, Vec2};
 use crate::neighbourhood::NeighbourList;
 use crate::par;
 use crate::sim::{Params, StepContext};
-use crate::simd::{first_lanes, gather, gather2, hsum, indices, load, F4, LANES};
+use crate::simd::{first_lanes, gather, gather2, hsum, indices, load, Offsets, F4, LANES};
 
 /// Fraction of the last substep's Λ applied as the warm start, as DFSPH's
 /// (and IISPH's) ½. Measured in the hydrostatic tank (`hydrostatic.json`,
@@ -128,7 +128,8 @@ pub struct Pbf {
     omega: Vec<Real>,
     /// The wall particles' λ_b of the current pass (Adami walls), kg·m².
     wall: Vec<Real>,
-    /// The liquid's depth along gravity at the last search's positions, m.
+    /// |g|·D for the liquid's depth D along gravity at the last search's
+    /// positions (`liquid_depth`), m²/s².
     depth: Real,
     /// The last substep, s (Λ scales with dt², so the warm start rescales).
     last_dt: Real,
@@ -244,16 +245,21 @@ impl Pbf {
         );
         let support = F4::splat(k.support());
         let w0 = k.w(0.0);
-        par::update2(&mut sim.fluid.rho, &mut self.lambda, |i, rho, lambda| {
-            // SAFETY: particle i writes only its own entries.
-            let d = unsafe {
-                entries_at::<K, GRAD, W>(
-                    k, i, x, fl, bx, bl, psi, c.m, w0, support, &g, &gy, &w, &bg, &bgy,
-                )
-            };
-            *rho = d.rho;
-            *lambda = update(i, &d);
-        });
+        let (rho, lambdas) = (&mut sim.fluid.rho, &mut self.lambda);
+        crate::with_offsets!(sim.nb.grid.periodic(), |wrap| par::update2(
+            rho,
+            lambdas,
+            |i, rho, lambda| {
+                // SAFETY: particle i writes only its own entries.
+                let d = unsafe {
+                    entries_at::<K, _, GRAD, W>(
+                        k, wrap, i, x, fl, bx, bl, psi, c.m, w0, support, &g, &gy, &w, &bg, &bgy,
+                    )
+                };
+                *rho = d.rho;
+                *lambda = update(i, &d);
+            }
+        ));
     }
 
     /// The correction pass: Δxᵢ from the λ of this iteration and the kernel
@@ -400,7 +406,8 @@ impl Pbf {
     }
 }
 
-/// The liquid's depth along gravity, m, at the sorted positions of `sim`:
+/// |g|·D, m²/s², for the liquid's depth D along gravity (gravity's
+/// components along periodic axes left out) at the sorted positions of `sim`:
 /// for gravity along −y, the deepest particle below the top of its grid
 /// column's liquid (see `Grid::deepest_below_run_top`), plus the half
 /// spacing by which the surface stands above the top particles; for any
@@ -409,7 +416,14 @@ impl Pbf {
 /// zero gravity.
 fn liquid_depth(sim: &StepContext, scratch: &mut Vec<Real>) -> Real {
     let p = sim.params;
-    let (g, x) = (p.gravity, &sim.fluid.x);
+    // Along a periodic axis no hydrostatic pressure builds up: only
+    // gravity's other component counts.
+    let per = sim.nb.grid.periodic();
+    let g = Vec2::new(
+        if per.len.x > 0.0 { 0.0 } else { p.gravity.x },
+        if per.len.y > 0.0 { 0.0 } else { p.gravity.y },
+    );
+    let x = &sim.fluid.x;
     if x.is_empty() || g.length_squared() == 0.0 {
         return 0.0;
     }
@@ -423,7 +437,7 @@ fn liquid_depth(sim: &StepContext, scratch: &mut Vec<Real>) -> Real {
         });
         hi - lo
     };
-    below + 0.5 * p.spacing
+    (below + 0.5 * p.spacing) * g.length()
 }
 
 /// Writes `v` at entries `e..e+4`.
@@ -442,8 +456,9 @@ unsafe fn put(s: &par::Scatter<Real>, e: usize, v: F4) {
 /// Each particle's entries are written by that particle only.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-unsafe fn entries_at<K: SmoothingKernel, const GRAD: bool, const W: bool>(
+unsafe fn entries_at<K: SmoothingKernel, O: Offsets, const GRAD: bool, const W: bool>(
     k: &K,
+    wrap: O,
     i: usize,
     x: &[Vec2],
     fl: &NeighbourList,
@@ -468,7 +483,7 @@ unsafe fn entries_at<K: SmoothingKernel, const GRAD: bool, const W: bool>(
     let mut e = r.start;
     while e < r.end {
         let (xjx, xjy) = gather2(x, indices(&fl.index, e));
-        let (dx, dy) = (xix - xjx, xiy - xjy);
+        let (dx, dy) = wrap.wrap4(xix - xjx, xiy - xjy);
         let d = (dx * dx + dy * dy).sqrt();
         let valid = real_lanes(start, len, e) & d.simd_lt(support);
         let (wk, f) = k.w_grad4(d);
@@ -495,7 +510,7 @@ unsafe fn entries_at<K: SmoothingKernel, const GRAD: bool, const W: bool>(
     while e < r.end {
         let b = indices(&bl.index, e);
         let (xbx, xby) = gather2(bx, b);
-        let (dx, dy) = (xix - xbx, xiy - xby);
+        let (dx, dy) = wrap.wrap4(xix - xbx, xiy - xby);
         let d = (dx * dx + dy * dy).sqrt();
         let valid = real_lanes(start, len, e) & d.simd_lt(support);
         let (wk, f) = k.w_grad4(d);
@@ -552,9 +567,9 @@ impl PressureSolver for Pbf {
     fn limits(&self, params: &Params, _max_speed: Real, _acc: &[Vec2]) -> (Real, Real) {
         let mut dt = substep_limit(params);
         let g = params.gravity.length();
-        if !self.projecting && g * self.depth > 0.0 {
+        if !self.projecting && self.depth > 0.0 {
             let kappa = DEPTH_LIMIT * (params.pbf_iterations as Real).sqrt();
-            dt = dt.min(kappa * params.h / (g * self.depth).sqrt());
+            dt = dt.min(kappa * params.h / self.depth.sqrt());
         }
         (dt, g)
     }

@@ -62,7 +62,7 @@ use crate::math::{Real, Vec2};
 use crate::neighbourhood::{NeighbourList, WallList};
 use crate::par;
 use crate::sim::StepContext;
-use crate::simd::{gather, gather2, hsum, indices, load, F4, LANES};
+use crate::simd::{gather, gather2, hsum, indices, load, Offsets, F4, LANES};
 
 /// The solve stops when the residual's 2-norm is below this fraction of
 /// the right-hand side's: 1e-4 of the velocities, a hundredth of the 1 %
@@ -238,7 +238,7 @@ pub fn solve(sim: &mut StepContext, dt: Real, s: &mut Scratch) -> u32 {
     {
         let (k, kb) = (par::Scatter::new(&mut s.k), par::Scatter::new(&mut s.kb));
         let (eta2v, tm) = (F4::splat(eta2), F4::splat(-two_mu * m));
-        par::for_each(n, |i| {
+        crate::with_offsets!(sim.nb.grid.periodic(), |wrap| par::for_each(n, |i| {
             let (xi, ri) = (x[i], rho[i]);
             let (xix, xiy) = (F4::splat(xi.x), F4::splat(xi.y));
             let scale = tm / F4::splat(ri);
@@ -248,7 +248,7 @@ pub fn solve(sim: &mut StepContext, dt: Real, s: &mut Scratch) -> u32 {
                 let j = indices(&fl.index, e);
                 let (xjx, xjy) = gather2(x, j);
                 let rj = gather(rho, j);
-                let (dx, dy) = (xix - xjx, xiy - xjy);
+                let (dx, dy) = wrap.wrap4(xix - xjx, xiy - xjy);
                 let c = (dx * load(&fl.gx, e) + dy * load(&fl.gy, e)) / (dx * dx + dy * dy + eta2v);
                 let ke = (scale * c / rj).max(F4::ZERO);
                 // SAFETY: particle i writes only its own entries.
@@ -258,10 +258,11 @@ pub fn solve(sim: &mut StepContext, dt: Real, s: &mut Scratch) -> u32 {
             for e in bl.range(i) {
                 let b = bl.index[e] as usize;
                 let g = bl.grad(e);
+                let d = wrap.wrap(xi - bx[b]);
                 // SAFETY: as above.
-                unsafe { kb.write(e, wall_k(two_mu, eta2, rho0, ri, psi[b], xi - bx[b], g)) };
+                unsafe { kb.write(e, wall_k(two_mu, eta2, rho0, ri, psi[b], d, g)) };
             }
-        });
+        }));
     }
     // The pressure increment: v* + dt a_p (a_p the last substep's pressure
     // acceleration) in, dt a_p out again after the solve.

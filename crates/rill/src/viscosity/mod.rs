@@ -26,7 +26,7 @@ use crate::force::NonPressureForce;
 use crate::math::{Real, Vec2};
 use crate::par;
 use crate::sim::StepContext;
-use crate::simd::{gather, gather2, hsum, indices, load, F4, LANES};
+use crate::simd::{gather, gather2, hsum, indices, load, Offsets, F4, LANES};
 
 /// Morris 1997 + Monaghan 1992, fused; the laminar term implicit for
 /// thick liquids.
@@ -84,7 +84,7 @@ impl NonPressureForce for Viscosity {
         let rho0 = F4::splat(p.rest_density);
         let half = F4::splat(0.5);
         let (fl, bl) = (&sim.nb.fluid, &sim.nb.boundary);
-        par::update(acc, |i, a| {
+        crate::with_offsets!(sim.nb.grid.periodic(), |wrap| par::update(acc, |i, a| {
             let (xi, vi, ri) = (x[i], v[i], rho[i]);
             let (xix, xiy, vix, viy) = (
                 F4::splat(xi.x),
@@ -105,7 +105,7 @@ impl NonPressureForce for Viscosity {
                 let (xjx, xjy) = gather2(x, j);
                 let (vjx, vjy) = gather2(v, j);
                 let rj = gather(rho, j);
-                let (dx, dy) = (xix - xjx, xiy - xjy);
+                let (dx, dy) = wrap.wrap4(xix - xjx, xiy - xjy);
                 let (ux, uy) = (vix - vjx, viy - vjy);
                 let r2e = dx * dx + dy * dy + eta2;
                 let c = m / rj * (dx * gx + dy * gy) / r2e;
@@ -127,7 +127,7 @@ impl NonPressureForce for Viscosity {
                 let (vbx, vby) = gather2(bv, b);
                 let (wbx, wby) = gather2(bw, b);
                 let ps = gather(psi, b);
-                let (dx, dy) = (xix - xbx, xiy - xby);
+                let (dx, dy) = wrap.wrap4(xix - xbx, xiy - xby);
                 let (ux, uy) = (vix - vbx, viy - vby);
                 let r2e = dx * dx + dy * dy + eta2;
                 let c = ps / rho0 * (dx * gx + dy * gy) / r2e;
@@ -141,7 +141,7 @@ impl NonPressureForce for Viscosity {
             }
             let f = 2.0 * laminar / ri;
             *a += Vec2::new(hsum(lx) * f + hsum(ax), hsum(ly) * f + hsum(ay));
-        });
+        }));
     }
 
     /// The boundary term of the loop above for the one pair (i, b).
