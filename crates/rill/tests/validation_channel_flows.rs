@@ -42,6 +42,29 @@ enum Flow {
     Couette,
 }
 
+/// A flow at a liquid: ν (m²/s) and its drive (F, m/s², or U, m/s).
+#[derive(Clone, Copy, Debug)]
+struct Case {
+    flow: Flow,
+    nu: f64,
+    drive: f64,
+}
+
+impl Case {
+    /// The scenes' case: ν = 4e-4 m²/s, F = 0.02 m/s² or U = 0.01 m/s.
+    fn of(flow: Flow) -> Case {
+        let drive = match flow {
+            Flow::Poiseuille => F,
+            Flow::Couette => U,
+        };
+        Case {
+            flow,
+            nu: NU,
+            drive,
+        }
+    }
+}
+
 impl Flow {
     fn scene(self) -> &'static str {
         match self {
@@ -49,37 +72,41 @@ impl Flow {
             Flow::Couette => "couette.json",
         }
     }
+}
+
+impl Case {
     /// The velocity scale the RMS is given in: u_max or U, m/s.
     fn scale(self) -> f64 {
-        match self {
-            Flow::Poiseuille => F * H * H / (8.0 * NU),
-            Flow::Couette => U,
+        match self.flow {
+            Flow::Poiseuille => self.drive * H * H / (8.0 * self.nu),
+            Flow::Couette => self.drive,
         }
     }
     /// The exact u(y, t), m/s, with the walls moved out by `slip` m on
     /// each side (0: the plates' lines); 200 terms of the series (the
     /// first left out is below 1e-9 of the scale at t ≥ 0.1 s).
     fn exact(self, y: f64, t: f64, slip: f64) -> f64 {
+        let (nu, drive) = (self.nu, self.drive);
         let h = H + 2.0 * slip;
         let y = y + slip;
-        let decay = |k: f64| libm::exp(-k * k * PI * PI * NU * t / (h * h));
-        match self {
+        let decay = |k: f64| libm::exp(-k * k * PI * PI * nu * t / (h * h));
+        match self.flow {
             Flow::Poiseuille => {
-                let mut u = F * y * (h - y) / (2.0 * NU);
+                let mut u = drive * y * (h - y) / (2.0 * nu);
                 for n in 0..200 {
                     let k = (2 * n + 1) as f64;
-                    u -= 4.0 * F * h * h / (NU * PI * PI * PI * k * k * k)
+                    u -= 4.0 * drive * h * h / (nu * PI * PI * PI * k * k * k)
                         * libm::sin(k * PI * y / h)
                         * decay(k);
                 }
                 u
             }
             Flow::Couette => {
-                let mut u = U * y / h;
+                let mut u = drive * y / h;
                 for n in 1..200 {
                     let k = n as f64;
                     let sign = if n % 2 == 0 { 1.0 } else { -1.0 };
-                    u += 2.0 * U * sign / (k * PI) * libm::sin(k * PI * y / h) * decay(k);
+                    u += 2.0 * drive * sign / (k * PI) * libm::sin(k * PI * y / h) * decay(k);
                 }
                 u
             }
@@ -95,6 +122,8 @@ struct Reading {
     steady: f64,
     /// Fitted slip length of the steady profile, spacings.
     slip: f64,
+    /// The most substeps of a frame while averaging the steady profile.
+    substeps: u32,
 }
 
 /// The mean u of each bin one spacing high, over every particle.
@@ -110,7 +139,7 @@ fn profile(w: &World, bins: usize, dx: f64) -> (Vec<f64>, Vec<usize>) {
     (sum, count)
 }
 
-fn rms(flow: Flow, u: &[f64], dx: f64, t: f64, slip: f64) -> f64 {
+fn rms(flow: Case, u: &[f64], dx: f64, t: f64, slip: f64) -> f64 {
     let s: f64 = u
         .iter()
         .enumerate()
@@ -123,15 +152,34 @@ fn rms(flow: Flow, u: &[f64], dx: f64, t: f64, slip: f64) -> f64 {
 }
 
 fn channel(flow: Flow, method: SolverMethod, solve: ViscositySolve) -> Reading {
+    channel_at(Case::of(flow), method, solve, [0.1, 0.2, 0.4], (2.0, 3.0))
+}
+
+/// `case` in its flow's scene by `method` with the viscosity integrated as
+/// `solve`: the profile at the `transient` times (s) and averaged over the
+/// frames of `steady` (s).
+fn channel_at(
+    case: Case,
+    method: SolverMethod,
+    solve: ViscositySolve,
+    transient_at: [f64; 3],
+    steady: (f64, f64),
+) -> Reading {
+    let flow = case.flow;
     let mut def = common::scene(flow.scene());
     def.solver.method = method;
     def.solver.viscosity_solve = solve;
+    def.fluid.viscosity = (case.nu * def.fluid.rest_density as f64) as f32;
+    match flow {
+        Flow::Poiseuille => def.gravity = [case.drive as f32, 0.0],
+        Flow::Couette => def.containers[1].sliding_walls[0].speed = -case.drive as f32,
+    }
     let dx = def.fluid.spacing as f64;
     let bins = (H / dx).round() as usize;
     let mut w = World::new(&def).unwrap();
     let n = w.fluid().len();
     let mut transient = [0.0; 3];
-    for (k, t) in [0.1, 0.2, 0.4].into_iter().enumerate() {
+    for (k, t) in transient_at.into_iter().enumerate() {
         common::run_until(&mut w, t, |_| {});
         let (s, c) = profile(&w, bins, dx);
         let u: Vec<f64> = s
@@ -139,11 +187,13 @@ fn channel(flow: Flow, method: SolverMethod, solve: ViscositySolve) -> Reading {
             .zip(&c)
             .map(|(s, &c)| s / c.max(1) as f64)
             .collect();
-        transient[k] = rms(flow, &u, dx, w.time(), 0.0);
+        transient[k] = rms(case, &u, dx, w.time(), 0.0);
     }
-    common::run_until(&mut w, 2.0, |_| {});
+    common::run_until(&mut w, steady.0, |_| {});
     let (mut sum, mut count) = (vec![0.0; bins], vec![0usize; bins]);
-    common::run_until(&mut w, 3.0, |w| {
+    let mut substeps = 0;
+    common::run_until(&mut w, steady.1, |w| {
+        substeps = substeps.max(w.last_frame().substeps);
         let (s, c) = profile(w, bins, dx);
         for k in 0..bins {
             sum[k] += s[k];
@@ -160,21 +210,22 @@ fn channel(flow: Flow, method: SolverMethod, solve: ViscositySolve) -> Reading {
         .zip(&count)
         .map(|(s, &c)| s / c.max(1) as f64)
         .collect();
-    let steady = rms(flow, &u, dx, 1e3, 0.0);
+    let steady = rms(case, &u, dx, 1e3, 0.0);
     // Slip by a scan of δ over ±1 spacing in steps of 0.005 spacings.
     let slip = (-200..=200)
         .map(|i| i as f64 * 0.005)
-        .min_by(|a, b| rms(flow, &u, dx, 1e3, a * dx).total_cmp(&rms(flow, &u, dx, 1e3, b * dx)))
+        .min_by(|a, b| rms(case, &u, dx, 1e3, a * dx).total_cmp(&rms(case, &u, dx, 1e3, b * dx)))
         .unwrap();
     for (k, u) in u.iter().enumerate() {
         let y = (k as f64 + 0.5) * dx;
         eprintln!(
             "{flow:?} {method:?} y {y:.5} u {u:+.6} exact {:+.6}",
-            flow.exact(y, 1e3, 0.0)
+            case.exact(y, 1e3, 0.0)
         );
     }
     eprintln!(
-        "{flow:?} {method:?} {solve:?}: RMS at 0.1/0.2/0.4 s {:.3}/{:.3}/{:.3} %, steady {:.3} % of the scale, slip {slip:.3} spacings",
+        "{flow:?} ν {} {method:?} {solve:?}: RMS at {transient_at:?} s {:.3}/{:.3}/{:.3} %, steady {:.3} % of the scale, slip {slip:.3} spacings, {substeps} substeps",
+        case.nu,
         transient[0] * 100.0,
         transient[1] * 100.0,
         transient[2] * 100.0,
@@ -184,6 +235,7 @@ fn channel(flow: Flow, method: SolverMethod, solve: ViscositySolve) -> Reading {
         transient,
         steady,
         slip,
+        substeps,
     }
 }
 
@@ -241,4 +293,59 @@ fn couette_wcsph() {
 #[test]
 fn couette_pbf() {
     check(Flow::Couette, SolverMethod::Pbf);
+}
+
+/// Thick liquids (issue 15): honey, 10 Pa·s (ν = 0.01 m²/s), in the
+/// Poiseuille channel driven at F = 0.5 m/s² (u_max = 1 cm/s again, Re =
+/// 0.04). The slowest mode decays in H²/(π²ν) = 16 ms, so the steady
+/// profile is averaged from t = 0.3 s to 0.6 s. The explicit viscous limit
+/// h²/(8ν) would be 0.11 ms (150 substeps a frame); the implicit solve
+/// must hold the steady profile within 2 % of u_max, the slip under 0.1
+/// spacings, at no more substeps than water (μ = 0.001 Pa·s) takes in the
+/// same channel under the same drive. (The transient is not asserted: at 2 substeps a frame
+/// backward Euler steps 8 ms across a 16 ms decay, which it follows as
+/// 1/(1 + λdt) per substep; the figures are printed.)
+fn check_honey(method: SolverMethod) {
+    let honey = Case {
+        flow: Flow::Poiseuille,
+        nu: 0.01,
+        drive: 0.5,
+    };
+    // Water in the same scene (the same drive, so the same sound speed
+    // for WCSPH); its profile is not read.
+    let water = Case { nu: 1e-6, ..honey };
+    let times = [0.02, 0.04, 0.06];
+    let r = channel_at(honey, method, ViscositySolve::Auto, times, (0.3, 0.6));
+    let w = channel_at(water, method, ViscositySolve::Auto, times, (0.3, 0.6));
+    assert!(
+        r.steady < 0.02,
+        "{method:?}: honey's steady profile {:.2} % RMS off (limit 2 %)",
+        r.steady * 100.0
+    );
+    assert!(
+        r.slip.abs() < 0.1,
+        "{method:?}: honey's slip length {:.3} spacings (limit 0.1)",
+        r.slip
+    );
+    assert!(
+        r.substeps <= w.substeps,
+        "{method:?}: honey took {} substeps a frame, water {}",
+        r.substeps,
+        w.substeps
+    );
+}
+
+#[test]
+fn honey_poiseuille_dfsph() {
+    check_honey(SolverMethod::Dfsph);
+}
+
+#[test]
+fn honey_poiseuille_wcsph() {
+    check_honey(SolverMethod::Wcsph);
+}
+
+#[test]
+fn honey_poiseuille_pbf() {
+    check_honey(SolverMethod::Pbf);
 }
