@@ -30,7 +30,8 @@
 //! α = 0.02 reads +3.7 % (ζ 0.019), at α = 0 +3.35 % (ζ 0.017), at α = 0
 //! with no wall α +3.6 % (ζ 0.016), and at α = 0 with dx = 2 cm +2.85 % (ζ
 //! 0.037): the error grows with resolution. WCSPH at α = 0 is too noisy to
-//! read.
+//! read. The deep-water limit ω² = gk is +4.4 %: the liquid moves as if the
+//! floor constrained it less than it does (a clue, not a finding).
 
 mod common;
 use rill::{SolverMethod, World};
