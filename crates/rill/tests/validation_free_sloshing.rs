@@ -12,7 +12,7 @@
 //! smoothed over 9 frames (0.15 s: WCSPH's and PBF's particle noise), its
 //! period is the mean spacing of its upward zero crossings after the first,
 //! and the damping ratio ζ = δ/√(4π² + δ²) from the logarithmic decrement δ
-//! of its peaks over 8 s.
+//! of its peaks from t = 2 s to the end (10 s; WCSPH 8 s).
 //!
 //! The physical damping, for a 2D tank (no front and back walls), is the
 //! laminar (Stokes) boundary layers' on the floor and the side walls under
@@ -24,19 +24,26 @@
 //! Hydrodynamics, §348) adds 4e-6. The bound is 3× their sum: 9.3e-4.
 //!
 //! Measured (2026-12-25, dx = 1 cm, defaults α = 0.1 between liquid
-//! particles, 0.02 at walls): DFSPH ω +3.9 % of theory, ζ 0.024; WCSPH
-//! +3.2 %, ζ 0.070 (5 s); PBF +6.6 %, ζ 0.057. The frequency is too high,
-//! not too low, and not from the damping (which would lower it): DFSPH at
-//! α = 0.02 reads +3.7 % (ζ 0.019), at α = 0 +3.35 % (ζ 0.017), at α = 0
-//! with no wall α +3.6 % (ζ 0.016), and at α = 0 with dx = 2 cm +2.85 % (ζ
-//! 0.037): the error grows with resolution. WCSPH at α = 0 is too noisy to
-//! read. The deep-water limit ω² = gk is +4.4 %: the liquid moves as if the
-//! floor constrained it less than it does (a clue, not a finding).
+//! particles, 0.02 at walls; from t = 2 s): DFSPH ω +4.1 % of theory, ζ
+//! 0.024; WCSPH +3.5 %, ζ 0.064; PBF +7.0 %, ζ 0.062. The frequency is too
+//! high, not too low, and not from the damping (which would lower it).
+//! DFSPH: α = 0.02 +3.8 %, α = 0 +3.6 %; dx = 2 cm +3.4 % (α = 0: +3.1 %);
+//! a shallower tank (h = 0.2 m, kh = 0.63) +4.3 %. The error grows as the
+//! amplitude falls: a slope of ±5 cm +3.2 %, ±2 cm (the scene) +4.1 %,
+//! ±1 cm +5.1 %, ±0.5 cm +5.3 %. Linear theory's error would shrink with
+//! the amplitude (the third-order correction, Tadjbakhsh & Keller 1960, is
+//! −0.04 % here): the liquid's particles resist small motions as a weak
+//! solid would, and give way to large ones (a clue, not a finding). The
+//! first 2 s are left out: the release, at rest and without its
+//! hydrostatic pressure, shakes the liquid (in a tank 1 m deep enough to
+//! swamp the mode: +22 %).
 
 mod common;
 use rill::{SolverMethod, World};
 
 const PI: f64 = core::f64::consts::PI;
+/// When the measurement starts, s.
+const SETTLED: f64 = 2.0;
 
 struct Sloshing {
     /// ω measured over ω of linear theory, minus one.
@@ -85,12 +92,16 @@ fn slosh(method: SolverMethod, seconds: f64) -> Sloshing {
         .filter(|q| q[0].1 < 0.0 && q[1].1 >= 0.0)
         .map(|q| q[0].0 + (q[1].0 - q[0].0) * (-q[0].1) / (q[1].1 - q[0].1))
         .collect();
+    // The release, at rest and without its hydrostatic pressure, shakes the
+    // liquid for its first second or so (a deeper tank far more): the
+    // measurement starts at t = 2 s.
+    let ups: Vec<f64> = ups.into_iter().filter(|&t| t >= SETTLED).collect();
     assert!(ups.len() >= 4, "{method:?}: {} upward crossings", ups.len());
-    let period = (ups[ups.len() - 1] - ups[1]) / (ups.len() - 2) as f64;
+    let period = (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64;
     // Peaks of |P| in each half cycle.
     let mut peaks = Vec::new();
     let (mut peak, mut sign) = (0.0f64, 0.0f64);
-    for &(_, q) in &p {
+    for &(_, q) in p.iter().filter(|q| q.0 >= SETTLED) {
         if q.signum() != sign {
             if peak > 0.0 {
                 peaks.push(peak);
@@ -148,19 +159,19 @@ fn the_physical_damping_is_the_boundary_layers() {
 }
 
 #[test]
-#[ignore = "not met: ω +3.9 % of linear theory, ζ 0.024 (bound 9.3e-4) at dx = 1 cm (2026-12-25)"]
+#[ignore = "not met: ω +4.1 % of linear theory, ζ 0.024 (bound 9.3e-4) at dx = 1 cm (2026-12-25)"]
 fn dfsph_first_mode() {
-    check(SolverMethod::Dfsph, 8.0);
+    check(SolverMethod::Dfsph, 10.0);
 }
 
 #[test]
-#[ignore = "not met: ω +3.2 % of linear theory, ζ 0.070 (bound 9.3e-4) at dx = 1 cm (2026-12-25)"]
+#[ignore = "not met: ω +3.5 % of linear theory, ζ 0.064 (bound 9.3e-4) at dx = 1 cm (2026-12-25)"]
 fn wcsph_first_mode() {
-    check(SolverMethod::Wcsph, 5.0);
+    check(SolverMethod::Wcsph, 8.0);
 }
 
 #[test]
-#[ignore = "not met: ω +6.6 % of linear theory, ζ 0.057 (bound 9.3e-4) at dx = 1 cm (2026-12-25)"]
+#[ignore = "not met: ω +7.0 % of linear theory, ζ 0.062 (bound 9.3e-4) at dx = 1 cm (2026-12-25)"]
 fn pbf_first_mode() {
-    check(SolverMethod::Pbf, 8.0);
+    check(SolverMethod::Pbf, 10.0);
 }
