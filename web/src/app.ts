@@ -74,6 +74,8 @@ export interface RillDebug {
     /** Simulated time of the last measurements (stats). */
     statsTime: number;
     simSpeed: number;
+    /** The engine's next substep at the last measurements, s (0 before). */
+    stableDt: number;
     spacing: number;
     frames: number;
     fill: FillReading | null;
@@ -1018,6 +1020,7 @@ export class App {
         time: this.frame?.time ?? 0,
         statsTime: this.stats?.time ?? 0,
         simSpeed: this.stats?.simSpeed ?? 0,
+        stableDt: this.stats?.stableDt ?? 0,
         spacing: this.world?.spacing ?? 0,
         frames: this.frames,
         fill: this.fill,

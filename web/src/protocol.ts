@@ -212,6 +212,9 @@ export type FromWorker =
       /** Wall-clock ms the last engine call took. */
       stepMs: number;
       substepsPerFrame: number;
+      /** The substep the engine would take next, s (`World::stable_dt`):
+       * its own, whatever the pacer's pieces. */
+      stableDt: number;
       /** SPH pressure at the probe, Pa; null where no liquid is there. */
       probePressure: number | null;
       capacity: number;
@@ -479,6 +482,7 @@ export function isFromWorker(x: unknown): x is FromWorker {
         isNum(x.busyMsPerS) &&
         isNum(x.stepMs) &&
         isNum(x.substepsPerFrame) &&
+        isNum(x.stableDt) &&
         (x.probePressure === null || isNum(x.probePressure)) &&
         isNum(x.capacity) &&
         (x.fillLevel === null || isNum(x.fillLevel)) &&

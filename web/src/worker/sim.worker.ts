@@ -257,6 +257,7 @@ function postStats(): void {
     busyMsPerS: state.pacer.busyMsPerS(),
     stepMs: state.lastStepMs,
     substepsPerFrame: state.pacer.substepsPerFrame(),
+    stableDt: w.stableDt,
     probePressure: w.probePressures(0)[0] ?? null,
     capacity: w.capacity,
     fillLevel: w.fillLevel(0),

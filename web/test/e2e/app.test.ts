@@ -1121,8 +1121,12 @@ void describe('Liquid Pour Simulator', () => {
     // as a fraction of the half width. Water runs out to the walls within
     // a second; honey spreads by lubrication flow (Huppert 1982; see
     // validation_viscous_spreading.rs), slowly. Measured (one thread):
-    // water 1.00, honey 0.38, both at 2 substeps a frame.
-    const pool = async (mu: number): Promise<{ reach: number; substeps: number }> => {
+    // water 1.00, honey 0.38, both at 2 substeps a frame. The substeps are
+    // compared as the engine's next substep (World::stable_dt), not as the
+    // readout's substeps per frame: that counts the pacer's pieces too,
+    // which on a loaded machine split a frame's time unevenly (CI once read
+    // 2.5 for honey, shown as 3, beside water's 2).
+    const pool = async (mu: number): Promise<{ reach: number; substeps: number; dt: number }> => {
       const { page, errors } = await open(`?viscosity=${String(mu)}&width=1&pourVolume=3&pourFlow=1&maxParticles=5000`);
       await simUntil(page, 2);
       const engine = await readout(page, 'engine');
@@ -1140,17 +1144,24 @@ void describe('Liquid Pour Simulator', () => {
       assert.ok(m !== null, engine);
       assert.deepEqual(errors, []);
       await page.close();
-      return { reach: reach / half, substeps: Number(m[1]) };
+      return { reach: reach / half, substeps: Number(m[1]), dt: s.stableDt };
     };
     const water = await pool(0.001);
     const honey = await pool(10);
     console.log(
       `reach at 2 s: water ${water.reach.toFixed(2)}, honey ${honey.reach.toFixed(2)} of the half width; ` +
-        `substeps a frame ${String(water.substeps)} and ${String(honey.substeps)}`,
+        `substeps a frame ${String(water.substeps)} and ${String(honey.substeps)}, next substep ` +
+        `${(water.dt * 1000).toFixed(2)} and ${(honey.dt * 1000).toFixed(2)} ms`,
     );
     assert.ok(water.reach > 0.9, `water reached ${water.reach.toFixed(2)} of the half width`);
     assert.ok(honey.reach < 0.7, `honey reached ${honey.reach.toFixed(2)} of the half width`);
-    assert.ok(honey.substeps <= water.substeps, `honey ${String(honey.substeps)} substeps a frame, water ${String(water.substeps)}`);
+    // The explicit viscous limit would be 0.11 ms; the frame's own limit
+    // (1/60 s over PBF's substeps) binds both.
+    assert.ok(water.dt > 0, 'no stats');
+    assert.ok(
+      honey.dt >= 0.99 * water.dt,
+      `honey's next substep ${(honey.dt * 1000).toFixed(3)} ms, water's ${(water.dt * 1000).toFixed(3)} ms`,
+    );
   });
 
   void it('shares its link and exports the series (CSV), the canvas (PNG) and a recording (WebM)', LONG, async () => {

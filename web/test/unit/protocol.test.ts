@@ -140,6 +140,7 @@ describe('messages from the worker', () => {
       busyMsPerS: 900,
       stepMs: 12,
       substepsPerFrame: 100,
+      stableDt: 0.008,
       probePressure: 1500,
       capacity: 1000,
       fillLevel: 0.1,
@@ -157,6 +158,7 @@ describe('messages from the worker', () => {
     expect(isFromWorker({ ...stats, blobs: null })).toBe(false);
     expect(isFromWorker({ ...stats, probePressure: null, fillLevel: null, outlet: null })).toBe(true);
     expect(isFromWorker({ ...stats, simSpeed: 'fast' })).toBe(false);
+    expect(isFromWorker({ ...stats, stableDt: Number.NaN })).toBe(false);
     expect(isFromWorker({ ...stats, flow: { added: 1, removed: 0, inflow: 1 } })).toBe(false);
     expect(isFromWorker({ ...stats, outlet: { open: 1, width: 0.04 } })).toBe(false);
   });
