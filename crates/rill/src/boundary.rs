@@ -19,7 +19,7 @@
 //! particle that crossed one back on the fluid side, counting it.
 
 use crate::container::Container;
-use crate::geometry::{point_in_polygon, Segment};
+use crate::geometry::{nearest_edge_side, point_in_polygon, Segment};
 use crate::grid::{permute, Grid};
 use crate::kernel::{KernelKind, SmoothingKernel};
 use crate::math::{Real, Vec2};
@@ -103,17 +103,7 @@ impl Outline {
         if self.closed {
             return point_in_polygon(p, &self.vertices);
         }
-        let mut best = (Real::INFINITY, 0.0 as Real);
-        for s in &self.edges {
-            let d = (p - s.closest_point(p)).length();
-            // Equal distances happen at shared vertices: the edge that sees
-            // the point more squarely decides the side.
-            let side = s.side(p);
-            if d < best.0 - 1e-7 || ((d - best.0).abs() <= 1e-7 && side.abs() > best.1.abs()) {
-                best = (d, side);
-            }
-        }
-        best.1 >= 0.0
+        nearest_edge_side(self.edges.iter().copied(), p) >= 0.0
     }
 }
 

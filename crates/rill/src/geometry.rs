@@ -35,6 +35,22 @@ impl Segment {
     }
 }
 
+/// The signed side ([`Segment::side`]) of `p` relative to the nearest of
+/// `edges`, positive on the fluid side: which side of an open outline a
+/// point is on. Equal distances happen at shared vertices: there the edge
+/// that sees the point more squarely decides. 0 for no edges.
+pub fn nearest_edge_side(edges: impl IntoIterator<Item = Segment>, p: Vec2) -> Real {
+    let mut best = (Real::INFINITY, 0.0 as Real);
+    for s in edges {
+        let d = (p - s.closest_point(p)).length();
+        let side = s.side(p);
+        if d < best.0 - 1e-7 || ((d - best.0).abs() <= 1e-7 && side.abs() > best.1.abs()) {
+            best = (d, side);
+        }
+    }
+    best.1
+}
+
 /// The edges of the closed polygon `v`, in order, the last one back to the
 /// first vertex.
 pub fn closed_edges(v: &[Vec2]) -> impl Iterator<Item = Segment> + '_ {

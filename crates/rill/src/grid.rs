@@ -306,10 +306,10 @@ impl Grid {
         }
     }
 
-    /// Appends the rows around the images of `p` (in cell `c`) one period
-    /// away across the seams its search reaches. Which images, and their
-    /// cells, follow from `p`'s cell alone (a caller may reuse the ranges
-    /// for every point of a cell): an image is searched where the cell's
+    /// Appends the rows around the images of cell `c` one period away
+    /// across the seams its search reaches. Which images, and their cells,
+    /// follow from the cell alone (a caller may reuse the ranges for every
+    /// point of a cell): an image is searched where the cell's
     /// search comes within a cell of the seam, around the image of the
     /// cell's centre, one cell wider than a point's own search.
     #[cold]

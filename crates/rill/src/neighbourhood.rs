@@ -830,9 +830,9 @@ mod tests {
         (min, max): (Vec2, Vec2),
         per: Periodic,
     ) -> (usize, usize) {
+        use crate::kernel::{CubicSpline, SmoothingKernel};
         use crate::simd::Offsets;
         let wrap = per.offsets();
-        use crate::kernel::{CubicSpline, SmoothingKernel};
         let mass = 0.01;
         let sorted = |pts: &[Vec2]| {
             let mut g =

@@ -2,7 +2,7 @@
 
 use crate::boundary::Boundary;
 use crate::container::Container;
-use crate::def::{DefError, EmitterDef, SceneDef, SolverMethod};
+use crate::def::{DefError, EmitterDef, PeriodicDef, SceneDef, SolverMethod};
 use crate::emit::{self, Emitter};
 use crate::fluid::Fluid;
 use crate::force::NonPressureForce;
@@ -169,10 +169,10 @@ impl World {
         }
         let (lo, hi) = def.containers_bounds();
         let margin = Vec2::new(2.0 * params.support, 2.0 * params.support);
-        let periodic = def.periodic.as_ref().map_or_else(Periodic::default, |p| {
-            let (lo, len) = p.axes();
-            Periodic { lo, len }
-        });
+        let periodic = def
+            .periodic
+            .as_ref()
+            .map_or_else(Periodic::default, PeriodicDef::axes);
         let grid = Grid::for_radius(lo - margin, hi + margin, params.support, GRID_SPLIT)
             .with_periodic(periodic);
         // The wall lattice continues the fluid blocks' lattice when blocks

@@ -126,7 +126,15 @@ struct Reading {
     substeps: u32,
 }
 
-/// The mean u of each bin one spacing high, over every particle.
+/// Each bin's mean: `sum` over `count` (0 for an empty bin).
+fn means(sum: &[f64], count: &[usize]) -> Vec<f64> {
+    sum.iter()
+        .zip(count)
+        .map(|(s, &c)| s / c.max(1) as f64)
+        .collect()
+}
+
+/// The sum of u and the count of particles in each bin one spacing high.
 fn profile(w: &World, bins: usize, dx: f64) -> (Vec<f64>, Vec<usize>) {
     let mut sum = vec![0.0f64; bins];
     let mut count = vec![0usize; bins];
@@ -182,11 +190,7 @@ fn channel_at(
     for (k, t) in transient_at.into_iter().enumerate() {
         common::run_until(&mut w, t, |_| {});
         let (s, c) = profile(&w, bins, dx);
-        let u: Vec<f64> = s
-            .iter()
-            .zip(&c)
-            .map(|(s, &c)| s / c.max(1) as f64)
-            .collect();
+        let u = means(&s, &c);
         transient[k] = rms(case, &u, dx, w.time(), 0.0);
     }
     common::run_until(&mut w, steady.0, |_| {});
@@ -205,11 +209,7 @@ fn channel_at(
         n,
         "{flow:?} {method:?}: every particle stays"
     );
-    let u: Vec<f64> = sum
-        .iter()
-        .zip(&count)
-        .map(|(s, &c)| s / c.max(1) as f64)
-        .collect();
+    let u = means(&sum, &count);
     let steady = rms(case, &u, dx, 1e3, 0.0);
     // Slip by a scan of δ over ±1 spacing in steps of 0.005 spacings.
     let slip = (-200..=200)

@@ -1119,10 +1119,13 @@ pub const MIN_PERIOD_SUPPORTS: Real = 4.0;
 impl PeriodicDef {
     /// The periodic axes as the grid takes them: the lower ends and the
     /// periods (zero on an open axis), m.
-    pub fn axes(&self) -> (Vec2, Vec2) {
+    pub fn axes(&self) -> crate::grid::Periodic {
         let one = |a: Option<[Real; 2]>| a.map_or((0.0, 0.0), |[lo, hi]| (lo, hi - lo));
         let ((x0, lx), (y0, ly)) = (one(self.x), one(self.y));
-        (Vec2::new(x0, y0), Vec2::new(lx, ly))
+        crate::grid::Periodic {
+            lo: Vec2::new(x0, y0),
+            len: Vec2::new(lx, ly),
+        }
     }
 
     /// Checks it against the rest of `scene` (validated before it).
@@ -1751,21 +1754,17 @@ impl SceneDef {
     }
 
     /// Is the point `p` (world, m) on the liquid's side (the left of
-    /// travel) of every open container's nearest edge, with at least one
-    /// open container?
+    /// travel) of every open container, as the walls' sampling decides it
+    /// (`geometry::nearest_edge_side`), with at least one open container?
     pub fn inside_open_walls(&self, p: Vec2) -> bool {
         let mut open = self.containers.iter().filter(|c| !c.closed).peekable();
         open.peek().is_some()
             && open.all(|c| {
                 let v = c.vertices();
-                let nearest = v
+                let edges = v
                     .windows(2)
-                    .map(|w| crate::geometry::Segment { a: w[0], b: w[1] })
-                    .min_by(|s, t| {
-                        let d = |s: &crate::geometry::Segment| (p - s.closest_point(p)).length();
-                        d(s).total_cmp(&d(t))
-                    });
-                nearest.is_some_and(|s| s.side(p) > 0.0)
+                    .map(|w| crate::geometry::Segment { a: w[0], b: w[1] });
+                crate::geometry::nearest_edge_side(edges, p) > 0.0
             })
     }
 
