@@ -33,7 +33,17 @@
 //! ±1 cm +5.1 %, ±0.5 cm +5.3 %. Linear theory's error would shrink with
 //! the amplitude (the third-order correction, Tadjbakhsh & Keller 1960, is
 //! −0.04 % here): the liquid's particles resist small motions as a weak
-//! solid would, and give way to large ones (a clue, not a finding). The
+//! solid would, and give way to large ones (a clue, not a finding; but a
+//! start off the lattice, every particle moved by up to 0.1 or 0.25 dx at
+//! random, read +3.95 % and +3.99 %, ζ 0.023 and 0.027: the lattice the
+//! liquid starts on is not the cause). Where DFSPH's damping comes from
+//! (2026-12-25, from t = 2 s): α = 0 between liquid particles ζ 0.016
+//! (+3.6 %), with α = 0 at the walls too 0.016, α = 0.1 with none at the
+//! walls 0.024; inviscid (μ = 0 and α = 0) 0.012 (+3.3 %), and so with
+//! the divergence solve all but off (tolerance 0.1) 0.009, with a tenfold
+//! tighter density tolerance 0.012: the artificial viscosity is a third
+//! of the damping, the laminar one (ν = 1e-6 m²/s, 13× its physical
+//! share) a sixth, and half is neither, 30–40× the physical ζ. The
 //! first 2 s are left out: the release, at rest and without its
 //! hydrostatic pressure, shakes the liquid (in a tank 1 m deep enough to
 //! swamp the mode: +22 %).
