@@ -1,8 +1,8 @@
 //! Free sloshing of the first mode of a rectangular tank against linear
 //! theory (scene `sloshing.json`): issue 14 asks for the frequency within
-//! 2 % and a damping ratio at most 3× the physical one. Not met yet: the
-//! tests are kept, ignored, with the figures, to measure the next change
-//! against.
+//! 2 % and a damping ratio at most 3× the physical one. The frequency is
+//! met for every solver (asserted); the damping is not: its tests are
+//! kept, ignored, with the figures, to measure the next change against.
 //!
 //! A tank L = 1 m wide holds water h = 0.5 m deep, released at rest from a
 //! surface sloped 0.04 m from wall to wall (dx = 1 cm, 5,000 particles): the
@@ -23,28 +23,45 @@
 //! ζ = γ/ω = 3.07e-4 for water (ν = 1e-6 m²/s); the bulk's 2νk²/ω (Lamb,
 //! Hydrodynamics, §348) adds 4e-6. The bound is 3× their sum: 9.3e-4.
 //!
-//! Measured (2026-12-25, dx = 1 cm, defaults α = 0.1 between liquid
-//! particles, 0.02 at walls; from t = 2 s): DFSPH ω +4.1 % of theory, ζ
-//! 0.024; WCSPH +3.5 %, ζ 0.064; PBF +7.0 %, ζ 0.062. The frequency is too
-//! high, not too low, and not from the damping (which would lower it).
-//! DFSPH: α = 0.02 +3.8 %, α = 0 +3.6 %; dx = 2 cm +3.4 % (α = 0: +3.1 %);
-//! a shallower tank (h = 0.2 m, kh = 0.63) +4.3 %. The error grows as the
-//! amplitude falls: a slope of ±5 cm +3.2 %, ±2 cm (the scene) +4.1 %,
-//! ±1 cm +5.1 %, ±0.5 cm +5.3 %. Linear theory's error would shrink with
-//! the amplitude (the third-order correction, Tadjbakhsh & Keller 1960, is
-//! −0.04 % here): the liquid's particles resist small motions as a weak
-//! solid would, and give way to large ones (a clue, not a finding; but a
-//! start off the lattice, every particle moved by up to 0.1 or 0.25 dx at
-//! random, read +3.95 % and +3.99 %, ζ 0.023 and 0.027: the lattice the
-//! liquid starts on is not the cause). Where DFSPH's damping comes from
-//! (2026-12-25, from t = 2 s): α = 0 between liquid particles ζ 0.016
-//! (+3.6 %), with α = 0 at the walls too 0.016, α = 0.1 with none at the
-//! walls 0.024; inviscid (μ = 0 and α = 0) 0.012 (+3.3 %), and so with
-//! the divergence solve all but off (tolerance 0.1) 0.009, with a tenfold
-//! tighter density tolerance 0.012: the artificial viscosity is a third
-//! of the damping, the laminar one (ν = 1e-6 m²/s, 13× its physical
-//! share) a sixth, and half is neither, 30–40× the physical ζ. The
-//! first 2 s are left out: the release, at rest and without its
+//! The kernel sets the frequency. The scene uses the Wendland C2 kernel
+//! with a support of 3 spacings (Dehnen & Aly 2012 recommend it for its
+//! freedom from the pairing instability at large neighbour numbers):
+//! measured (2026-12-25, dx = 1 cm, α = 0.1 between liquid particles, 0.02
+//! at walls; from t = 2 s) DFSPH ω +0.17 % of theory, ζ 0.034; WCSPH
+//! −0.13 %, ζ 0.029; PBF −0.54 %, ζ 0.037. The frequency is asserted; the
+//! damping, 30–120× the physical, is not met (those tests are ignored).
+//!
+//! With the default kernel, the cubic spline at 2.4 spacings, DFSPH read
+//! +4.1 % (ζ 0.024), WCSPH +3.5 % (0.064), PBF +7.0 % (0.062), high, not
+//! low, and not from the damping (which would lower it): DFSPH at α = 0.02
+//! +3.8 %, at α = 0 +3.6 %; dx = 2 cm +3.4 %; a tank 0.2 m deep +4.3 %; a
+//! CFL number of 0.15 instead of 0.4 +3.25 %; a start off the lattice
+//! (every particle moved by up to 0.1 or 0.25 dx at random) +3.95 and
+//! +3.99 %. The error grew as the amplitude fell (a slope of ±5, ±2, ±1,
+//! ±0.5 cm: +3.2, +4.1, +5.1, +5.3 %), where linear theory's would shrink
+//! (its third-order correction, Tadjbakhsh & Keller 1960, is −0.04 %
+//! here): the particles resisted small motions as a weak solid would. The
+//! support decides how stiff: DFSPH with the cubic spline at 2.0, 2.2, 2.4
+//! and 2.6 spacings +57, +70, +4.1 and +7.2 % (with few neighbours the
+//! liquid rings as a solid); with Wendland C2 at 2.4, 2.6, 2.8, 3.0 and
+//! 3.2 spacings +1.0, +4.7, +4.0, +0.17 and +0.18 % (+0.50 % at 3.2 with
+//! α = 0). Not monotonic in the support: as if the stiffness were that of
+//! an ordered arrangement of particles under pressure, which turns on
+//! where its neighbour shells fall on the kernel's profile (a reading the
+//! figures fit, not a finding; that a start off the lattice changed
+//! nothing would fit particles that order themselves again).
+//!
+//! Where DFSPH's damping comes from (cubic spline, 2.4 spacings): α = 0
+//! between liquid particles ζ 0.016, with α = 0 at the walls too 0.016,
+//! α = 0.1 with none at the walls 0.024; inviscid (μ = 0 and α = 0) 0.012,
+//! and so with the divergence solve all but off (tolerance 0.1) 0.009,
+//! with a tenfold tighter density tolerance 0.012: the artificial
+//! viscosity is a third of it, the laminar term (ν = 1e-6 m²/s, 13× its
+//! physical share) a sixth, and half is neither, 30–40× the physical ζ.
+//! With the scene's Wendland kernel the same: α = 0 ζ 0.020 (ω +0.63 %),
+//! inviscid 0.013 (+0.68 %).
+//!
+//! The first 2 s are left out: the release, at rest and without its
 //! hydrostatic pressure, shakes the liquid (in a tank 1 m deep enough to
 //! swamp the mode: +22 %).
 
@@ -138,13 +155,17 @@ fn slosh(method: SolverMethod, seconds: f64) -> Sloshing {
     r
 }
 
-fn check(method: SolverMethod, seconds: f64) {
+fn check_frequency(method: SolverMethod, seconds: f64) {
     let s = slosh(method, seconds);
     assert!(
         s.frequency_error.abs() < 0.02,
         "{method:?}: ω {:+.2} % off linear theory (limit 2 %)",
         s.frequency_error * 100.0
     );
+}
+
+fn check_damping(method: SolverMethod, seconds: f64) {
+    let s = slosh(method, seconds);
     let bound = 3.0 * physical_zeta(1.0, 0.5, 9.81, 1e-6);
     assert!(
         s.zeta <= bound,
@@ -169,19 +190,34 @@ fn the_physical_damping_is_the_boundary_layers() {
 }
 
 #[test]
-#[ignore = "not met: ω +4.1 % of linear theory, ζ 0.024 (bound 9.3e-4) at dx = 1 cm (2026-12-25)"]
-fn dfsph_first_mode() {
-    check(SolverMethod::Dfsph, 10.0);
+fn dfsph_first_mode_frequency() {
+    check_frequency(SolverMethod::Dfsph, 10.0);
 }
 
 #[test]
-#[ignore = "not met: ω +3.5 % of linear theory, ζ 0.064 (bound 9.3e-4) at dx = 1 cm (2026-12-25)"]
-fn wcsph_first_mode() {
-    check(SolverMethod::Wcsph, 8.0);
+fn wcsph_first_mode_frequency() {
+    check_frequency(SolverMethod::Wcsph, 8.0);
 }
 
 #[test]
-#[ignore = "not met: ω +7.0 % of linear theory, ζ 0.062 (bound 9.3e-4) at dx = 1 cm (2026-12-25)"]
-fn pbf_first_mode() {
-    check(SolverMethod::Pbf, 10.0);
+fn pbf_first_mode_frequency() {
+    check_frequency(SolverMethod::Pbf, 10.0);
+}
+
+#[test]
+#[ignore = "not met: ζ 0.034 against the bound 9.3e-4 at dx = 1 cm (2026-12-25)"]
+fn dfsph_first_mode_damping() {
+    check_damping(SolverMethod::Dfsph, 10.0);
+}
+
+#[test]
+#[ignore = "not met: ζ 0.029 against the bound 9.3e-4 at dx = 1 cm (2026-12-25)"]
+fn wcsph_first_mode_damping() {
+    check_damping(SolverMethod::Wcsph, 8.0);
+}
+
+#[test]
+#[ignore = "not met: ζ 0.037 against the bound 9.3e-4 at dx = 1 cm (2026-12-25)"]
+fn pbf_first_mode_damping() {
+    check_damping(SolverMethod::Pbf, 10.0);
 }
