@@ -59,7 +59,11 @@
 //! viscosity is a third of it, the laminar term (ν = 1e-6 m²/s, 13× its
 //! physical share) a sixth, and half is neither, 30–40× the physical ζ.
 //! With the scene's Wendland kernel the same: α = 0 ζ 0.020 (ω +0.63 %),
-//! inviscid 0.013 (+0.68 %).
+//! inviscid 0.013 (+0.68 %). It falls with the spacing: at dx = 2 cm ζ
+//! 0.076 (ω −2.6 %), inviscid 0.033 (−0.06 %), about as dx^1.2 and dx^1.35
+//! to 1 cm. At that rate 3× the physical ζ needs dx ≈ 0.5 mm (inviscid
+//! 1.4 mm): 2.4 million particles in this tank (250,000), not a test this
+//! method can run.
 //!
 //! The first 2 s are left out: the release, at rest and without its
 //! hydrostatic pressure, shakes the liquid (in a tank 1 m deep enough to
