@@ -75,6 +75,12 @@ use rill::{SolverMethod, World};
 const PI: f64 = core::f64::consts::PI;
 /// When the measurement starts, s.
 const SETTLED: f64 = 2.0;
+/// The scene's tank width L and mean depth h, m.
+const L: f64 = 1.0;
+const H: f64 = 0.5;
+/// Gravity, m/s², and water's kinematic viscosity, m²/s.
+const G: f64 = 9.81;
+const NU: f64 = 1e-6;
 
 struct Sloshing {
     /// ω measured over ω of linear theory, minus one.
@@ -144,8 +150,7 @@ fn slosh(method: SolverMethod, seconds: f64) -> Sloshing {
     let n = peaks.len();
     let delta = libm::log(peaks[1] / peaks[n - 2]) / ((n - 3) as f64 / 2.0);
     let zeta = delta / libm::sqrt(4.0 * PI * PI + delta * delta);
-    let (l, h, g) = (1.0, 0.5, 9.81);
-    let omega = libm::sqrt(g * (PI / l) * tanh(PI / l * h));
+    let omega = libm::sqrt(G * (PI / L) * tanh(PI / L * H));
     let r = Sloshing {
         frequency_error: 2.0 * PI / period / omega - 1.0,
         zeta,
@@ -154,7 +159,7 @@ fn slosh(method: SolverMethod, seconds: f64) -> Sloshing {
         "{method:?}: period {period:.4} s (theory {:.4}), ω {:+.2} %, ζ {zeta:.4} (physical {:.1e})",
         2.0 * PI / omega,
         r.frequency_error * 100.0,
-        physical_zeta(l, h, g, 1e-6)
+        physical_zeta(L, H, G, NU)
     );
     r
 }
@@ -170,7 +175,7 @@ fn check_frequency(method: SolverMethod, seconds: f64) {
 
 fn check_damping(method: SolverMethod, seconds: f64) {
     let s = slosh(method, seconds);
-    let bound = 3.0 * physical_zeta(1.0, 0.5, 9.81, 1e-6);
+    let bound = 3.0 * physical_zeta(L, H, G, NU);
     assert!(
         s.zeta <= bound,
         "{method:?}: damping ratio {:.4}, more than 3× the physical {:.1e}",
